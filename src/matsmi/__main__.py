@@ -1,0 +1,5 @@
+"""``python -m matsmi`` is the ``matsmi`` command."""
+
+from matsmi.cli import main
+
+main()

@@ -1,0 +1,185 @@
+"""Throughput benchmarks of the world and the PettingZoo env (``matsmi bench``).
+
+Every figure is env-steps per second (one env-step = one step of one environment, all agents),
+best of a few repeats, measured in the same run as a reference: PettingZoo's MPE
+``simple_spread_v3`` (package ``mpe2``) stepped the same way, so the ratio survives a noisy,
+shared machine. Timings are reported, never asserted.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import platform
+import time
+from collections.abc import Callable
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from matsmi import __version__, make_env, make_world
+
+
+def _best_rate(run: Callable[[], int], repeats: int) -> float:
+    """Best env-steps/s over ``repeats`` calls of ``run`` (which returns env-steps done)."""
+    best = 0.0
+    for _ in range(repeats):
+        start = time.perf_counter()
+        done = run()
+        best = max(best, done / (time.perf_counter() - start))
+    return best
+
+
+def world_rate(num_envs: int, steps: int, repeats: int, **overrides: Any) -> float:
+    """Env-steps/s of the batched world under uniform random actions."""
+    world = make_world(num_envs, seed=0, **overrides)
+    world.reset(0)
+    actions = np.random.default_rng(0).uniform(-1, 1, (8, num_envs, world.num_agents, 2))
+
+    def run() -> int:
+        for k in range(steps):
+            world.step(actions[k % 8])
+        return steps * num_envs
+
+    run()  # warm-up
+    return _best_rate(run, repeats)
+
+
+def parallel_env_rate(env, steps: int, repeats: int) -> float:
+    """Env-steps/s of a PettingZoo ParallelEnv under random actions, resetting when done."""
+    env.reset(seed=0)
+    rng = np.random.default_rng(0)
+    spaces = {a: env.action_space(a) for a in env.possible_agents}
+    table = {
+        a: rng.uniform(s.low, s.high, (64, *s.shape)).astype(s.dtype) for a, s in spaces.items()
+    }
+
+    def run() -> int:
+        for k in range(steps):
+            if not env.agents:
+                env.reset()
+            env.step({a: table[a][k % 64] for a in env.agents})
+        return steps
+
+    run()
+    return _best_rate(run, repeats)
+
+
+def mpe_rate(steps: int, repeats: int) -> float | None:
+    """Reference: MPE simple_spread_v3 (continuous actions), or None without ``mpe2``."""
+    try:
+        from mpe2 import simple_spread_v3
+    except ImportError:
+        return None
+    env = simple_spread_v3.parallel_env(N=4, max_cycles=400, continuous_actions=True)
+    return parallel_env_rate(env, steps, repeats)
+
+
+def machine() -> str:
+    cpu = platform.processor() or platform.machine()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}"
+
+
+def run_benchmarks(
+    *,
+    quick: bool = False,
+    json_path: Path | None = None,
+    markdown_path: Path | None = None,
+    echo: Callable[[str], None] = print,
+) -> dict[str, Any]:
+    """Measure, print, and optionally save every figure; returns them as a dict."""
+    steps = 50 if quick else 300
+    repeats = 2 if quick else 3
+    rows: list[tuple[str, float | None, str]] = []
+    reference = mpe_rate(steps * 4, repeats)
+    rows.append(("MPE simple_spread_v3 ParallelEnv (reference)", reference, "-"))
+    pz = parallel_env_rate(make_env(), steps * 4, repeats)
+    rows.append(("matsmi PettingZoo env, coords", pz, ">= 10 000"))
+    for num_envs in (1, 64, 1024):
+        rate = world_rate(num_envs, steps if num_envs > 1 else steps * 4, repeats)
+        rows.append(
+            (
+                f"batched world, coords, {num_envs} envs",
+                rate,
+                ">= 250 000" if num_envs == 1024 else "-",
+            )
+        )
+    coords_1024 = rows[-1][1]
+    for cell_m, grid in ((1_000.0, "20x20"), (500.0, "40x40")):
+        rate = world_rate(1024, steps, repeats, observation="matsmi", cell_m=cell_m)
+        goal = ">= 250 000; <= 2x coords cost" if grid == "20x20" else "-"
+        rows.append((f"batched world, matsmi obs, {grid} map, 1024 envs", rate, goal))
+    world = make_world(1024, observation="matsmi")
+    world.reset(0)
+    memory_mb = world.memory_bytes() / 1e6
+
+    figures = {
+        "date": datetime.now(UTC).strftime("%Y-%m-%d"),
+        "machine": machine(),
+        "matsmi_version": __version__,
+        "steps_per_repeat": steps,
+        "env_steps_per_s": {name: rate for name, rate, _ in rows},
+        "world_memory_mb_1024_envs_matsmi": memory_mb,
+    }
+    name_w = max(len(r[0]) for r in rows)
+    echo(f"{'benchmark':<{name_w}}  {'env-steps/s':>12}  {'x MPE':>7}  goal")
+    for name, rate, goal in rows:
+        shown = "n/a" if rate is None else f"{rate:,.0f}"
+        ratio = "-" if rate is None or not reference else f"{rate / reference:.1f}"
+        echo(f"{name:<{name_w}}  {shown:>12}  {ratio:>7}  {goal}")
+    matsmi_20 = figures["env_steps_per_s"]["batched world, matsmi obs, 20x20 map, 1024 envs"]
+    if coords_1024:
+        echo(f"matsmi obs cost vs coords at 20x20, 1024 envs: {coords_1024 / matsmi_20:.2f}x")
+        figures["matsmi_cost_ratio_20x20"] = coords_1024 / matsmi_20
+    echo(f"world memory at 1024 envs (matsmi obs): {memory_mb:.1f} MB (goal < 50 MB)")
+    if json_path is not None:
+        json_path.parent.mkdir(parents=True, exist_ok=True)
+        json_path.write_text(json.dumps(figures, indent=2))
+    if markdown_path is not None:
+        _append_markdown(markdown_path, figures, rows, reference, quick)
+    return figures
+
+
+def _append_markdown(
+    path: Path,
+    figures: dict[str, Any],
+    rows: list[tuple[str, float | None, str]],
+    reference: float | None,
+    quick: bool,
+) -> None:
+    lines = [
+        "",
+        f"### World throughput, {figures['date']}",
+        "",
+        f"Command: `matsmi bench{' --quick' if quick else ''} --markdown {path}`  ",
+        f"Machine: {figures['machine']}; matsmi {figures['matsmi_version']}.",
+        "",
+        "| benchmark | env-steps/s | x MPE | goal |",
+        "| --- | ---: | ---: | --- |",
+    ]
+    for name, rate, goal in rows:
+        shown = "n/a" if rate is None else f"{rate:,.0f}"
+        ratio = "-" if rate is None or not reference else f"{rate / reference:.1f}"
+        lines.append(f"| {name} | {shown} | {ratio} | {goal} |")
+    if "matsmi_cost_ratio_20x20" in figures:
+        lines.append("")
+        lines.append(
+            f"`matsmi` observation cost vs `coords` at 20x20, 1024 envs: "
+            f"{figures['matsmi_cost_ratio_20x20']:.2f}x (goal <= 2x)."
+        )
+    lines.append(
+        f"World memory at 1024 envs (`matsmi` observation, drift windows included): "
+        f"{figures['world_memory_mb_1024_envs_matsmi']:.1f} MB (goal < 50 MB)."
+    )
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with path.open("a") as fh:
+        fh.write("\n".join(lines) + "\n")

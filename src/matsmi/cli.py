@@ -1,0 +1,215 @@
+"""The ``matsmi`` command line (``python -m matsmi`` is the same).
+
+Every command that builds a world takes ``--scenario`` (a preset name or a YAML file),
+``--set key=value`` overrides of any config field (repeatable), and the common shortcuts
+``--target-speed`` and ``--tracks``. Bad input ends with a one-line ``error:`` message and exit
+status 2.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import Annotated, Any
+
+import typer
+
+from matsmi import __version__
+from matsmi.config import load_scenario, parse_override, preset_names
+from matsmi.errors import ConfigError, DataError
+
+app = typer.Typer(
+    help="matsmi: multi-AUV maritime search for moving, invisible objects.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+data_app = typer.Typer(help="Ocean data: drifter track libraries.", no_args_is_help=True)
+app.add_typer(data_app, name="data")
+
+ScenarioOpt = Annotated[
+    str,
+    typer.Option(
+        "--scenario", help="Scenario preset name or a YAML file (presets: see `matsmi config`)."
+    ),
+]
+SetOpt = Annotated[
+    list[str] | None,
+    typer.Option(
+        "--set",
+        help="Override a config field, key=value (value read as YAML); repeatable. "
+        "Example: --set sonar=sector_scan --set max_steps=300",
+    ),
+]
+SpeedOpt = Annotated[
+    str | None,
+    typer.Option(
+        "--target-speed",
+        help="Target speed class in m/s (1, 2, 3 in the paper, or any value), or 'native'.",
+    ),
+]
+TracksOpt = Annotated[
+    Path | None,
+    typer.Option(
+        "--tracks",
+        help="CSV of your own drift tracks (track_id,time_s,x_m,y_m or track_id,time_s,lon,lat).",
+    ),
+]
+
+
+def _speed(text: str) -> float | None:
+    if text == "native":
+        return None
+    try:
+        return float(text)
+    except ValueError:
+        raise ConfigError(
+            f"--target-speed {text!r} is not allowed: a number in m/s or 'native'"
+        ) from None
+
+
+def resolve(
+    scenario: str, sets: list[str] | None, target_speed: str | None, tracks: Path | None
+) -> Any:
+    """The scenario with command-line overrides applied (later ones win)."""
+    overrides: dict[str, Any] = dict(parse_override(s) for s in sets or [])
+    if target_speed is not None:
+        overrides["target_speed"] = _speed(target_speed)
+    if tracks is not None:
+        overrides["tracks"] = str(tracks)
+    return load_scenario(scenario, **overrides)
+
+
+@app.command("config")
+def config_cmd(
+    scenario: ScenarioOpt = "paper",
+    sets: SetOpt = None,
+    target_speed: SpeedOpt = None,
+    tracks: TracksOpt = None,
+) -> None:
+    """Print the fully resolved scenario as YAML (and the available presets)."""
+    import yaml
+
+    config = resolve(scenario, sets, target_speed, tracks)
+    typer.echo(f"# presets: {', '.join(preset_names())}")
+    typer.echo(yaml.safe_dump(config.to_dict(), sort_keys=False), nl=False)
+
+
+@app.command("simulate")
+def simulate_cmd(
+    scenario: ScenarioOpt = "paper",
+    sets: SetOpt = None,
+    target_speed: SpeedOpt = None,
+    tracks: TracksOpt = None,
+    episodes: Annotated[int, typer.Option(help="Episodes to simulate.", min=1)] = 16,
+    seed: Annotated[int, typer.Option(help="Seed of the episode set.")] = 0,
+    num_envs: Annotated[int, typer.Option(help="Environments stepped together.", min=1)] = 16,
+    out: Annotated[Path, typer.Option(help="Directory for the picture and summary.")] = Path(
+        "out/simulate"
+    ),
+) -> None:
+    """Simulate episodes with the random-heading search and draw episode 0."""
+    from tqdm import tqdm
+
+    from matsmi.evaluation.rollout import record_episode, run_episodes
+    from matsmi.policies.random_heading import RandomHeading
+    from matsmi.render import draw_episode, save_png
+    from matsmi.sim.world import World
+
+    config = resolve(scenario, sets, target_speed, tracks)
+    e = config.env
+    world = World(config, num_envs=min(num_envs, episodes), seed=seed)
+    policy = RandomHeading(world.num_envs, e.num_agents, e.area_m, e.max_speed_mps * e.step_s, seed)
+    with tqdm(total=episodes, desc="episodes", unit="ep") as bar:
+        records = run_episodes(world, policy, episodes, seed, on_episode=bar.update)
+    one = World(config, num_envs=1, seed=seed)
+    solo = RandomHeading(1, e.num_agents, e.area_m, e.max_speed_mps * e.step_s, seed)
+    auv, target, info = record_episode(one, solo, seed)
+    found = bool(info["found"][0])
+    frame = draw_episode(
+        e.area_m,
+        auv,
+        target,
+        e.sonar_range_m,
+        found_at_m=target[-1] if found else None,
+        shade_coverage=True,
+        title=f"{config.name}, random heading, seed {seed}, episode 0: "
+        + (f"found at step {len(auv) - 1}" if found else "not found"),
+    )
+    out.mkdir(parents=True, exist_ok=True)
+    png = save_png(frame, out / "episode0.png")
+    summary = {
+        "policy": policy.name,
+        "scenario": config.name,
+        "seed": seed,
+        "episodes": episodes,
+        "assr": records.assr,
+        "ast": records.ast,
+        "left_area": float(records.left_area.mean()),
+        "matsmi_version": __version__,
+        "config": config.to_dict(),
+    }
+    (out / "summary.json").write_text(json.dumps(summary, indent=2))
+    typer.echo(
+        f"{episodes} episodes, random heading: ASSR {records.assr:.1%}, AST {records.ast:.1f} "
+        f"steps, target left D unfound in {records.left_area.mean():.1%}"
+    )
+    typer.echo(f"wrote {png} and {out / 'summary.json'}")
+
+
+@data_app.command("build-library")
+def build_library_cmd(
+    source: Annotated[Path, typer.Argument(help="CF trajectory NetCDF or CSV of drift tracks.")],
+    output: Annotated[Path, typer.Option("-o", "--output", help="Library file to write (.npz).")],
+    min_speed_mps: Annotated[
+        float, typer.Option(help="Stretches slower than this over 6 h are dropped (strandings).")
+    ] = 0.02,
+) -> None:
+    """Turn drifter tracks into a compact track library for ``--set library=FILE``."""
+    from matsmi.sim.ocean_data import build_library
+
+    tracks = build_library(source, output, min_speed_mps=min_speed_mps)
+    hours = sum(float(t[-1] - t[0]) for t in tracks.time_s) / 3600.0
+    typer.echo(f"wrote {output}: {len(tracks.track_ids)} tracks, {hours:.1f} h of drift")
+
+
+@app.command("bench")
+def bench_cmd(
+    quick: Annotated[bool, typer.Option(help="Fewer steps: a fast, rougher measurement.")] = False,
+    json_path: Annotated[Path | None, typer.Option("--json", help="Write figures as JSON.")] = None,
+    markdown: Annotated[
+        Path | None, typer.Option(help="Append a dated Markdown section to this file.")
+    ] = None,
+) -> None:
+    """Measure env-steps per second of the batched world and the PettingZoo env."""
+    from matsmi.bench import run_benchmarks
+
+    run_benchmarks(quick=quick, json_path=json_path, markdown_path=markdown, echo=typer.echo)
+
+
+def _print_version(value: bool) -> None:
+    if value:
+        typer.echo(f"matsmi {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _root(
+    version: Annotated[
+        bool,
+        typer.Option(
+            "--version", callback=_print_version, is_eager=True, help="Print the version and exit."
+        ),
+    ] = False,
+) -> None:
+    """matsmi: multi-AUV maritime search for moving, invisible objects."""
+
+
+def main() -> None:
+    """Console entry point: run the app, turning bad input into one clear line."""
+    try:
+        app()
+    except (ConfigError, DataError) as exc:
+        typer.echo(f"error: {exc}", err=True)
+        sys.exit(2)

@@ -1,0 +1,13 @@
+# A tiny world for tests and smoke runs: 6 km square, 2 AUVs, short episodes.
+name: tiny
+env:
+  area_m: 6000.0
+  num_agents: 2
+  start_positions_m: [[0.0, 0.0], [6000.0, 6000.0]]
+  max_steps: 40
+drift:
+  drift: library
+  target_speed: 1.0
+map:
+  cell_m: 1000.0
+  visual_cells: 3

@@ -1,0 +1,149 @@
+"""PettingZoo ``ParallelEnv`` over one search world (paper §3.1, §4.1).
+
+| | |
+| --- | --- |
+| agents | ``auv_0`` .. ``auv_{N-1}`` (default 4), starting at (0,0), (L,0), (0,L), (L,L) (eq. 6) |
+| action | ``Box(-1, 1, (2,), float32)``: commanded velocity / ``max_speed_mps`` (4 m/s); a vector longer than 1 is scaled back to length 1; one step lasts ``step_s`` (120 s) |
+| observation | ``Box(0, 1, (obs_dim,), float32)``: [0:2] own noisy x, y / L; [2:2N] the other agents' noisy x, y / L in agent order; with ``observation="matsmi"`` 8 map features in [0, 1] at 0°, 45°, ..., 315°; with ``observe_step_fraction`` the last entry is t / max_steps |
+| state | ``Box(0, 1, (N * obs_dim,), float32)``: every agent's observation, agent order (centralised critic) |
+| rewards | ``target`` (detection, larger when earlier), ``wall`` (-R_punish per wall bump), ``new_cells`` and ``revisits`` (exploration map), ``step``; shared by the team by default; each term in ``infos[agent]["reward_terms"]`` |
+| endings | termination on detection (``found``) or when the target leaves D (``left_area``); truncation at ``max_steps`` (400) |
+| info | ``found``, ``left_area``, ``detection_step`` (-1 until found), ``search_time``, ``episode_id``, ``wall_bump``, ``collision``, ``reward_terms`` |
+
+Seeding: ``reset(seed=s)`` starts episode 0 of seed ``s``; later ``reset()`` calls run episodes
+1, 2, ... of the same seed, exactly as a batched :class:`~matsmi.sim.world.World` with one
+environment does (episode k of seed s is the same in every world, see :mod:`matsmi.sim.rng`).
+"""
+
+from __future__ import annotations
+
+from typing import Any, ClassVar
+
+import numpy as np
+from gymnasium import spaces
+from pettingzoo import ParallelEnv
+
+from matsmi.config import ScenarioConfig
+from matsmi.render import draw_episode
+from matsmi.sim.world import World
+
+
+class SearchParallelEnv(ParallelEnv):
+    """Multi-AUV search for a drifting, invisible target, one episode at a time."""
+
+    metadata: ClassVar[dict[str, Any]] = {
+        "name": "matsmi_search_v0",
+        "render_modes": ["rgb_array"],
+        "render_fps": 10,
+        "is_parallelizable": True,
+    }
+
+    def __init__(self, config: ScenarioConfig, render_mode: str | None = None) -> None:
+        if render_mode not in (None, *self.metadata["render_modes"]):
+            raise ValueError(f"render_mode={render_mode!r} is not allowed: use None or 'rgb_array'")
+        self.config = config
+        self.render_mode = render_mode
+        self.world = World(config, num_envs=1, seed=0)
+        self.possible_agents = [f"auv_{i}" for i in range(self.world.num_agents)]
+        self.agents: list[str] = []
+        obs_box = spaces.Box(0.0, 1.0, (self.world.obs_dim,), np.float32)
+        act_box = spaces.Box(-1.0, 1.0, (2,), np.float32)
+        self._obs_spaces = {a: obs_box for a in self.possible_agents}
+        self._act_spaces = {a: act_box for a in self.possible_agents}
+        self.state_space = spaces.Box(0.0, 1.0, (self.world.state_dim,), np.float32)
+        self._obs = np.zeros((1, self.world.num_agents, self.world.obs_dim), np.float32)
+        self._fresh = False  # the world already started the next episode (autoreset)
+        self._seeded = False
+        self._history: list[tuple[np.ndarray, np.ndarray]] = []
+        self._found_at: np.ndarray | None = None
+
+    def observation_space(self, agent: str) -> spaces.Box:
+        return self._obs_spaces[agent]
+
+    def action_space(self, agent: str) -> spaces.Box:
+        return self._act_spaces[agent]
+
+    def reset(self, seed: int | None = None, options: dict | None = None):
+        if seed is not None:
+            self._obs = self.world.reset(seed)
+            self._seeded = True
+        elif not self._seeded:
+            self._obs = self.world.reset(int(np.random.SeedSequence().entropy % 2**31))
+            self._seeded = True
+        elif not self._fresh:
+            self.world._start_episodes(np.array([0]))
+            self._obs = self.world._observe()
+        self._fresh = False
+        self.agents = list(self.possible_agents)
+        self._history = [(self.world.pos_m[0].copy(), self.world.target_m[0].copy())]
+        self._found_at = None
+        observations = {a: self._obs[0, i] for i, a in enumerate(self.agents)}
+        infos = {a: {"episode_id": int(self.world.episode_id[0])} for a in self.agents}
+        return observations, infos
+
+    def step(self, actions: dict[str, Any]):
+        if not self.agents:
+            raise RuntimeError("step() called on a finished episode: call reset() first")
+        missing = [a for a in self.agents if a not in actions]
+        if missing:
+            raise ValueError(f"actions missing for agents {missing}")
+        batch = np.stack([np.asarray(actions[a], dtype=np.float64) for a in self.agents])[None]
+        obs, rewards, terminated, truncated, info = self.world.step(batch)
+        done = bool(terminated[0] or truncated[0])
+        self._history.append(
+            (self.world.final_pos_m[0].copy(), self.world.final_target_m[0].copy())
+        )
+        if info["found"][0]:
+            self._found_at = self.world.final_target_m[0].copy()
+        self._obs = info["final_obs"] if done else obs
+        self._fresh = done
+        agents = self.agents
+        observations = {a: self._obs[0, i] for i, a in enumerate(agents)}
+        reward = {a: float(rewards[0, i]) for i, a in enumerate(agents)}
+        terminations = {a: bool(terminated[0]) for a in agents}
+        truncations = {a: bool(truncated[0]) for a in agents}
+        shared = {
+            "found": bool(info["found"][0]),
+            "left_area": bool(info["left_area"][0]),
+            "detection_step": int(info["detection_step"][0]),
+            "search_time": int(info["search_time"][0]),
+            "episode_id": int(info["episode_id"][0]),
+        }
+        infos = {
+            a: {
+                **shared,
+                "wall_bump": bool(info["wall_bump"][0, i]),
+                "collision": bool(info["collision"][0, i]),
+                "reward_terms": {k: float(v[0, i]) for k, v in info["reward_terms"].items()},
+            }
+            for i, a in enumerate(agents)
+        }
+        if done:
+            self.agents = []
+        return observations, reward, terminations, truncations, infos
+
+    def state(self) -> np.ndarray:
+        return self.world.state(self._obs)[0]
+
+    def render(self) -> np.ndarray | None:
+        if self.render_mode is None:
+            return None
+        auv = np.stack([h[0] for h in self._history])  # [T, N, 2]
+        target = np.stack([h[1] for h in self._history])  # [T, 2]
+        recency = None
+        if self.world.map is not None:
+            t = np.array([len(self._history) - 1])
+            recency = self.world.map.recency(t)[0] if not self._fresh else None
+        e = self.config.env
+        return draw_episode(
+            e.area_m,
+            auv,
+            target,
+            e.sonar_range_m,
+            found_at_m=self._found_at,
+            map_recency=recency,
+            title=f"{self.config.name}: step {len(self._history) - 1}",
+        )
+
+    def close(self) -> None:
+        self._history = []

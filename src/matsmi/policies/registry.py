@@ -1,0 +1,30 @@
+"""Policies by name: ``make_policy("spiral", config, num_envs, seed)``."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from matsmi.config import ScenarioConfig
+from matsmi.errors import ConfigError
+from matsmi.policies.base import Policy
+
+
+def _random(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
+    from matsmi.policies.random_heading import RandomHeading
+
+    e = config.env
+    return RandomHeading(num_envs, e.num_agents, e.area_m, e.max_speed_mps * e.step_s, seed)
+
+
+PLANNERS: dict[str, Callable[[ScenarioConfig, int, int], Policy]] = {"random": _random}
+
+
+def planner_names() -> list[str]:
+    return list(PLANNERS)
+
+
+def make_policy(name: str, config: ScenarioConfig, num_envs: int, seed: int = 0) -> Policy:
+    """A planner for ``num_envs`` environments of ``config``."""
+    if name not in PLANNERS:
+        raise ConfigError(f"unknown policy {name!r}; planners: {', '.join(PLANNERS)}")
+    return PLANNERS[name](config, num_envs, seed)

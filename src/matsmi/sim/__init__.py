@@ -1,0 +1,1 @@
+"""The batched search world: numpy only, no torch, no gym."""

@@ -1,0 +1,303 @@
+"""Target drift models (paper §3.1, §4.1; DESIGN §2).
+
+The paper drifts the target along historical trajectories, augmented by rotation and
+translation. Three models, all batched over environments:
+
+- ``library`` (default): windows of real drifter tracks (the shipped Barents Sea library, a
+  user's library, or a user's CSV via ``tracks``). Each track is resampled to the step by linear
+  interpolation and cut into windows of ``max_steps`` steps starting every ``window_stride_s``;
+  each window is scaled so its mean speed (path length / duration) equals ``target_speed``
+  (``None`` keeps the native speed). An episode picks a window uniformly, rotates it by a uniform
+  angle and places its start at the target's start. A track shorter than one window yields one
+  window that continues past the track's end at the track's mean (net) velocity. Windows
+  slower than ``min_window_speed_mps`` on average are skipped (stationary stretches cannot be
+  scaled to a speed class).
+- ``field``: the target is advected through a CF NetCDF current field (midpoint rule), scaled so
+  that the field's mean speed over its measured cells equals ``target_speed``, plus a leeway term
+  ``leeway_frac * wind_mps`` and a random walk of diffusivity ``diffusivity_m2ps``. The centre of
+  D sits at ``field_center_m`` in the field's local frame. Gaps in the field are filled with the
+  nearest measured value when the file is read (see :mod:`matsmi.sim.ocean_data`).
+- ``synthetic``: residual drift at ``target_speed`` in a random direction + an M2 tidal ellipse
+  (12.42 h, random orientation and phase) + Ornstein-Uhlenbeck velocity noise.
+
+Every per-episode draw comes from :mod:`matsmi.sim.rng`, so an episode's drift depends only on
+(seed, episode id), never on the policy that searches it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+from matsmi.config import ScenarioConfig
+from matsmi.errors import DataError
+from matsmi.sim import rng
+from matsmi.sim.ocean_data import (
+    TrackSet,
+    load_library,
+    read_current_field,
+    read_tracks,
+)
+
+M2_PERIOD_S = 12.42 * 3600.0
+DEFAULT_LIBRARY = "barents_drifters_2022.npz"
+
+
+def default_library_path() -> Path:
+    """The shipped drifter library (built from the Barents Sea drifters, see its provenance)."""
+    return Path(str(resources.files("matsmi") / "data" / DEFAULT_LIBRARY))
+
+
+@dataclass(frozen=True)
+class Windows:
+    """Library windows: displacement from the window's start, scaled to the speed class."""
+
+    disp_m: np.ndarray  # [W, T+1, 2] float32, disp_m[:, 0] == 0
+    track_index: np.ndarray  # [W] which track each window came from
+    start_s: np.ndarray  # [W] window start time within its track, seconds
+    native_speed_mps: np.ndarray  # [W] mean speed before scaling
+
+
+def _resample(time_s: np.ndarray, xy_m: np.ndarray, step_s: float) -> np.ndarray:
+    """Track positions every ``step_s`` from its first fix, linear in time: [S, 2]."""
+    grid = np.arange(0.0, time_s[-1] - time_s[0] + 1e-9, step_s)
+    t = time_s - time_s[0]
+    return np.stack([np.interp(grid, t, xy_m[:, 0]), np.interp(grid, t, xy_m[:, 1])], axis=1)
+
+
+def _extend(path_m: np.ndarray, length: int, velocity_m_per_step: np.ndarray) -> np.ndarray:
+    """Continue a too-short path at a constant velocity up to ``length`` points."""
+    missing = length - len(path_m)
+    extra = path_m[-1] + velocity_m_per_step * np.arange(1, missing + 1)[:, None]
+    return np.concatenate([path_m, extra], axis=0)
+
+
+def cut_windows(
+    tracks: TrackSet,
+    *,
+    step_s: float,
+    num_steps: int,
+    stride_s: float,
+    target_speed: float | None,
+    min_speed_mps: float,
+) -> Windows:
+    """Cut, resample and scale windows of ``num_steps`` steps from every track."""
+    length = num_steps + 1
+    stride = max(1, round(stride_s / step_s))
+    windows, owners, starts, speeds = [], [], [], []
+    for k, (time_s, xy_m) in enumerate(zip(tracks.time_s, tracks.xy_m, strict=True)):
+        path = _resample(np.asarray(time_s, float), np.asarray(xy_m, float), step_s)
+        if len(path) < 2:
+            continue
+        if len(path) < length:
+            net = (path[-1] - path[0]) / (len(path) - 1)
+            candidates = [(0, _extend(path, length, net))]
+        else:
+            candidates = [
+                (s, path[s : s + length]) for s in range(0, len(path) - length + 1, stride)
+            ]
+        for start, window in candidates:
+            steps = np.diff(window, axis=0)
+            speed = float(np.mean(np.hypot(steps[:, 0], steps[:, 1]))) / step_s
+            if speed < min_speed_mps:
+                continue
+            scale = 1.0 if target_speed is None else target_speed / speed
+            windows.append((window - window[0]) * scale)
+            owners.append(k)
+            starts.append(start * step_s)
+            speeds.append(speed)
+    if not windows:
+        raise DataError(
+            f"no usable drift window in {tracks.provenance.get('source', 'the tracks')}: every "
+            f"track is shorter than one step of {step_s:g} s or slower than "
+            f"min_window_speed_mps={min_speed_mps:g} m/s"
+        )
+    return Windows(
+        disp_m=np.stack(windows).astype(np.float32),
+        track_index=np.asarray(owners),
+        start_s=np.asarray(starts),
+        native_speed_mps=np.asarray(speeds),
+    )
+
+
+def _rotate(vec_m: np.ndarray, cos: np.ndarray, sin: np.ndarray) -> np.ndarray:
+    """Rotate [K, 2] vectors by per-row angles given as cos/sin [K]."""
+    x, y = vec_m[:, 0], vec_m[:, 1]
+    return np.stack([cos * x - sin * y, sin * x + cos * y], axis=1)
+
+
+class LibraryDrift:
+    """Real drifter windows, rotated and translated (paper §4.1)."""
+
+    uniform_current = True
+
+    def __init__(self, config: ScenarioConfig, num_envs: int, seed: int) -> None:
+        d, e = config.drift, config.env
+        if d.tracks is not None:
+            tracks = read_tracks(d.tracks)
+        else:
+            tracks = load_library(d.library or default_library_path())
+        self.windows = cut_windows(
+            tracks,
+            step_s=e.step_s,
+            num_steps=e.max_steps,
+            stride_s=d.window_stride_s,
+            target_speed=d.target_speed,
+            min_speed_mps=d.min_window_speed_mps,
+        )
+        self.seed = seed
+        self.num_steps = e.max_steps
+        self.window = np.zeros(num_envs, dtype=np.int64)  # [B]
+        self.cos = np.ones(num_envs)  # [B]
+        self.sin = np.zeros(num_envs)  # [B]
+        self.origin_m = np.zeros((num_envs, 2))  # [B, 2]
+
+    def reset(self, env: np.ndarray, episode_ids: np.ndarray, start_m: np.ndarray) -> None:
+        """Draw a window and a rotation for the episodes starting in ``env`` ([K] indices)."""
+        u = rng.uniform(self.seed, episode_ids, rng.EPISODE, 0, 8)[:, 4:6]  # [K, 2]
+        n = len(self.windows.disp_m)
+        self.window[env] = np.minimum((u[:, 0] * n).astype(np.int64), n - 1)
+        angle = 2.0 * math.pi * u[:, 1]
+        self.cos[env] = np.cos(angle)
+        self.sin[env] = np.sin(angle)
+        self.origin_m[env] = start_m
+
+    def step(self, t_next: np.ndarray, target_m: np.ndarray, episode_ids: np.ndarray) -> np.ndarray:
+        """Target positions at step ``t_next`` ([B]), [B, 2]."""
+        idx = np.minimum(t_next, self.num_steps)
+        disp = self.windows.disp_m[self.window, idx].astype(np.float64)  # [B, 2]
+        return self.origin_m + _rotate(disp, self.cos, self.sin)
+
+
+class SyntheticDrift:
+    """Residual + M2 tidal ellipse + Ornstein-Uhlenbeck noise (DESIGN §2)."""
+
+    uniform_current = True
+
+    def __init__(self, config: ScenarioConfig, num_envs: int, seed: int) -> None:
+        d, e = config.drift, config.env
+        assert d.target_speed is not None  # guaranteed by DriftConfig
+        self.seed = seed
+        self.step_s = e.step_s
+        self.residual_mps = d.target_speed
+        self.major_mps = d.tide_major_frac * d.target_speed
+        self.minor_mps = d.tide_minor_frac * d.target_speed
+        self.sigma_mps = d.ou_sigma_frac * d.target_speed
+        self.decay = math.exp(-e.step_s / d.ou_tau_s)
+        self.residual = np.zeros((num_envs, 2))  # [B, 2] m/s
+        self.tide_cos = np.ones(num_envs)  # [B] orientation of the ellipse's major axis
+        self.tide_sin = np.zeros(num_envs)
+        self.tide_phase = np.zeros(num_envs)  # [B] radians
+        self.ou_mps = np.zeros((num_envs, 2))  # [B, 2]
+
+    def reset(self, env: np.ndarray, episode_ids: np.ndarray, start_m: np.ndarray) -> None:
+        u = rng.uniform(self.seed, episode_ids, rng.EPISODE, 0, 8)[:, 4:7]  # [K, 3]
+        heading = 2.0 * math.pi * u[:, 0]
+        self.residual[env] = self.residual_mps * np.stack([np.cos(heading), np.sin(heading)], 1)
+        orient = 2.0 * math.pi * u[:, 1]
+        self.tide_cos[env] = np.cos(orient)
+        self.tide_sin[env] = np.sin(orient)
+        self.tide_phase[env] = 2.0 * math.pi * u[:, 2]
+        self.ou_mps[env] = self.sigma_mps * rng.normal(self.seed, episode_ids, rng.DRIFT, 0, 2)
+
+    def _tide_displacement(self, t0_s: np.ndarray, t1_s: np.ndarray) -> np.ndarray:
+        """Exact integral of the tidal ellipse velocity over [t0, t1], [B, 2] metres."""
+        omega = 2.0 * math.pi / M2_PERIOD_S
+        p0, p1 = omega * t0_s + self.tide_phase, omega * t1_s + self.tide_phase
+        along = self.major_mps / omega * (np.sin(p1) - np.sin(p0))
+        across = -self.minor_mps / omega * (np.cos(p1) - np.cos(p0))
+        return _rotate(np.stack([along, across], 1), self.tide_cos, self.tide_sin)
+
+    def step(self, t_next: np.ndarray, target_m: np.ndarray, episode_ids: np.ndarray) -> np.ndarray:
+        noise = rng.normal(self.seed, episode_ids, rng.DRIFT, t_next, 2)  # [B, 2]
+        old = self.ou_mps
+        self.ou_mps = old * self.decay + self.sigma_mps * math.sqrt(1 - self.decay**2) * noise
+        t1 = t_next * self.step_s
+        tide = self._tide_displacement(t1 - self.step_s, t1)
+        return target_m + tide + (self.residual + 0.5 * (old + self.ou_mps)) * self.step_s
+
+
+class FieldDrift:
+    """Advection through a gridded current field (DESIGN §2)."""
+
+    uniform_current = False
+
+    def __init__(self, config: ScenarioConfig, num_envs: int, seed: int) -> None:
+        d, e = config.drift, config.env
+        assert d.field_path is not None  # guaranteed by DriftConfig
+        self.field = read_current_field(
+            d.field_path, u_var=d.field_u_var, v_var=d.field_v_var, angle_var=d.field_angle_var
+        )
+        f = self.field
+        if d.target_speed is None:
+            self.scale = 1.0
+        else:
+            speed = np.hypot(f.u_mps, f.v_mps)[:, f.valid]
+            mean = float(speed.mean()) if speed.size else 0.0
+            if mean <= 0.0:
+                raise DataError(f"current field {d.field_path!r} has no non-zero measured current")
+            self.scale = d.target_speed / mean
+        self.offset_m = np.asarray(d.field_center_m) - e.area_m / 2.0  # D frame -> field frame
+        self.leeway_mps = d.leeway_frac * np.asarray(d.wind_mps)
+        self.walk_m = math.sqrt(2.0 * d.diffusivity_m2ps * e.step_s)
+        self.step_s = e.step_s
+        self.seed = seed
+
+    def reset(self, env: np.ndarray, episode_ids: np.ndarray, start_m: np.ndarray) -> None:
+        """Nothing per episode: the field is the same for every episode."""
+
+    def velocity(self, pos_m: np.ndarray, time_s: np.ndarray) -> np.ndarray:
+        """Current (scaled) + leeway at positions [..., 2] in D's frame and times [...], m/s."""
+        f = self.field
+        p = pos_m + self.offset_m
+        fx = _grid_coord(p[..., 0], f.x_m)
+        fy = _grid_coord(p[..., 1], f.y_m)
+        ft = _grid_coord(time_s, f.time_s) if len(f.time_s) > 1 else np.zeros_like(time_s)
+        u = _trilinear(f.u_mps, ft, fy, fx)
+        v = _trilinear(f.v_mps, ft, fy, fx)
+        return self.scale * np.stack([u, v], axis=-1) + self.leeway_mps
+
+    def step(self, t_next: np.ndarray, target_m: np.ndarray, episode_ids: np.ndarray) -> np.ndarray:
+        t0 = (t_next - 1) * self.step_s
+        half = target_m + 0.5 * self.step_s * self.velocity(target_m, t0)
+        moved = target_m + self.step_s * self.velocity(half, t0 + 0.5 * self.step_s)
+        if self.walk_m > 0.0:
+            moved = moved + self.walk_m * rng.normal(self.seed, episode_ids, rng.DRIFT, t_next, 2)
+        return moved
+
+
+def _grid_coord(value: np.ndarray, axis: np.ndarray) -> np.ndarray:
+    """Fractional index of ``value`` on a regular ascending axis, clamped to its ends."""
+    if len(axis) == 1:
+        return np.zeros_like(value)
+    return np.clip((value - axis[0]) / (axis[1] - axis[0]), 0.0, len(axis) - 1.0)
+
+
+def _trilinear(grid: np.ndarray, ft: np.ndarray, fy: np.ndarray, fx: np.ndarray) -> np.ndarray:
+    """Linear interpolation of grid [T, Y, X] at fractional indices (same shapes)."""
+    t0 = np.minimum(ft.astype(np.int64), grid.shape[0] - 1)
+    y0 = np.minimum(fy.astype(np.int64), grid.shape[1] - 1)
+    x0 = np.minimum(fx.astype(np.int64), grid.shape[2] - 1)
+    t1 = np.minimum(t0 + 1, grid.shape[0] - 1)
+    y1 = np.minimum(y0 + 1, grid.shape[1] - 1)
+    x1 = np.minimum(x0 + 1, grid.shape[2] - 1)
+    wt, wy, wx = ft - t0, fy - y0, fx - x0
+    out = 0.0
+    for tt, w_t in ((t0, 1 - wt), (t1, wt)):
+        plane = (1 - wy) * ((1 - wx) * grid[tt, y0, x0] + wx * grid[tt, y0, x1]) + wy * (
+            (1 - wx) * grid[tt, y1, x0] + wx * grid[tt, y1, x1]
+        )
+        out = out + w_t * plane
+    return out
+
+
+DRIFT_MODELS = {"library": LibraryDrift, "synthetic": SyntheticDrift, "field": FieldDrift}
+
+
+def make_drift(config: ScenarioConfig, num_envs: int, seed: int):
+    """The drift model the scenario names."""
+    return DRIFT_MODELS[config.drift.drift](config, num_envs, seed)

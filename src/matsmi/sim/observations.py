@@ -1,0 +1,67 @@
+"""Per-agent observations (paper §3.2.2: o_i holds the coordinates of all agents; MATSMI adds m_i).
+
+Layout of agent i's observation vector (float32):
+
+| index | content | units / normalisation |
+| --- | --- | --- |
+| 0, 1 | agent i's own observed (noisy) x, y | metres / area_m, clipped to [0, 1] |
+| 2 .. 2N-1 | the other agents' observed x, y, in agent order (i skipped) | metres / area_m, clipped to [0, 1] |
+| 2N .. 2N+7 | (``observation=matsmi``) the 8 map features at 0°, 45°, ..., 315° | in [0, 1] (see exploration) |
+| last | (``observe_step_fraction``) t / max_steps | in [0, 1] |
+
+Positions are clipped into D because an AUV knows it is inside the area; the noise is the
+position sensor's (DESIGN §1), one estimate per AUV per step, shared with the team.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from matsmi.config import ScenarioConfig
+
+NUM_FEATURES = 8
+
+
+class ObservationBuilder:
+    """Builds [B, N, obs_dim] observations from the world's arrays."""
+
+    def __init__(self, config: ScenarioConfig) -> None:
+        e = config.env
+        n = e.num_agents
+        self.area_m = e.area_m
+        self.max_steps = e.max_steps
+        self.with_features = e.observation == "matsmi"
+        self.with_time = e.observe_step_fraction
+        # order[i] = [i, the others in agent order]: agent i sees itself first.
+        self.order = np.array([[i, *[j for j in range(n) if j != i]] for i in range(n)])
+        self.coord_dim = 2 * n
+        self.obs_dim = self.coord_dim + NUM_FEATURES * self.with_features + self.with_time
+
+    def build(
+        self, observed_m: np.ndarray, t: np.ndarray, features: np.ndarray | None
+    ) -> np.ndarray:
+        """observed_m [B, N, 2], t [B], features [B, N, 8] or None -> [B, N, obs_dim] float32."""
+        b, n, _ = observed_m.shape
+        unit = np.minimum(np.maximum(observed_m * (1.0 / self.area_m), 0.0), 1.0)
+        coords = unit[:, self.order]  # [B, N, N, 2]
+        parts = [coords.reshape(b, n, self.coord_dim)]
+        if self.with_features:
+            parts.append(features)
+        if self.with_time:
+            frac = np.minimum(t / self.max_steps, 1.0)
+            parts.append(np.broadcast_to(frac[:, None, None], (b, n, 1)))
+        if len(parts) == 1:
+            return parts[0].astype(np.float32)
+        return np.concatenate(parts, axis=2, dtype=np.float32)
+
+    def names(self) -> list[str]:
+        """A name for every index of the observation vector."""
+        n = len(self.order)
+        names = ["self_x", "self_y"]
+        for k in range(1, n):
+            names += [f"other{k}_x", f"other{k}_y"]
+        if self.with_features:
+            names += [f"map_{45 * d}deg" for d in range(NUM_FEATURES)]
+        if self.with_time:
+            names.append("step_fraction")
+        return names

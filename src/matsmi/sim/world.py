@@ -1,0 +1,252 @@
+"""The batched search world: ``num_envs`` independent episodes stepped as arrays (paper §3.1, §4.1).
+
+State lives in arrays with a leading batch dimension (``[B, ...]``, B = ``num_envs``, N =
+``num_agents``); ``step`` has no Python loop over environments or agents. One step, for every
+environment at once:
+
+1. the target drifts (see :mod:`matsmi.sim.drift`);
+2. each AUV's commanded velocity ``action * max_speed_mps`` (an action longer than 1 is scaled
+   back to length 1) moves it for ``step_s``; a move leaving D is clipped to the boundary and
+   flagged as a wall bump; moves that would bring two AUVs closer than ``min_separation_m`` are
+   cancelled for both (repeated until no conflict is left; positions before the step are always
+   valid, so this ends within N rounds);
+3. the sonar tests the true positions (see :mod:`matsmi.sim.sonar`);
+4. endings: success (termination) when an AUV detects the target; failure (termination) when
+   the target is outside D and was not detected; failure (truncation) at ``max_steps``. The
+   search time is the detection step for a success and ``max_steps`` for every failure (DESIGN §1).
+
+Finished episodes reset themselves inside ``step`` ("same-step autoreset"): the observation
+returned for a finished environment is the first observation of its next episode, and the last
+observation of the finished one is in ``info["final_obs"]`` (as are ``final_pos_m`` and
+``final_target_m``). The j-th episode run by environment b has id ``b + j * num_envs``; every
+random draw of an episode is a function of (seed, episode id) only (:mod:`matsmi.sim.rng`).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from matsmi.config import ScenarioConfig
+from matsmi.sim import rng, sonar
+from matsmi.sim.drift import make_drift
+from matsmi.sim.exploration import ExplorationMap
+from matsmi.sim.observations import ObservationBuilder
+from matsmi.sim.rewards import reward_terms
+
+
+class World:
+    """``num_envs`` searches of one scenario, stepped together."""
+
+    def __init__(self, config: ScenarioConfig, num_envs: int, seed: int = 0) -> None:
+        if not isinstance(num_envs, int) or isinstance(num_envs, bool) or num_envs < 1:
+            raise ValueError(f"num_envs={num_envs!r} is not allowed: must be an integer >= 1")
+        self.config = config
+        e = config.env
+        self.num_envs = num_envs
+        self.num_agents = e.num_agents
+        self.area_m = e.area_m
+        self.max_steps = e.max_steps
+        self.seed = int(seed)
+        self._max_move_m = e.max_speed_mps * e.step_s
+        self._sep2 = e.min_separation_m**2
+        self._range2 = e.sonar_range_m**2
+        self._arc_rad = sonar.sweep_arc_rad(e)
+        self._starts_m = np.asarray(e.starts(), dtype=np.float64)  # [N, 2]
+        self._eye = np.eye(self.num_agents, dtype=bool)
+        self.drift = make_drift(config, num_envs, self.seed)
+        r = config.reward
+        needs_map = e.observation == "matsmi" or r.new_cell_reward != 0 or r.revisit_penalty != 0
+        self.map = (
+            ExplorationMap(
+                config.map,
+                area_m=e.area_m,
+                sonar_range_m=e.sonar_range_m,
+                num_envs=num_envs,
+                num_agents=self.num_agents,
+            )
+            if needs_map
+            else None
+        )
+        self.observations = ObservationBuilder(config)
+        self.obs_dim = self.observations.obs_dim
+        self.state_dim = self.num_agents * self.obs_dim
+        b, n = num_envs, self.num_agents
+        self.pos_m = np.zeros((b, n, 2))  # true AUV positions
+        self.observed_m = np.zeros((b, n, 2))  # noisy positions the AUVs know
+        self.target_m = np.zeros((b, 2))  # true target position
+        self.t = np.zeros(b, dtype=np.int64)  # steps taken in the current episode
+        self.episode_id = np.arange(b, dtype=np.int64)
+        self.episodes_started = np.zeros(b, dtype=np.int64)
+        self.beam_start_rad = np.zeros((b, n))  # sector-scan beam bearing at the step's start
+        self.final_pos_m = self.pos_m.copy()
+        self.final_target_m = self.target_m.copy()
+
+    # ------------------------------------------------------------------ reset
+    def reset(self, seed: int | None = None) -> np.ndarray:
+        """Start episode ids 0..B-1 in every environment; returns observations [B, N, obs_dim]."""
+        if seed is not None:
+            self.seed = int(seed)
+            self.drift.seed = self.seed
+        self.episodes_started[:] = 0
+        everyone = np.arange(self.num_envs)
+        self._start_episodes(everyone)
+        return self._observe()
+
+    def _start_episodes(self, env: np.ndarray) -> None:
+        """Begin the next episode in environments ``env`` ([K] indices)."""
+        ids = env + self.episodes_started[env] * self.num_envs
+        self.episodes_started[env] += 1
+        self.episode_id[env] = ids
+        u = rng.uniform(self.seed, ids, rng.EPISODE, 0, 8)  # [K, 8]; columns 4.. for drift
+        start_m = u[:, 0:2] * self.area_m
+        self.target_m[env] = start_m
+        self.pos_m[env] = self._starts_m
+        self.t[env] = 0
+        self.beam_start_rad[env] = (
+            2 * np.pi * rng.uniform(self.seed, ids, rng.EPISODE, 1, self.num_agents)
+        )
+        self.drift.reset(env, ids, start_m)
+        if self.map is not None:
+            mask = np.zeros(self.num_envs, dtype=bool)
+            mask[env] = True
+            self.map.reset(mask)
+        self._sense(env)
+
+    def _sense(self, env: np.ndarray | slice) -> None:
+        """Draw this step's position-sensor noise for the given environments."""
+        sigma = self.config.env.position_noise_m
+        pos = self.pos_m[env]
+        if sigma > 0:
+            noise = rng.normal(
+                self.seed, self.episode_id[env], rng.NOISE, self.t[env], 2 * self.num_agents
+            )
+            pos = pos + sigma * noise.reshape(pos.shape)
+        self.observed_m[env] = pos
+
+    def _observe(self) -> np.ndarray:
+        features = None
+        if self.config.env.observation == "matsmi":
+            features = self.map.features(self.pos_m, self.t)
+        return self.observations.build(self.observed_m, self.t, features)
+
+    # ------------------------------------------------------------------- step
+    def step(self, actions: np.ndarray):
+        """Advance every environment one step.
+
+        actions: [B, N, 2] in [-1, 1]^2 (scaled by ``max_speed_mps``).
+        Returns (obs [B, N, obs_dim], rewards [B, N], terminations [B], truncations [B], info).
+        """
+        actions = self._check_actions(actions)
+        e = self.config.env
+        t_next = self.t + 1
+        old_target = self.target_m
+        self.target_m = self.drift.step(t_next, old_target, self.episode_id)
+
+        norm = np.sqrt(np.einsum("bnk,bnk->bn", actions, actions))  # [B, N]
+        move = actions * (self._max_move_m / np.maximum(norm, 1.0))[..., None]  # [B, N, 2]
+        if e.auv_in_current:
+            move = move + self._current_at_auvs(old_target, t_next) * e.step_s
+        proposed = self.pos_m + move
+        clipped = np.minimum(np.maximum(proposed, 0.0), self.area_m)
+        wall_bump = (clipped != proposed).any(axis=2)  # [B, N]
+        cancelled = self._cancel_collisions(clipped)
+        self.pos_m = np.where(cancelled[..., None], self.pos_m, clipped)
+        self.t = t_next
+
+        detected_by = sonar.in_range(self.pos_m, self.target_m, e.sonar_range_m)  # [B, N]
+        if e.sonar == "sector_scan":
+            detected_by &= sonar.in_sweep(
+                self.pos_m, self.target_m, self.beam_start_rad, self._arc_rad
+            )
+            self.beam_start_rad = np.mod(self.beam_start_rad + self._arc_rad, 2 * np.pi)
+        found = detected_by.any(axis=1)  # [B]
+        outside = ((self.target_m < 0.0) | (self.target_m > self.area_m)).any(axis=1)
+        left_area = outside & ~found
+        terminated = found | left_area
+        truncated = (t_next >= self.max_steps) & ~terminated
+
+        new_cells = revisits = None
+        if self.map is not None:
+            new_cells, revisits = self.map.update(self.pos_m, t_next)
+        terms = reward_terms(
+            self.config, t_next, detected_by, wall_bump, new_cells, revisits
+        )  # name -> [B, N]
+        rewards = np.add.reduce(list(terms.values()))
+
+        self._sense(slice(None))
+        obs = self._observe()
+        done = terminated | truncated
+        info: dict[str, Any] = {
+            "found": found,
+            "left_area": left_area,
+            "detected_by": detected_by,
+            "detector": np.where(found, np.argmax(detected_by, axis=1), -1),
+            "detection_step": np.where(found, t_next, -1),
+            "search_time": np.where(found, t_next, self.max_steps),
+            "episode_id": self.episode_id.copy(),
+            "steps": t_next.copy(),
+            "wall_bump": wall_bump,
+            "collision": cancelled,
+            "reward_terms": terms,
+            "final_obs": obs,
+        }
+        self.final_pos_m = self.pos_m
+        self.final_target_m = self.target_m
+        if done.any():
+            self.pos_m = self.pos_m.copy()
+            self.target_m = self.target_m.copy()
+            self._start_episodes(np.flatnonzero(done))
+            obs = self._observe()
+        return obs, rewards, terminated, truncated, info
+
+    def _check_actions(self, actions: np.ndarray) -> np.ndarray:
+        actions = np.asarray(actions, dtype=np.float64)
+        expected = (self.num_envs, self.num_agents, 2)
+        if actions.shape != expected:
+            raise ValueError(f"actions must have shape {expected}, got {actions.shape}")
+        if not np.isfinite(actions).all():
+            raise ValueError("actions contain NaN or infinite values")
+        return actions
+
+    def _cancel_collisions(self, proposed_m: np.ndarray) -> np.ndarray:
+        """[B, N] bool: moves cancelled so that no two AUVs end closer than min_separation_m."""
+        cancelled = np.zeros(proposed_m.shape[:2], dtype=bool)
+        if self._sep2 == 0.0 or self.num_agents == 1:
+            return cancelled
+        for _ in range(self.num_agents):
+            cand = np.where(cancelled[..., None], self.pos_m, proposed_m)  # [B, N, 2]
+            delta = cand[:, :, None, :] - cand[:, None, :, :]  # [B, N, N, 2]
+            close = (np.einsum("bijk,bijk->bij", delta, delta) < self._sep2) & ~self._eye
+            conflict = close.any(axis=2) & ~cancelled
+            if not conflict.any():
+                break
+            cancelled |= conflict
+        return cancelled
+
+    def _current_at_auvs(self, old_target_m: np.ndarray, t_next: np.ndarray) -> np.ndarray:
+        """Current carrying the AUVs this step, [B, N, 2] m/s (DESIGN §2, ``auv_in_current``)."""
+        if self.drift.uniform_current:
+            flow = (self.target_m - old_target_m) / self.config.env.step_s  # [B, 2]
+            return np.broadcast_to(flow[:, None, :], self.pos_m.shape)
+        time_s = np.broadcast_to(
+            ((t_next - 0.5) * self.config.env.step_s)[:, None], self.pos_m.shape[:2]
+        )
+        return self.drift.velocity(self.pos_m, time_s)
+
+    # -------------------------------------------------------------- for critics
+    def state(self, obs: np.ndarray) -> np.ndarray:
+        """Centralised-critic state [B, N * obs_dim]: every agent's observation."""
+        return obs.reshape(self.num_envs, self.state_dim)
+
+    def memory_bytes(self) -> int:
+        """Bytes held in this world's arrays (state, drift windows, exploration map)."""
+        total = 0
+        for holder in (self, self.drift, getattr(self.drift, "windows", None), self.map):
+            if holder is None:
+                continue
+            for value in vars(holder).values():
+                if isinstance(value, np.ndarray):
+                    total += value.nbytes
+        return total

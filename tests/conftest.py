@@ -1,0 +1,51 @@
+"""Shared fixtures: a tiny scenario and a drift that holds the target still for geometry tests."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import settings
+
+settings.register_profile("matsmi", deadline=None, max_examples=60)
+settings.load_profile("matsmi")
+
+DATA = Path(__file__).parent / "data"
+
+
+class StillDrift:
+    """A target that does not move: lets a test place it by hand."""
+
+    uniform_current = True
+    seed = 0
+
+    def reset(self, env, episode_ids, start_m):
+        pass
+
+    def step(self, t_next, target_m, episode_ids):
+        return target_m.copy()
+
+
+@pytest.fixture
+def data_dir() -> Path:
+    return DATA
+
+
+@pytest.fixture
+def still_world():
+    """A paper-sized world whose target stays where the test puts it."""
+
+    def make(num_envs: int = 1, **overrides):
+        from matsmi import make_world
+
+        world = make_world(num_envs, seed=0, position_noise_m=0.0, **overrides)
+        world.drift = StillDrift()
+        world.reset(0)
+        return world
+
+    return make
+
+
+def zeros_action(world) -> np.ndarray:
+    return np.zeros((world.num_envs, world.num_agents, 2))

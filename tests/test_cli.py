@@ -1,0 +1,99 @@
+"""End-to-end smoke tests of every command on a tiny config, and the CLI's refusals."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from matsmi.sim.ocean_data import load_library
+
+
+def run(*args: str, check: bool = True) -> subprocess.CompletedProcess:
+    proc = subprocess.run(
+        [sys.executable, "-m", "matsmi", *args], capture_output=True, text=True, timeout=600
+    )
+    if check:
+        assert proc.returncode == 0, proc.stderr
+    return proc
+
+
+def test_help_lists_every_command():
+    out = run("--help").stdout
+    for command in ("simulate", "config", "data", "bench"):
+        assert command in out
+    assert "build-library" in run("data", "--help").stdout
+    assert "--target-speed" in run("simulate", "--help").stdout
+    assert run("--version").stdout.startswith("matsmi ")
+
+
+def test_simulate_writes_a_picture_and_a_summary(tmp_path):
+    out = tmp_path / "sim"
+    proc = run("simulate", "--scenario", "tiny", "--episodes", "6", "--seed", "3", "--out", str(out))
+    assert "ASSR" in proc.stdout
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["episodes"] == 6 and 0.0 <= summary["assr"] <= 1.0
+    assert summary["config"]["name"] == "tiny" and summary["matsmi_version"]
+    assert (out / "episode0.png").stat().st_size > 5_000
+
+
+def test_config_prints_the_resolved_scenario():
+    out = run("config", "--target-speed", "3", "--set", "sonar=sector_scan").stdout
+    assert "target_speed: 3.0" in out and "sonar: sector_scan" in out
+    assert "target_speed: null" in run("config", "--target-speed", "native").stdout
+
+
+def test_build_library_round_trips(tmp_path, data_dir):
+    out = tmp_path / "lib.npz"
+    proc = run("data", "build-library", str(data_dir / "barents_drifters_2022.nc"), "-o", str(out))
+    assert "tracks" in proc.stdout
+    built = load_library(out)
+    from matsmi.sim.drift import default_library_path
+
+    shipped = load_library(default_library_path())
+    assert built.track_ids == shipped.track_ids
+    for a, b in zip(built.xy_m, shipped.xy_m, strict=True):
+        np.testing.assert_allclose(a, b, atol=1e-3)
+    assert built.provenance["sha256"] == shipped.provenance["sha256"]
+    used = run("simulate", "--scenario", "tiny", "--episodes", "2", "--set", f"library={out}",
+               "--out", str(tmp_path / "s"))
+    assert used.returncode == 0
+
+
+def test_user_tracks_flag(tmp_path):
+    tracks = tmp_path / "t.csv"
+    rows = ["track_id,time_s,x_m,y_m"] + [f"z,{k * 600},0,{k * 400.0}" for k in range(100)]
+    tracks.write_text("\n".join(rows) + "\n")
+    proc = run("simulate", "--scenario", "tiny", "--episodes", "3", "--tracks", str(tracks),
+               "--out", str(tmp_path / "s"))
+    assert proc.returncode == 0
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (("simulate", "--set", "max_steps=0"), "error: max_steps=0 is not allowed"),
+        (("simulate", "--scenario", "atlantis"), "error: unknown scenario preset 'atlantis'"),
+        (("simulate", "--set", "warp=9"), "error: unknown config key 'warp'"),
+        (("simulate", "--set", "sonar"), "error: override 'sonar' must look like key=value"),
+        (("config", "--target-speed", "fast"), "error: --target-speed 'fast' is not allowed"),
+        (("simulate", "--tracks", "missing.csv"), "error: "),
+        (("data", "build-library", "x.txt", "-o", "y.npz"), "error: "),
+    ],
+)
+def test_bad_input_is_one_clear_line(args, message):
+    proc = run(*args, check=False)
+    assert proc.returncode == 2
+    assert message in proc.stderr
+    assert "Traceback" not in proc.stderr
+
+
+def test_bench_quick_runs(tmp_path):
+    md = tmp_path / "bench.md"
+    proc = run("bench", "--quick", "--json", str(tmp_path / "b.json"), "--markdown", str(md))
+    figures = json.loads((tmp_path / "b.json").read_text())
+    assert figures["env_steps_per_s"]["batched world, coords, 1024 envs"] > 0
+    assert "MPE" in proc.stdout and "| benchmark |" in md.read_text()
