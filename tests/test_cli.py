@@ -32,7 +32,9 @@ def test_help_lists_every_command():
 
 def test_simulate_writes_a_picture_and_a_summary(tmp_path):
     out = tmp_path / "sim"
-    proc = run("simulate", "--scenario", "tiny", "--episodes", "6", "--seed", "3", "--out", str(out))
+    proc = run(
+        "simulate", "--scenario", "tiny", "--episodes", "6", "--seed", "3", "--out", str(out)
+    )
     assert "ASSR" in proc.stdout
     summary = json.loads((out / "summary.json").read_text())
     assert summary["episodes"] == 6 and 0.0 <= summary["assr"] <= 1.0
@@ -58,8 +60,17 @@ def test_build_library_round_trips(tmp_path, data_dir):
     for a, b in zip(built.xy_m, shipped.xy_m, strict=True):
         np.testing.assert_allclose(a, b, atol=1e-3)
     assert built.provenance["sha256"] == shipped.provenance["sha256"]
-    used = run("simulate", "--scenario", "tiny", "--episodes", "2", "--set", f"library={out}",
-               "--out", str(tmp_path / "s"))
+    used = run(
+        "simulate",
+        "--scenario",
+        "tiny",
+        "--episodes",
+        "2",
+        "--set",
+        f"library={out}",
+        "--out",
+        str(tmp_path / "s"),
+    )
     assert used.returncode == 0
 
 
@@ -67,8 +78,17 @@ def test_user_tracks_flag(tmp_path):
     tracks = tmp_path / "t.csv"
     rows = ["track_id,time_s,x_m,y_m"] + [f"z,{k * 600},0,{k * 400.0}" for k in range(100)]
     tracks.write_text("\n".join(rows) + "\n")
-    proc = run("simulate", "--scenario", "tiny", "--episodes", "3", "--tracks", str(tracks),
-               "--out", str(tmp_path / "s"))
+    proc = run(
+        "simulate",
+        "--scenario",
+        "tiny",
+        "--episodes",
+        "3",
+        "--tracks",
+        str(tracks),
+        "--out",
+        str(tmp_path / "s"),
+    )
     assert proc.returncode == 0
 
 
@@ -97,3 +117,120 @@ def test_bench_quick_runs(tmp_path):
     figures = json.loads((tmp_path / "b.json").read_text())
     assert figures["env_steps_per_s"]["batched world, coords, 1024 envs"] > 0
     assert "MPE" in proc.stdout and "| benchmark |" in md.read_text()
+
+
+def test_evaluate_all_on_a_tiny_config(tmp_path):
+    out = tmp_path / "ev"
+    js = tmp_path / "all.json"
+    proc = run(
+        "evaluate",
+        "--policy",
+        "all",
+        "--scenario",
+        "tiny",
+        "--episodes",
+        "8",
+        "--seed",
+        "2",
+        "--out",
+        str(out),
+        "--json",
+        str(js),
+    )
+    assert "| policy |" in proc.stdout and "oracle (privileged)" in proc.stdout
+    payload = json.loads(js.read_text())
+    names = [r["policy"] for r in payload["results"]]
+    assert "random" in names and "oracle" in names
+    for r in payload["results"]:
+        for key in (
+            "assr",
+            "assr_ci95",
+            "ast",
+            "ast_std",
+            "ast_ci95",
+            "ast_success_only",
+            "episodes",
+            "seed",
+            "target_speed",
+            "policy",
+        ):
+            assert key in r
+        assert len(r["detection_curve"]) == 41
+    assert (out / "table.md").read_text().startswith("| policy |")
+    assert (out / "detection_curves.png").stat().st_size > 5_000
+    curves = json.loads((out / "detection_curves.json").read_text())
+    assert "Koopman random search" in curves and len(curves["step"]) == 41
+
+
+def test_evaluate_one_policy_json_fields(tmp_path):
+    js = tmp_path / "r.json"
+    run(
+        "evaluate",
+        "--policy",
+        "random",
+        "--scenario",
+        "tiny",
+        "--episodes",
+        "5",
+        "--json",
+        str(js),
+        "--target-speed",
+        "2",
+    )
+    r = json.loads(js.read_text())
+    assert r["policy"] == "random" and r["target_speed"] == 2.0 and r["episodes"] == 5
+    assert r["assr_ci95"][0] <= r["assr"] <= r["assr_ci95"][1]
+
+
+def test_evaluate_with_user_tracks_native_speed(tmp_path):
+    tracks = tmp_path / "t.csv"
+    rows = ["track_id,time_s,lon,lat"] + [
+        f"d1,{k * 1800},{5 + k * 0.01},{60 + k * 0.005}" for k in range(60)
+    ]
+    tracks.write_text("\n".join(rows) + "\n")
+    run(
+        "evaluate",
+        "--policy",
+        "random",
+        "--scenario",
+        "tiny",
+        "--episodes",
+        "4",
+        "--tracks",
+        str(tracks),
+        "--target-speed",
+        "native",
+    )
+
+
+def test_evaluate_refuses_bad_tracks_naming_track_and_row(tmp_path):
+    tracks = tmp_path / "bad.csv"
+    tracks.write_text("track_id,time_s,x_m,y_m\na,0,0,0\na,60,nan,0\n")
+    proc = run(
+        "evaluate",
+        "--policy",
+        "random",
+        "--scenario",
+        "tiny",
+        "--episodes",
+        "2",
+        "--tracks",
+        str(tracks),
+        check=False,
+    )
+    assert proc.returncode == 2
+    assert "row 3" in proc.stderr and "track 'a'" in proc.stderr and "NaN" in proc.stderr
+
+
+@pytest.mark.parametrize("suffix", [".png", ".gif"])
+def test_render_an_episode(tmp_path, suffix):
+    path = tmp_path / f"ep{suffix}"
+    proc = run(
+        "render", "--policy", "random", "--scenario", "tiny", "--seed", "1", "--out", str(path)
+    )
+    assert path.stat().st_size > 5_000 and "wrote" in proc.stdout
+
+
+def test_render_refuses_other_formats(tmp_path):
+    proc = run("render", "--policy", "random", "--out", str(tmp_path / "x.jpg"), check=False)
+    assert proc.returncode == 2 and "must end in .png or .gif" in proc.stderr

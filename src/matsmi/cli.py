@@ -13,6 +13,7 @@ import sys
 from pathlib import Path
 from typing import Annotated, Any
 
+import numpy as np
 import typer
 
 from matsmi import __version__
@@ -156,6 +157,148 @@ def simulate_cmd(
         f"steps, target left D unfound in {records.left_area.mean():.1%}"
     )
     typer.echo(f"wrote {png} and {out / 'summary.json'}")
+
+
+def _policy_specs(policy: str) -> list[str]:
+    from matsmi.evaluation.evaluate import ORACLE
+    from matsmi.policies.registry import planner_names
+
+    return [*planner_names(), ORACLE] if policy == "all" else [policy]
+
+
+@app.command("evaluate")
+def evaluate_cmd(
+    policy: Annotated[
+        str,
+        typer.Option(
+            help="A planner (random, spiral, sweep, bayes), 'oracle' (privileged intercept "
+            "bound), a trained run directory, or 'all' (every planner and the oracle)."
+        ),
+    ],
+    scenario: ScenarioOpt = "paper",
+    sets: SetOpt = None,
+    target_speed: SpeedOpt = None,
+    tracks: TracksOpt = None,
+    episodes: Annotated[int, typer.Option(help="Episodes of the fixed episode set.", min=1)] = 1000,
+    seed: Annotated[
+        int, typer.Option(help="Seed of the episode set (paired across policies).")
+    ] = 0,
+    num_envs: Annotated[
+        int | None,
+        typer.Option(help="Environments stepped together (default: min(episodes, 1000)).", min=1),
+    ] = None,
+    json_path: Annotated[
+        Path | None, typer.Option("--json", help="Write the results as JSON.")
+    ] = None,
+    out: Annotated[
+        Path | None,
+        typer.Option(help="Directory for the Markdown table, detection curves (PNG and JSON)."),
+    ] = None,
+) -> None:
+    """Evaluate policies on a fixed, paired episode set: ASSR, AST, 95 % bootstrap intervals."""
+    from tqdm import tqdm
+
+    from matsmi.evaluation.evaluate import evaluate, reference_curves
+    from matsmi.evaluation.paper import paper_rows
+    from matsmi.plots import plot_detection_curves, results_table
+
+    config = resolve(scenario, sets, target_speed, tracks)
+    specs = _policy_specs(policy)
+    results = []
+    with tqdm(total=episodes * len(specs), desc="episodes", unit="ep") as bar:
+        for spec in specs:
+            bar.set_postfix_str(spec)
+            results.append(
+                evaluate(
+                    spec,
+                    config,
+                    episodes=episodes,
+                    seed=seed,
+                    num_envs=num_envs,
+                    on_episode=bar.update,
+                )
+            )
+    summaries = [r.summary for r in results]
+    table = results_table(summaries, paper_rows(config.drift.target_speed))
+    typer.echo(table, nl=False)
+    payload = {
+        "results": [r.to_json() for r in results],
+        "config": config.to_dict(),
+        "matsmi_version": __version__,
+    }
+    if len(results) == 1:
+        payload = {**results[0].to_json(), "config": config.to_dict()}
+    if json_path is not None:
+        json_path.parent.mkdir(parents=True, exist_ok=True)
+        json_path.write_text(json.dumps(payload, indent=2))
+        typer.echo(f"wrote {json_path}")
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "table.md").write_text(table)
+        refs = reference_curves(config)
+        curves = {r.policy: r.curve for r in results}
+        speed = config.drift.target_speed
+        title = f"{config.name}, target speed {speed if speed is not None else 'native'} m/s, seed {seed}, {episodes} episodes"
+        png = plot_detection_curves(curves, refs, out / "detection_curves.png", title)
+        numbers = {
+            "step": list(range(config.env.max_steps + 1)),
+            **{k: np.round(v, 6).tolist() for k, v in {**curves, **refs}.items()},
+        }
+        (out / "detection_curves.json").write_text(json.dumps(numbers))
+        typer.echo(f"wrote {out / 'table.md'}, {png} and {out / 'detection_curves.json'}")
+
+
+@app.command("render")
+def render_cmd(
+    policy: Annotated[str, typer.Option(help="A planner, 'oracle', or a trained run directory.")],
+    out: Annotated[Path, typer.Option(help="Picture to write: .png (the whole episode) or .gif.")],
+    scenario: ScenarioOpt = "paper",
+    sets: SetOpt = None,
+    target_speed: SpeedOpt = None,
+    tracks: TracksOpt = None,
+    seed: Annotated[int, typer.Option(help="Seed of the episode set.")] = 0,
+    episode: Annotated[int, typer.Option(help="Which episode of the set to draw.", min=0)] = 0,
+) -> None:
+    """Draw one episode like the paper's Figures 5-7: paths, swept areas, target track."""
+    from matsmi.evaluation.evaluate import build_policy
+    from matsmi.evaluation.rollout import record_episode
+    from matsmi.render import draw_episode, save_gif, save_png
+    from matsmi.sim.world import World
+
+    if out.suffix not in (".png", ".gif"):
+        raise ConfigError(f"--out {str(out)!r} is not allowed: the file must end in .png or .gif")
+    config = resolve(scenario, sets, target_speed, tracks)
+    world = World(config, num_envs=1, seed=seed)
+    actor = build_policy(policy, config, world, seed)
+    auv, target, info = record_episode(world, actor, seed, episode)
+    found = bool(info["found"][0])
+    steps = len(auv) - 1
+    name = getattr(actor, "name", policy)
+    outcome = (
+        f"found at step {steps}"
+        if found
+        else ("target left D" if info["left_area"][0] else "not found")
+    )
+    e = config.env
+
+    def frame(upto: int):
+        return draw_episode(
+            e.area_m,
+            auv[: upto + 1],
+            target[: upto + 1],
+            e.sonar_range_m,
+            found_at_m=target[upto] if found and upto == steps else None,
+            shade_coverage=True,
+            title=f"{name}, {config.name}, seed {seed}, episode {episode}: "
+            + (outcome if upto == steps else f"step {upto}"),
+        )
+
+    if out.suffix == ".png":
+        save_png(frame(steps), out)
+    else:
+        stride = max(1, steps // 60)
+        save_gif([frame(k) for k in [*range(0, steps, stride), steps]], out)
+    typer.echo(f"wrote {out}: {name}, {outcome}")
 
 
 @data_app.command("build-library")

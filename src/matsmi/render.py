@@ -89,7 +89,9 @@ def draw_episode(
     return frame
 
 
-def coverage_mask(path_m: np.ndarray, area_m: float, range_m: float, cells: int = 256) -> np.ndarray:
+def coverage_mask(
+    path_m: np.ndarray, area_m: float, range_m: float, cells: int = 256
+) -> np.ndarray:
     """[cells, cells] bool raster of D: True where a point of ``path_m`` [T, 2] was in range."""
     size = area_m / cells
     centres = (np.arange(cells) + 0.5) * size
@@ -112,4 +114,15 @@ def save_png(frame: np.ndarray, path: str | Path) -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     Image.fromarray(frame).save(path)
+    return path
+
+
+def save_gif(frames: list[np.ndarray], path: str | Path, fps: int = 8) -> Path:
+    """Write HxWx3 uint8 frames as an animated GIF."""
+    from PIL import Image
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    images = [Image.fromarray(f) for f in frames]
+    images[0].save(path, save_all=True, append_images=images[1:], duration=int(1000 / fps), loop=0)
     return path

@@ -22,7 +22,6 @@ import numpy as np
 
 from matsmi.config import ScenarioConfig
 
-
 TERMS = ("target", "wall", "new_cells", "revisits", "step")
 
 

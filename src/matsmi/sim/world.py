@@ -54,7 +54,10 @@ class World:
         self._range2 = e.sonar_range_m**2
         self._arc_rad = sonar.sweep_arc_rad(e)
         self._starts_m = np.asarray(e.starts(), dtype=np.float64)  # [N, 2]
-        self._eye = np.eye(self.num_agents, dtype=bool)
+        self._pairs = np.triu_indices(self.num_agents, k=1)
+        self._pair_incidence = np.zeros((len(self._pairs[0]), self.num_agents))  # [P, N]
+        self._pair_incidence[np.arange(len(self._pairs[0])), self._pairs[0]] = 1.0
+        self._pair_incidence[np.arange(len(self._pairs[0])), self._pairs[1]] = 1.0
         self.drift = make_drift(config, num_envs, self.seed)
         r = config.reward
         needs_map = e.observation == "matsmi" or r.new_cell_reward != 0 or r.revisit_penalty != 0
@@ -215,11 +218,14 @@ class World:
         cancelled = np.zeros(proposed_m.shape[:2], dtype=bool)
         if self._sep2 == 0.0 or self.num_agents == 1:
             return cancelled
+        first, second = self._pairs  # [P] agent indices of every unordered pair
         for _ in range(self.num_agents):
             cand = np.where(cancelled[..., None], self.pos_m, proposed_m)  # [B, N, 2]
-            delta = cand[:, :, None, :] - cand[:, None, :, :]  # [B, N, N, 2]
-            close = (np.einsum("bijk,bijk->bij", delta, delta) < self._sep2) & ~self._eye
-            conflict = close.any(axis=2) & ~cancelled
+            delta = cand[:, first] - cand[:, second]  # [B, P, 2]
+            close = np.einsum("bpk,bpk->bp", delta, delta) < self._sep2  # [B, P]
+            if not close.any():
+                break
+            conflict = (close.astype(np.float64) @ self._pair_incidence > 0) & ~cancelled
             if not conflict.any():
                 break
             cancelled |= conflict

@@ -1,0 +1,104 @@
+"""Evaluate a policy on a fixed, documented episode set.
+
+The episode set of seed S with N episodes is episode ids 0..N-1 of seed S: each id fixes the
+target's start, its drift window and rotation (or drift noise), the sonar's start bearings and
+the position noise (:mod:`matsmi.sim.rng`), whatever the policy and the batch size. Every
+policy evaluated at one seed therefore meets the same targets, and differences between
+policies are paired. The tables in ``docs/results.md`` use seed 0 unless they say otherwise.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from matsmi import __version__
+from matsmi.config import ScenarioConfig
+from matsmi.evaluation.rollout import EpisodeRecords, run_episodes
+from matsmi.evaluation.stats import (
+    detection_curve,
+    exhaustive_bound,
+    koopman_random_search,
+    summarise,
+    sweep_rate_per_step,
+)
+from matsmi.policies.base import Policy
+from matsmi.sim.world import World
+
+ORACLE = "oracle"
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """One policy on one episode set: its records, summary and detection curve."""
+
+    policy: str
+    records: EpisodeRecords
+    summary: dict[str, Any]
+    curve: np.ndarray  # [max_steps + 1]
+
+    def to_json(self) -> dict[str, Any]:
+        return {**self.summary, "detection_curve": self.curve.round(6).tolist()}
+
+
+def build_policy(spec: str, config: ScenarioConfig, world: World, seed: int) -> Policy:
+    """A planner by name, ``oracle`` (privileged: reads the world), or a trained run directory."""
+    from matsmi.policies.registry import make_policy
+
+    if spec == ORACLE:
+        from matsmi.policies.oracle import Oracle
+
+        return Oracle(world)
+    path = Path(spec)
+    if path.is_dir():
+        from matsmi.policies.learned import load_policy
+
+        return load_policy(path, config, world.num_envs)
+    return make_policy(spec, config, world.num_envs, seed)
+
+
+def evaluate(
+    spec: str,
+    config: ScenarioConfig,
+    *,
+    episodes: int,
+    seed: int,
+    num_envs: int | None = None,
+    on_episode: Callable[[int], None] | None = None,
+) -> Evaluation:
+    """Run ``spec`` on episodes 0..episodes-1 of ``seed`` and summarise them."""
+    world = World(config, num_envs=num_envs or min(episodes, 1000), seed=seed)
+    policy = build_policy(spec, config, world, seed)
+    records = run_episodes(world, policy, episodes, seed, on_episode=on_episode)
+    summary = summarise(records, config.env.max_steps)
+    summary.update(
+        {
+            "policy": getattr(policy, "name", spec) if spec != ORACLE else ORACLE,
+            "privileged": bool(getattr(policy, "privileged", False)),
+            "seed": seed,
+            "target_speed": config.drift.target_speed,
+            "scenario": config.name,
+            "matsmi_version": __version__,
+        }
+    )
+    if Path(spec).is_dir():
+        summary["run_dir"] = str(spec)
+    return Evaluation(
+        summary["policy"], records, summary, detection_curve(records, config.env.max_steps)
+    )
+
+
+def reference_curves(config: ScenarioConfig) -> dict[str, np.ndarray]:
+    """Exhaustive-search bound and Koopman random search for the scenario (DESIGN §1)."""
+    e = config.env
+    rate = sweep_rate_per_step(e.num_agents, e.sonar_range_m, e.max_speed_mps * e.step_s, e.area_m)
+    initial = e.num_agents * np.pi * e.sonar_range_m**2 / e.area_m**2
+    n = np.arange(e.max_steps + 1)
+    return {
+        "exhaustive bound (static target)": exhaustive_bound(n, rate, initial),
+        "Koopman random search": koopman_random_search(n, rate),
+    }

@@ -1,0 +1,94 @@
+"""The paper's metrics with honest uncertainty (paper §3.1, eqs. 1-2; DESIGN §1, §5).
+
+- ASSR (eq. 1): the fraction of episodes in which the target was detected.
+- AST (eq. 2): the mean search time over all episodes, a failure counting ``max_steps`` (the
+  searchers cannot know the target has gone, so a failed search costs the whole time); the mean
+  over successes only is reported beside it.
+- 95 % intervals are percentile bootstrap intervals over episodes (``BOOTSTRAP_RESAMPLES``
+  resamples, a fixed RNG seed, so the same records give the same interval).
+- Paired differences between two policies evaluated on the same episode set are bootstrapped
+  over episodes with the same resampled indices for both, which is what makes the comparison
+  paired.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from matsmi.evaluation.rollout import EpisodeRecords
+
+BOOTSTRAP_RESAMPLES = 2000
+BOOTSTRAP_SEED = 20221116  # fixed: intervals are a function of the records only
+
+
+def _resample_indices(n: int, resamples: int = BOOTSTRAP_RESAMPLES) -> np.ndarray:
+    rng = np.random.default_rng(BOOTSTRAP_SEED)
+    return rng.integers(0, n, size=(resamples, n))  # [R, n]
+
+
+def bootstrap_ci(values: np.ndarray, level: float = 0.95) -> tuple[float, float]:
+    """Percentile bootstrap interval of the mean of ``values`` [n]."""
+    values = np.asarray(values, dtype=np.float64)
+    if values.size == 0:
+        return (math.nan, math.nan)
+    means = values[_resample_indices(values.size)].mean(axis=1)  # [R]
+    tail = (1.0 - level) / 2.0
+    low, high = np.quantile(means, [tail, 1.0 - tail])
+    return (float(low), float(high))
+
+
+def paired_difference(a: np.ndarray, b: np.ndarray, level: float = 0.95) -> dict[str, Any]:
+    """Mean of a - b over paired episodes with its bootstrap interval."""
+    a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
+    if a.shape != b.shape:
+        raise ValueError(f"paired samples must have the same shape, got {a.shape} and {b.shape}")
+    diff = a - b
+    return {"mean": float(diff.mean()), "ci95": list(bootstrap_ci(diff, level))}
+
+
+def summarise(records: EpisodeRecords, max_steps: int) -> dict[str, Any]:
+    """ASSR, AST and their spreads and intervals for one evaluation (DESIGN §5 fields)."""
+    found = records.found.astype(np.float64)
+    time = records.search_time.astype(np.float64)
+    success_times = time[records.found]
+    n = found.size
+    return {
+        "episodes": int(n),
+        "assr": float(found.mean()),
+        "assr_std": float(found.std(ddof=1)) if n > 1 else 0.0,
+        "assr_ci95": list(bootstrap_ci(found)),
+        "ast": float(time.mean()),
+        "ast_std": float(time.std(ddof=1)) if n > 1 else 0.0,
+        "ast_ci95": list(bootstrap_ci(time)),
+        "ast_success_only": float(success_times.mean()) if success_times.size else None,
+        "ast_success_only_ci95": list(bootstrap_ci(success_times)) if success_times.size else None,
+        "failures_left_area": float(records.left_area.mean()),
+        "failures_time_limit": float((~records.found & ~records.left_area).mean()),
+        "mean_return": float(records.episode_return.mean()),
+        "max_steps": int(max_steps),
+    }
+
+
+def detection_curve(records: EpisodeRecords, max_steps: int) -> np.ndarray:
+    """[max_steps + 1] fraction of episodes found by step n, n = 0..max_steps."""
+    steps = np.arange(max_steps + 1)
+    hit = np.where(records.found, records.search_time, max_steps + 1)  # [E]
+    return (hit[None, :] <= steps[:, None]).mean(axis=1)
+
+
+def sweep_rate_per_step(num_agents: int, range_m: float, move_m: float, area_m: float) -> float:
+    """Fraction of D a team sweeps per step: N * (2 r) * (v dt) / L^2 (DESIGN §1: 0.0096)."""
+    return num_agents * 2.0 * range_m * move_m / area_m**2
+
+
+def exhaustive_bound(n: np.ndarray, rate: float, initial: float) -> np.ndarray:
+    """Best possible POD for a static target: min(1, rate * n + initial) (DESIGN §1)."""
+    return np.minimum(1.0, rate * np.asarray(n, dtype=np.float64) + initial)
+
+
+def koopman_random_search(n: np.ndarray, rate: float) -> np.ndarray:
+    """Koopman's random-search detection probability 1 - exp(-rate * n)."""
+    return 1.0 - np.exp(-rate * np.asarray(n, dtype=np.float64))

@@ -1,0 +1,123 @@
+"""Evaluation: metrics by hand, bootstrap intervals, paired episode sets, the oracle bound."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from matsmi import make_world
+from matsmi.config import load_scenario
+from matsmi.evaluation.evaluate import evaluate, reference_curves
+from matsmi.evaluation.rollout import EpisodeRecords, run_episodes
+from matsmi.evaluation.stats import (
+    bootstrap_ci,
+    detection_curve,
+    exhaustive_bound,
+    koopman_random_search,
+    paired_difference,
+    summarise,
+    sweep_rate_per_step,
+)
+from matsmi.policies.registry import make_policy
+
+
+def _records(found, times, left=None):
+    found = np.asarray(found, bool)
+    left = np.zeros_like(found) if left is None else np.asarray(left, bool)
+    n = len(found)
+    return EpisodeRecords(np.arange(n), found, left, np.asarray(times), np.zeros(n))
+
+
+def test_assr_and_ast_by_hand():
+    # 3 of 4 found at steps 10, 20, 30; the failure costs max_steps = 100 (DESIGN §1)
+    r = _records([1, 1, 1, 0], [10, 20, 30, 100], left=[0, 0, 0, 1])
+    s = summarise(r, 100)
+    assert s["assr"] == 0.75
+    assert s["ast"] == 40.0
+    assert s["ast_success_only"] == 20.0
+    assert s["failures_left_area"] == 0.25 and s["failures_time_limit"] == 0.0
+    assert s["ast_std"] == pytest.approx(np.std([10, 20, 30, 100], ddof=1))
+
+
+def test_detection_curve_by_hand():
+    r = _records([1, 1, 0], [2, 4, 5])
+    np.testing.assert_allclose(detection_curve(r, 5), [0, 0, 1 / 3, 1 / 3, 2 / 3, 2 / 3])
+
+
+def test_reference_curves_match_design():
+    rate = sweep_rate_per_step(4, 1_000.0, 480.0, 20_000.0)
+    assert rate == pytest.approx(0.0096)
+    assert exhaustive_bound(np.array([0, 100, 200]), rate, 0.031).tolist() == pytest.approx(
+        [0.031, 0.991, 1.0]
+    )
+    assert koopman_random_search(np.array([100]), rate)[0] == pytest.approx(1 - np.exp(-0.96))
+    refs = reference_curves(load_scenario("paper"))
+    assert refs["exhaustive bound (static target)"][0] == pytest.approx(4 * np.pi / 400)
+
+
+def test_bootstrap_contains_the_estimate_and_shrinks():
+    rng = np.random.default_rng(0)
+    small = rng.random(100) < 0.6
+    large = rng.random(10_000) < 0.6
+    lo, hi = bootstrap_ci(small)
+    assert lo <= small.mean() <= hi
+    lo2, hi2 = bootstrap_ci(large)
+    assert lo2 <= large.mean() <= hi2
+    assert hi2 - lo2 < (hi - lo) / 5
+    assert bootstrap_ci(small) == (lo, hi)  # deterministic
+
+
+def test_paired_difference():
+    a = np.array([1.0, 1.0, 0.0, 1.0])
+    d = paired_difference(a, a)
+    assert d["mean"] == 0.0 and d["ci95"] == [0.0, 0.0]
+    with pytest.raises(ValueError, match="paired samples must have the same shape"):
+        paired_difference(a, a[:2])
+
+
+def test_episode_sets_are_identical_across_policies():
+    """The same seed gives every policy the same target starts and drift (paired)."""
+    starts = []
+    for name in ("random", "oracle"):
+        world = make_world(7, seed=3)
+        world.reset(3)
+        starts.append((world.target_m.copy(), world.drift.window.copy(), world.drift.cos.copy()))
+    for x, y in zip(*starts, strict=True):
+        np.testing.assert_array_equal(x, y)
+    # and the recorded episode ids cover exactly 0..N-1 whatever the batch size
+    config = load_scenario("tiny")
+    a = evaluate("random", config, episodes=10, seed=1, num_envs=3)
+    b = evaluate("random", config, episodes=10, seed=1, num_envs=10)
+    assert a.records.episode_id.tolist() == list(range(10))
+    assert b.records.episode_id.tolist() == list(range(10))
+
+
+def test_run_episodes_counts_each_episode_once():
+    world = make_world(4, scenario="tiny", seed=0)
+    policy = make_policy("random", world.config, 4, 0)
+    seen = []
+    r = run_episodes(world, policy, 9, 0, on_episode=seen.append)
+    assert sum(seen) == 9 and len(r.found) == 9
+    assert ((r.search_time >= 1) & (r.search_time <= world.max_steps)).all()
+    assert (r.search_time[~r.found] == world.max_steps).all()
+
+
+def test_oracle_is_a_ceiling_over_random():
+    config = load_scenario("paper", target_speed=2.0)
+    oracle = evaluate("oracle", config, episodes=100, seed=0)
+    random = evaluate("random", config, episodes=100, seed=0)
+    assert oracle.summary["privileged"] and not random.summary["privileged"]
+    assert oracle.summary["assr"] > random.summary["assr"]
+    # no search beats the intercept bound on the same episodes
+    assert not (random.records.found & ~oracle.records.found).sum() > 5
+
+
+def test_oracle_refuses_a_drift_without_a_known_future():
+    config = load_scenario("paper", drift="synthetic")
+    with pytest.raises(ValueError, match=r"policy 'oracle' needs drift=library"):
+        evaluate("oracle", config, episodes=2, seed=0)
+
+
+def test_unknown_policy():
+    with pytest.raises(ValueError, match=r"unknown policy 'greedy'; planners: random"):
+        evaluate("greedy", load_scenario("tiny"), episodes=2, seed=0)
