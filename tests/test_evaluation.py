@@ -25,7 +25,9 @@ def _records(found, times, left=None):
     found = np.asarray(found, bool)
     left = np.zeros_like(found) if left is None else np.asarray(left, bool)
     n = len(found)
-    return EpisodeRecords(np.arange(n), found, left, np.asarray(times), np.zeros(n))
+    return EpisodeRecords(
+        np.arange(n), found, left, np.asarray(times), np.zeros(n), np.zeros((n, 2))
+    )
 
 
 def test_assr_and_ast_by_hand():
@@ -77,13 +79,14 @@ def test_paired_difference():
 
 def test_episode_sets_are_identical_across_policies():
     """The same seed gives every policy the same target starts and drift (paired)."""
-    starts = []
-    for name in ("random", "oracle"):
-        world = make_world(7, seed=3)
-        world.reset(3)
-        starts.append((world.target_m.copy(), world.drift.window.copy(), world.drift.cos.copy()))
-    for x, y in zip(*starts, strict=True):
-        np.testing.assert_array_equal(x, y)
+    config = load_scenario("paper", target_speed=2.0)
+    runs = [
+        evaluate(p, config, episodes=40, seed=3, num_envs=n)
+        for p, n in (("random", 40), ("oracle", 40), ("random", 7))
+    ]
+    assert not np.array_equal(runs[0].records.found, runs[1].records.found)  # policies differ
+    for other in runs[1:]:
+        np.testing.assert_array_equal(runs[0].records.target_start_m, other.records.target_start_m)
     # and the recorded episode ids cover exactly 0..N-1 whatever the batch size
     config = load_scenario("tiny")
     a = evaluate("random", config, episodes=10, seed=1, num_envs=3)

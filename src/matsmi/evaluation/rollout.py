@@ -26,6 +26,7 @@ class EpisodeRecords:
     left_area: np.ndarray  # [E] bool
     search_time: np.ndarray  # [E] steps: detection step, or max_steps for every failure
     episode_return: np.ndarray  # [E] mean over agents of the summed reward
+    target_start_m: np.ndarray  # [E, 2] where each episode's target started (pairing check)
 
     @property
     def assr(self) -> float:
@@ -54,6 +55,7 @@ def run_episodes(
     left = np.zeros(episodes, dtype=bool)
     search_time = np.zeros(episodes, dtype=np.int64)
     returns = np.zeros(episodes)
+    starts = np.zeros((episodes, 2))
     running_return = np.zeros(world.num_envs)
     recorded = 0
     while recorded < episodes:
@@ -69,12 +71,13 @@ def run_episodes(
         left[k] = info["left_area"][keep]
         search_time[k] = info["search_time"][keep]
         returns[k] = running_return[keep]
+        starts[k] = info["target_start_m"][keep]
         running_return[done] = 0.0
         policy.reset(done)
         recorded += int(keep.sum())
         if on_episode is not None and keep.any():
             on_episode(int(keep.sum()))
-    return EpisodeRecords(np.arange(episodes), found, left, search_time, returns)
+    return EpisodeRecords(np.arange(episodes), found, left, search_time, returns, starts)
 
 
 def record_episode(world: World, policy: Policy, seed: int, episode: int = 0):

@@ -130,34 +130,36 @@ def sector_weights(visual_cells: int) -> np.ndarray:
     return weights.astype(np.float32)
 
 
-def _nearer_bounds(
-    u0_m: np.ndarray, gap_m: np.ndarray, origins: np.ndarray, steps: np.ndarray, cell_m: float
-) -> tuple[np.ndarray, np.ndarray]:
+def _claimed_half_lines(alpha: np.ndarray, beta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Where along lines of cells some other agent is strictly nearer than the agent itself.
 
-    Agent i's line L visits the cells ``o_L + s * step_L`` (integer s, offsets from i's cell). With
-    u the vector from i's position to a cell centre and g = p_j - p_i, ``|u|^2 - |u - g|^2 =
-    2 u.g - |g|^2`` is affine in s: ``alpha + beta * s``, positive exactly where j is strictly
-    nearer (pre-allocation, §3.2.1). Each other agent thus claims a half-line of s, and the union
-    over agents is ``{s >= lo} | {s <= hi}``. Working per line instead of per cell keeps the cost at
-    [B, N, N, lines] instead of [B, N, N, cells]. Agent j = i has alpha = beta = 0: claims nothing.
+    Agent i's line visits cell offsets ``o + s * step`` (integer s) from i's cell. With u the
+    vector from p_i to a cell centre and g = p_j - p_i, ``|u|^2 - |u - g|^2 = 2 u.g - |g|^2`` is
+    affine in s, ``alpha + beta * s``, and positive exactly where j is strictly nearer than i
+    (pre-allocation, §3.2.1; a tie gives 0 and claims nothing). So each other agent claims a
+    half-line of s and all of them together claim ``{s >= lo} | {s <= hi}``: the work is per line,
+    [B, N, N, lines], not per cell. Agent j = i has alpha = beta = 0 (root NaN): it claims nothing.
 
-    u0_m [B, N, 2] centre of i's own cell minus p_i; gap_m [B, N, N, 2] p_j - p_i; origins, steps
-    [L, 2] cell offsets. Returns lo, hi [B, N, L] float64 (+-inf when unbounded or empty).
+    alpha, beta [B, N, N, L] (broadcastable; beta must not be -0.0). Returns lo, hi [B, N, L]
+    float64, +-inf when unbounded, NaN when nothing is claimed on that side.
     """
-    gap2 = np.einsum("bijk,bijk->bij", gap_m, gap_m)  # [B, N, N]
-    alpha0 = 2.0 * np.einsum("bik,bijk->bij", u0_m, gap_m) - gap2  # [B, N, N]
-    beta = (2.0 * cell_m) * (gap_m @ steps.T.astype(np.float64))  # [B, N, N, L]
-    alpha = alpha0[..., None]
-    if np.any(origins):
-        alpha = alpha + (2.0 * cell_m) * (gap_m @ origins.T.astype(np.float64))
-    flat = beta == 0
     with np.errstate(divide="ignore", invalid="ignore"):
-        root = -alpha / np.where(flat, 1.0, beta)  # [B, N, N, L]
-    lo = np.where(beta > 0, np.floor(root) + 1.0, np.inf)
-    lo[flat & (alpha > 0)] = -np.inf
-    hi = np.where(beta < 0, np.ceil(root) - 1.0, -np.inf)
-    return lo.min(axis=2), hi.max(axis=2)  # [B, N, L] each
+        root = -alpha / beta  # beta == 0: -inf (claims all), +inf (none) or NaN (none)
+    lo = np.fmin.reduce(np.where(beta >= 0, root, np.inf), axis=2)  # [B, N, L]
+    hi = np.fmax.reduce(np.where(beta < 0, root, -np.inf), axis=2)
+    return np.floor(lo) + 1.0, np.ceil(hi) - 1.0
+
+
+def _pair_geometry(pos_m: np.ndarray, agent: np.ndarray, cell_m: float):
+    """Terms of ``alpha`` for every ordered pair (i, j), all [B, N, N].
+
+    Returns g_x, g_y (p_j - p_i) and alpha0 = 2 u0.g - |g|^2, u0 = centre of i's cell - p_i.
+    """
+    u0_m = (agent + 0.5) * cell_m - pos_m  # [B, N, 2]
+    gx = pos_m[:, None, :, 0] - pos_m[:, :, None, 0]  # [B, N, N]
+    gy = pos_m[:, None, :, 1] - pos_m[:, :, None, 1]
+    alpha0 = gx * (2.0 * u0_m[..., 0, None] - gx) + gy * (2.0 * u0_m[..., 1, None] - gy)
+    return gx, gy, alpha0
 
 
 class ExplorationMap:
@@ -200,26 +202,29 @@ class ExplorationMap:
 
     # ----------------------------------------------------------------- tables
     def _build_view_tables(self) -> None:
-        """Index tables for the features: padded remembered grid, ray offsets, sector weights.
+        """Index tables for update and features, built once.
 
         The remembered grid is padded by l_m cells of True on every side (outside D counts as
-        explored), so a window around any agent cell is a plain slice with no bounds test.
+        explored), so every cell in view of any agent is read with no bounds test. Rays are
+        gathered as [l, B, N, 8] so their mean is l vector additions.
         """
-        lm = self.visual_cells
+        b, n, lm = self.num_envs, self.num_agents, self.visual_cells
+        self._env_base = (np.arange(b) * self.num_cells)[:, None, None]  # [B, 1, 1]
         self._pad_w = self.nx + 2 * lm
         self._pad_h = self.ny + 2 * lm
-        planes = self.num_envs if self._comm2_m2 is None else self.num_envs * self.num_agents
+        planes = b if self._comm2_m2 is None else b * n
         self._rem_pad = np.ones((planes, self._pad_h, self._pad_w), dtype=bool)
         self._rem_inner = self._rem_pad[:, lm : lm + self.ny, lm : lm + self.nx]
+        plane = np.arange(b)[:, None] if self._comm2_m2 is None else np.arange(b * n).reshape(b, n)
+        self._plane = np.broadcast_to(plane, (b, n))  # [B, N] plane of agent i's view
         k = np.arange(1, lm + 1)
-        ray = RAY_STEPS[:, None, :] * k[None, :, None]  # [8, l, 2]
-        self._ray_flat = (ray[..., 1] * self._pad_w + ray[..., 0]).reshape(-1)  # [8 l]
-        self._ray_k = k.astype(np.float64)  # [l]
+        self._ray_flat = (k[:, None] * (RAY_STEPS[:, 1] * self._pad_w + RAY_STEPS[:, 0]))[
+            :, None, None, :
+        ]  # [l, 1, 1, 8] offsets in the padded plane
+        self._ray_k = k.astype(np.float64)[:, None, None, None]  # [l, 1, 1, 1]
         self._sector_w = sector_weights(lm)  # [(2l+1)^2, 8]
-        side = 2 * lm + 1
-        self._row_origins = np.stack([np.zeros(side, int), np.arange(-lm, lm + 1)], axis=1)
-        self._row_steps = np.tile([1, 0], (side, 1))
-        self._row_dx = np.arange(-lm, lm + 1, dtype=np.float64)  # [2l+1]
+        self._row_dy = np.arange(-lm, lm + 1, dtype=np.float64)  # [2l+1] window rows
+        self._row_dx = self._row_dy  # [2l+1] window columns
 
     # ------------------------------------------------------------------ state
     @property
@@ -246,7 +251,8 @@ class ExplorationMap:
         return np.broadcast_to(np.asarray(t, dtype=np.int64), (self.num_envs,))
 
     def _check_pos(self, pos_m: np.ndarray) -> np.ndarray:
-        pos = np.asarray(pos_m, dtype=np.float64)
+        """Positions as float64 [B, N, 2]; ``+ 0.0`` turns -0.0 into 0.0 (see pre-allocation)."""
+        pos = np.asarray(pos_m, dtype=np.float64) + 0.0
         if pos.shape != (self.num_envs, self.num_agents, 2):
             raise ValueError(
                 f"pos_m has shape {pos.shape}, expected [B, N, 2] = "
@@ -299,37 +305,41 @@ class ExplorationMap:
         t = self._steps(t)
         b, n, c = self.num_envs, self.num_agents, self.num_cells
         flat, hit = self._sonar_cells(pos_m)  # [B, N, S]
-        env_cell = flat + (np.arange(b) * c)[:, None, None]  # [B, N, S] into the raveled [B, C]
-        t_cell = np.broadcast_to(t[:, None, None], hit.shape)
-        explorers = np.bincount(env_cell[hit], minlength=b * c)  # [B C] AUVs per cell this step
-        share = np.zeros(hit.shape)
-        share[hit] = 1.0 / explorers[env_cell[hit]]
-        remembered = np.zeros(hit.shape, dtype=bool)
-        remembered[hit] = self._record(
-            self.shared_last_visit.reshape(-1),
-            self.shared_count.reshape(-1),
-            env_cell[hit],
-            t_cell[hit],
+        s = flat.shape[-1]
+        where = np.flatnonzero(hit)  # [H] explorations (agent, cell) this step
+        cell = (flat + self._env_base).reshape(-1)[where]  # [H] into the raveled [B, C]
+        t_hit = t[where // (n * s)]  # [H]
+        explorers = np.bincount(cell, minlength=b * c)[cell]  # [H] AUVs exploring that cell
+        share = 1.0 / explorers
+        remembered = self._record(
+            self.shared_last_visit.reshape(-1), self.shared_count.reshape(-1), cell, t_hit
         )
-        revisited = np.where(remembered, share, 0.0).sum(axis=-1)  # [B, N]
-        new = share.sum(axis=-1) - revisited
+        agent = where // s  # [H] flat (env, agent) index
+        revisited = np.bincount(agent, weights=share * remembered, minlength=b * n)
+        new = np.bincount(agent, weights=share, minlength=b * n) - revisited
         if self._comm2_m2 is not None:
-            own = flat + (np.arange(b * n) * c).reshape(b, n, 1)  # [B, N, S] into raveled [B, N, C]
-            self._record(self.last_visit.reshape(-1), self.count.reshape(-1), own[hit], t_cell[hit])
+            own = (cell - (where // (n * s)) * c) + agent * c  # [H] into the raveled [B, N, C]
+            self._record(self.last_visit.reshape(-1), self.count.reshape(-1), own, t_hit)
             self._merge_neighbours(pos_m)
-        return new, revisited
+        return new.reshape(b, n), revisited.reshape(b, n)
 
     def _merge_neighbours(self, pos_m: np.ndarray) -> None:
         """Each agent takes, per cell, the latest record among itself and its neighbours in range.
 
         Records are packed into one int64 key (last_visit high, count low) so the lexicographic
-        "later visit, then larger count" is a single masked max over the neighbour axis.
+        "later visit, then larger count" is one masked max over the neighbour axis, reduced from a
+        broadcast view (no [B, N, N, C] copy).
         """
+        b, n, c = self.count.shape
         gap = pos_m[:, :, None, :] - pos_m[:, None, :, :]  # [B, N, N, 2]
         near = np.einsum("bijk,bijk->bij", gap, gap) <= self._comm2_m2  # [B, N, N], diagonal True
         key = (self.last_visit.astype(np.int64) << _COUNT_BITS) | self.count  # [B, N, C]
-        lowest = np.iinfo(np.int64).min
-        merged = np.where(near[..., None], key[:, None, :, :], lowest).max(axis=2)  # [B, N, C]
+        merged = np.maximum.reduce(
+            np.broadcast_to(key[:, None, :, :], (b, n, n, c)),
+            axis=2,
+            where=near[..., None],
+            initial=np.iinfo(np.int64).min,
+        )  # [B, N, C]
         self.last_visit[...] = merged >> _COUNT_BITS
         self.count[...] = merged & ((1 << _COUNT_BITS) - 1)
 
@@ -356,9 +366,9 @@ class ExplorationMap:
         over the whole grid and from plain squared distances: it is not on the hot path.
         """
         pos_m = self._check_pos(pos_m)
-        b, n = self.num_envs, self.num_agents
-        last = self.last_visit.reshape(b, -1, self.ny, self.nx)  # [B, N or 1, ny, nx]
-        seen = np.broadcast_to(last > self._threshold(t)[:, None, None, None], (b, n, self.ny, self.nx))
+        b, n, shape = self.num_envs, self.num_agents, (self.ny, self.nx)
+        last = self.last_visit.reshape(b, -1, *shape)  # [B, N or 1, ny, nx]
+        seen = np.broadcast_to(last > self._threshold(t)[:, None, None, None], (b, n, *shape))
         if self.cfg.preallocate and n > 1:
             x_m = (np.arange(self.nx) + 0.5) * self.cell_m
             y_m = (np.arange(self.ny) + 0.5) * self.cell_m
@@ -371,49 +381,48 @@ class ExplorationMap:
     def features(self, pos_m: np.ndarray, t: np.ndarray) -> np.ndarray:
         """[B, N, 8] float32 in [0, 1]: per direction, the fraction of explored cells in view."""
         pos_m = self._check_pos(pos_m)
-        b, n = self.num_envs, self.num_agents
         threshold = self._threshold(t)
+        if self._comm2_m2 is not None:
+            threshold = np.repeat(threshold, self.num_agents)
         last = self.last_visit.reshape(-1, self.ny, self.nx)  # [planes, ny, nx]
-        plane_thr = threshold if self._comm2_m2 is None else np.repeat(threshold, n)
-        np.greater(last, plane_thr[:, None, None], out=self._rem_inner)
+        np.greater(last, threshold[:, None, None], out=self._rem_inner)
         agent = self.agent_cells(pos_m)  # [B, N, 2]
-        if self._comm2_m2 is None:
-            plane = np.broadcast_to(np.arange(b)[:, None], (b, n))
-        else:
-            plane = np.arange(b * n).reshape(b, n)
-        lm = self.visual_cells
+        pair = None
+        if self.cfg.preallocate and self.num_agents > 1:
+            pair = _pair_geometry(pos_m, agent, self.cell_m)
         if self.cfg.features == "rays":
-            return self._ray_features(pos_m, agent, plane)
-        side = 2 * lm + 1
+            return self._ray_features(agent, pair)
+        return self._sector_features(agent, pair)
+
+    def _ray_features(self, agent: np.ndarray, pair) -> np.ndarray:
+        """The 8 ray means: e at k * step_d, k = 1..l_m, in each agent's view. [B, N, 8]."""
+        lm = self.visual_cells
+        base = (self._plane * self._pad_h + agent[..., 1] + lm) * self._pad_w + agent[..., 0] + lm
+        seen = np.take(self._rem_pad.reshape(-1), base[..., None] + self._ray_flat)  # [l, B, N, 8]
+        if pair is not None:
+            gx, gy, alpha0 = pair
+            # Directions 0..3 are lines through the agent with s = k; 4..7 the same lines, s = -k.
+            beta = (2.0 * self.cell_m) * np.stack([gx, gx + gy, gy, gy - gx], axis=-1)
+            lo, hi = _claimed_half_lines(alpha0[..., None], beta)  # [B, N, 4]
+            lower = np.concatenate([lo, -hi], axis=-1)  # [B, N, 8]: claimed where k >= lower
+            upper = np.concatenate([hi, -lo], axis=-1)  # or where k <= upper
+            k = self._ray_k
+            seen |= k >= lower
+            seen |= k <= upper
+        counts = seen.sum(axis=0, dtype=np.uint8 if lm < 256 else np.int64)  # [B, N, 8]
+        return counts.astype(np.float32) / np.float32(lm)
+
+    def _sector_features(self, agent: np.ndarray, pair) -> np.ndarray:
+        """The 8 sector means over the (2 l_m + 1)^2 window of each agent's view. [B, N, 8]."""
+        b, n, side = self.num_envs, self.num_agents, 2 * self.visual_cells + 1
         windows = np.lib.stride_tricks.sliding_window_view(self._rem_pad, (side, side), (1, 2))
-        seen = windows[plane, agent[..., 1], agent[..., 0]]  # [B, N, side, side]
-        if self.cfg.preallocate and n > 1:
-            lo, hi = self._bounds(pos_m, agent, self._row_origins, self._row_steps)  # [B, N, side]
-            dx = self._row_dx
-            seen = seen | (dx >= lo[..., None]) | (dx <= hi[..., None])
+        seen = windows[self._plane, agent[..., 1], agent[..., 0]]  # [B, N, side, side]
+        if pair is not None:
+            gx, gy, alpha0 = pair
+            # Window row dy is the line (0, dy) + s * (1, 0), s = dx.
+            alpha = alpha0[..., None] + (2.0 * self.cell_m) * gy[..., None] * self._row_dy
+            lo, hi = _claimed_half_lines(alpha, (2.0 * self.cell_m) * gx[..., None])  # [B, N, side]
+            seen |= self._row_dx >= lo[..., None]
+            seen |= self._row_dx <= hi[..., None]
         explored = seen.reshape(b * n, side * side).astype(np.float32)
         return (explored @ self._sector_w).reshape(b, n, NUM_DIRECTIONS)
-
-    def _ray_features(self, pos_m: np.ndarray, agent: np.ndarray, plane: np.ndarray) -> np.ndarray:
-        """The 8 ray means: e gathered at k * step_d, k = 1..l_m, in each agent's view."""
-        b, n, lm = self.num_envs, self.num_agents, self.visual_cells
-        base = (plane * self._pad_h + agent[..., 1] + lm) * self._pad_w + agent[..., 0] + lm
-        idx = base[..., None] + self._ray_flat  # [B, N, 8 l]
-        seen = self._rem_pad.reshape(-1)[idx].reshape(b, n, NUM_DIRECTIONS, lm)
-        if self.cfg.preallocate and n > 1:
-            half = NUM_DIRECTIONS // 2
-            origins = np.zeros((half, 2), dtype=np.int64)
-            lo, hi = self._bounds(pos_m, agent, origins, RAY_STEPS[:half])  # [B, N, 4]
-            k = self._ray_k
-            forward = (k >= lo[..., None]) | (k <= hi[..., None])  # [B, N, 4, l]
-            backward = (-k >= lo[..., None]) | (-k <= hi[..., None])
-            seen = seen | np.concatenate([forward, backward], axis=2)
-        return seen.mean(axis=-1, dtype=np.float32)  # [B, N, 8]
-
-    def _bounds(
-        self, pos_m: np.ndarray, agent: np.ndarray, origins: np.ndarray, steps: np.ndarray
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """Pre-allocation bounds along lines from each agent's cell (see ``_nearer_bounds``)."""
-        u0_m = (agent + 0.5) * self.cell_m - pos_m  # [B, N, 2]
-        gap_m = pos_m[:, None, :, :] - pos_m[:, :, None, :]  # [B, N, N, 2]: p_j - p_i
-        return _nearer_bounds(u0_m, gap_m, origins, steps, self.cell_m)

@@ -79,6 +79,7 @@ class World:
         self.pos_m = np.zeros((b, n, 2))  # true AUV positions
         self.observed_m = np.zeros((b, n, 2))  # noisy positions the AUVs know
         self.target_m = np.zeros((b, 2))  # true target position
+        self.target_start_m = np.zeros((b, 2))  # where the current episode's target started
         self.t = np.zeros(b, dtype=np.int64)  # steps taken in the current episode
         self.episode_id = np.arange(b, dtype=np.int64)
         self.episodes_started = np.zeros(b, dtype=np.int64)
@@ -105,6 +106,7 @@ class World:
         u = rng.uniform(self.seed, ids, rng.EPISODE, 0, 8)  # [K, 8]; columns 4.. for drift
         start_m = u[:, 0:2] * self.area_m
         self.target_m[env] = start_m
+        self.target_start_m[env] = start_m
         self.pos_m[env] = self._starts_m
         self.t[env] = 0
         self.beam_start_rad[env] = (
@@ -189,6 +191,7 @@ class World:
             "detection_step": np.where(found, t_next, -1),
             "search_time": np.where(found, t_next, self.max_steps),
             "episode_id": self.episode_id.copy(),
+            "target_start_m": self.target_start_m.copy(),
             "steps": t_next.copy(),
             "wall_bump": wall_bump,
             "collision": cancelled,
