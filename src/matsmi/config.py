@@ -187,6 +187,10 @@ class DriftConfig:
     """CSV of the user's own tracks (track_id,time_s,x_m,y_m or track_id,time_s,lon,lat)."""
     library: str | None = None
     """A track library file (``matsmi data build-library``); None = the shipped Barents library."""
+    window_steps: int = 400
+    """Length of every library window in steps, the span its speed is scaled over; an episode
+    longer than this continues at the window's mean velocity. Independent of max_steps, so a
+    different time limit leaves the tracks of an episode set unchanged."""
     window_stride_s: float = 3_600.0
     """Spacing of the start times of library windows cut from each track, seconds."""
     min_window_speed_mps: float = 0.02
@@ -240,6 +244,7 @@ class DriftConfig:
             self.target_speed,
             "drift=synthetic needs a target_speed in m/s",
         )
+        _positive_int("window_steps", self.window_steps)
         _positive("window_stride_s", self.window_stride_s)
         _positive("min_window_speed_mps", self.min_window_speed_mps)
         for name in ("field_center_m", "wind_mps"):

@@ -1,9 +1,7 @@
-# A tiny world for tests and smoke runs: 6 km square, 2 AUVs, short episodes.
+# A tiny world for tests and smoke runs: a 6 km square, the four corner AUVs, short episodes.
 name: tiny
 env:
   area_m: 6000.0
-  num_agents: 2
-  start_positions_m: [[0.0, 0.0], [6000.0, 6000.0]]
   max_steps: 40
 drift:
   drift: library

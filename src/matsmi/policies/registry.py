@@ -16,7 +16,23 @@ def _random(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
     return RandomHeading(num_envs, e.num_agents, e.area_m, e.max_speed_mps * e.step_s, seed)
 
 
-PLANNERS: dict[str, Callable[[ScenarioConfig, int, int], Policy]] = {"random": _random}
+def _spiral(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
+    from matsmi.policies.spiral import Spiral
+
+    return Spiral(config, num_envs, seed)
+
+
+def _sweep(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
+    from matsmi.policies.sweep import Sweep
+
+    return Sweep(config, num_envs, seed)
+
+
+PLANNERS: dict[str, Callable[[ScenarioConfig, int, int], Policy]] = {
+    "random": _random,
+    "spiral": _spiral,
+    "sweep": _sweep,
+}
 
 
 def planner_names() -> list[str]:

@@ -5,10 +5,11 @@ translation. Three models, all batched over environments:
 
 - ``library`` (default): windows of real drifter tracks (the shipped Barents Sea library, a
   user's library, or a user's CSV via ``tracks``). Each track is resampled to the step by linear
-  interpolation and cut into windows of ``max_steps`` steps starting every ``window_stride_s``;
-  each window is scaled so its mean speed (path length / duration) equals ``target_speed``
-  (``None`` keeps the native speed). An episode picks a window uniformly, rotates it by a uniform
-  angle and places its start at the target's start. A track shorter than one window yields one
+  interpolation and cut into windows of ``window_steps`` (400) steps starting every
+  ``window_stride_s``; each window is scaled so its mean speed (path length / duration) equals
+  ``target_speed`` (``None`` keeps the native speed); past its end (``max_steps`` >
+  ``window_steps``) the target continues at the window's mean velocity. An episode picks a
+  window uniformly, rotates it by a uniform angle and places its start at the target's start. A track shorter than one window yields one
   window that continues past the track's end at the track's mean (net) velocity. Windows
   slower than ``min_window_speed_mps`` on average are skipped (stationary stretches cannot be
   scaled to a speed class).
@@ -82,11 +83,17 @@ def cut_windows(
     step_s: float,
     num_steps: int,
     stride_s: float,
+    scaled_steps: int | None = None,
     target_speed: float | None,
     min_speed_mps: float,
 ) -> Windows:
-    """Cut, resample and scale windows of ``num_steps`` steps from every track."""
-    length = num_steps + 1
+    """Cut, resample and scale windows of ``num_steps`` steps from every track.
+
+    Windows are cut ``scaled_steps`` long (default ``num_steps``) and scaled over that span;
+    if ``num_steps`` is longer they continue at the window's mean (net) velocity.
+    """
+    scaled_steps = num_steps if scaled_steps is None else scaled_steps
+    length = scaled_steps + 1
     stride = max(1, round(stride_s / step_s))
     windows, owners, starts, speeds = [], [], [], []
     for k, (time_s, xy_m) in enumerate(zip(tracks.time_s, tracks.xy_m, strict=True)):
@@ -106,7 +113,10 @@ def cut_windows(
             if speed < min_speed_mps:
                 continue
             scale = 1.0 if target_speed is None else target_speed / speed
-            windows.append((window - window[0]) * scale)
+            window = (window - window[0]) * scale
+            if num_steps > scaled_steps:
+                window = _extend(window, num_steps + 1, window[-1] / scaled_steps)
+            windows.append(window)
             owners.append(k)
             starts.append(start * step_s)
             speeds.append(speed)
@@ -144,13 +154,14 @@ class LibraryDrift:
         self.windows = cut_windows(
             tracks,
             step_s=e.step_s,
-            num_steps=e.max_steps,
+            num_steps=max(d.window_steps, e.max_steps),
+            scaled_steps=d.window_steps,
             stride_s=d.window_stride_s,
             target_speed=d.target_speed,
             min_speed_mps=d.min_window_speed_mps,
         )
         self.seed = seed
-        self.num_steps = e.max_steps
+        self.num_steps = max(d.window_steps, e.max_steps)
         self.window = np.zeros(num_envs, dtype=np.int64)  # [B]
         self.cos = np.ones(num_envs)  # [B]
         self.sin = np.zeros(num_envs)  # [B]
