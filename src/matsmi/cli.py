@@ -260,14 +260,14 @@ def render_cmd(
     episode: Annotated[int, typer.Option(help="Which episode of the set to draw.", min=0)] = 0,
 ) -> None:
     """Draw one episode like the paper's Figures 5-7: paths, swept areas, target track."""
-    from matsmi.evaluation.evaluate import build_policy
+    from matsmi.evaluation.evaluate import build_policy, scenario_for
     from matsmi.evaluation.rollout import record_episode
     from matsmi.render import draw_episode, save_gif, save_png
     from matsmi.sim.world import World
 
     if out.suffix not in (".png", ".gif"):
         raise ConfigError(f"--out {str(out)!r} is not allowed: the file must end in .png or .gif")
-    config = resolve(scenario, sets, target_speed, tracks)
+    config = scenario_for(policy, resolve(scenario, sets, target_speed, tracks))
     world = World(config, num_envs=1, seed=seed)
     actor = build_policy(policy, config, world, seed)
     auv, target, info = record_episode(world, actor, seed, episode)
@@ -299,6 +299,78 @@ def render_cmd(
         stride = max(1, steps // 60)
         save_gif([frame(k) for k in [*range(0, steps, stride), steps]], out)
     typer.echo(f"wrote {out}: {name}, {outcome}")
+
+
+@app.command("train")
+def train_cmd(
+    algo: Annotated[str, typer.Option(help="matsmi (coords + map features) or maddpg (coords).")],
+    run_dir: Annotated[
+        Path, typer.Option(help="Run directory: config, metrics.csv, tb/, checkpoints.")
+    ],
+    target_speed: SpeedOpt = None,
+    episodes: Annotated[
+        int | None, typer.Option(help="Training episodes (default 10 000, the paper's).", min=1)
+    ] = None,
+    seed: Annotated[
+        int | None, typer.Option(help="Seed of everything in the run (default 0).", min=0)
+    ] = None,
+    num_envs: Annotated[
+        int | None, typer.Option(help="Environments stepped together (default 32).", min=1)
+    ] = None,
+    resume: Annotated[
+        bool, typer.Option(help="Continue the run in --run-dir from its last checkpoint.")
+    ] = False,
+    scenario: ScenarioOpt = "paper",
+    sets: SetOpt = None,
+    tracks: TracksOpt = None,
+    train_sets: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--train-set",
+            help="Override a training hyperparameter, key=value (see docs/training.md); repeatable.",
+        ),
+    ] = None,
+) -> None:
+    """Train MADDPG or MATSMI (paper Algorithm 1) with a resumable run directory."""
+    from matsmi.config import make_train_config
+    from matsmi.rl.maddpg import NonFiniteLoss
+    from matsmi.rl.train import train
+
+    values: dict[str, Any] = dict(parse_override(s) for s in train_sets or [])
+    values["algo"] = algo
+    for key, value in (("episodes", episodes), ("seed", seed), ("num_envs", num_envs)):
+        if value is not None:
+            values[key] = value
+    train_cfg = make_train_config(**values)
+    config = resolve(scenario, sets, target_speed, tracks)
+    try:
+        trainer = train(train_cfg, config, run_dir, resume=resume)
+    except NonFiniteLoss as exc:
+        raise ConfigError(f"{exc}; the last good checkpoint in {str(run_dir)!r} is intact") from exc
+    assr, ast = trainer.rolling()
+    typer.echo(
+        f"trained {train_cfg.algo} for {trainer.episode} episodes: last-100 ASSR {assr:.1%}, "
+        f"AST {ast:.1f}; run in {run_dir}"
+    )
+
+
+@app.command("plot")
+def plot_cmd(
+    run_dirs: Annotated[
+        list[Path],
+        typer.Argument(
+            help="Training run directories (several seeds of one setting are shaded together)."
+        ),
+    ],
+    out: Annotated[Path, typer.Option(help="Directory for the figures.")] = Path("out/plots"),
+    window: Annotated[int, typer.Option(help="Rolling window in episodes.", min=1)] = 100,
+) -> None:
+    """Draw the paper's Figure 3 (ASSR, AST, reward vs episodes) and Figure 4 (MATSMI vs MADDPG)."""
+    from matsmi.plots import plot_learning_curves
+
+    paths = plot_learning_curves(run_dirs, out, window)
+    for path in paths:
+        typer.echo(f"wrote {path}")
 
 
 @data_app.command("build-library")

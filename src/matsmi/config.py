@@ -482,3 +482,132 @@ def parse_override(text: str) -> tuple[str, Any]:
     except yaml.YAMLError as exc:
         raise ConfigError(f"override {text!r}: value is not valid YAML: {exc}") from exc
     return key.strip(), value
+
+
+ALGOS = ("matsmi", "maddpg")
+ACTOR_OTHER_ACTIONS = ("buffer", "current")
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """MADDPG / MATSMI hyperparameters (paper §2.3, §3.2.2, §3.4; Lowe et al. 2017).
+
+    Each default says where it comes from: "MADDPG" = the original paper and code (Lowe et al.,
+    NeurIPS 2017), "paper" = the MATSMI paper, "ours" = our tuning in this world.
+    """
+
+    algo: str = "matsmi"
+    """``matsmi`` (actors and critics also see the 8 map features) or ``maddpg`` (coordinates)."""
+    episodes: int = 10_000
+    """Training episodes (paper §4.2: 10 000)."""
+    seed: int = 0
+    """Seeds the world's episodes, the networks, the replay sampling and the exploration noise."""
+    num_envs: int = 32
+    """Environments stepped together to gather experience (ours: throughput on 2 cores)."""
+    hidden: int = 64
+    """Units in each of the two hidden layers of actors and critics (MADDPG: 64)."""
+    actor_lr: float = 1e-3
+    """Adam learning rate of the actors (ours; MADDPG used 1e-2 on the particle tasks)."""
+    critic_lr: float = 1e-3
+    """Adam learning rate of the critics (ours; MADDPG used 1e-2)."""
+    gamma: float = 0.95
+    """Discount (MADDPG: 0.95)."""
+    tau: float = 0.01
+    """Soft target update rate (MADDPG: 0.01)."""
+    batch_size: int = 1024
+    """Minibatch of transitions per update (MADDPG: 1024)."""
+    buffer_size: int = 100_000
+    """Replay capacity in transitions (ours: about 400 episodes, keeps checkpoints small)."""
+    learning_starts: int = 5_000
+    """Transitions gathered before the first update (ours)."""
+    updates_per_step: float = 0.5
+    """Learner updates per world step of num_envs environments (ours)."""
+    noise_start: float = 0.5
+    """Std of the Gaussian exploration noise on actions at the start (ours)."""
+    noise_end: float = 0.05
+    """Std of the exploration noise at the end of the schedule (ours)."""
+    noise_decay_episodes: int = 5_000
+    """Episodes over which the noise std falls linearly from start to end (ours)."""
+    max_grad_norm: float = 0.5
+    """Gradient-norm clip of each agent's actor and critic (MADDPG: 0.5)."""
+    actor_reg: float = 1e-3
+    """Penalty on the squared actor pre-activations, keeps tanh out of saturation (MADDPG)."""
+    reward_scale: float = 0.1
+    """Rewards are multiplied by this before learning (ours: detection pays 100-200)."""
+    actor_other_actions: str = "buffer"
+    """Eq. 5: the other agents' actions in the actor update, from the replay ``buffer``
+    (original MADDPG) or from their ``current`` policies."""
+    eval_every: int = 500
+    """Episodes between evaluations of the noise-free policy on a fixed episode set."""
+    eval_episodes: int = 100
+    """Episodes of that fixed evaluation set."""
+    eval_seed: int = 1_000_003
+    """Seed of the fixed evaluation set (distinct from training seeds)."""
+    checkpoint_every: int = 250
+    """Episodes between checkpoints (written atomically)."""
+
+    def __post_init__(self) -> None:
+        _choice("algo", self.algo, ALGOS)
+        _choice("actor_other_actions", self.actor_other_actions, ACTOR_OTHER_ACTIONS)
+        for name in (
+            "episodes",
+            "num_envs",
+            "hidden",
+            "batch_size",
+            "buffer_size",
+            "noise_decay_episodes",
+            "eval_every",
+            "eval_episodes",
+            "checkpoint_every",
+        ):
+            _positive_int(name, getattr(self, name))
+        _require(
+            isinstance(self.seed, int) and not isinstance(self.seed, bool) and self.seed >= 0,
+            "seed",
+            self.seed,
+            "must be an integer >= 0",
+        )
+        _require(
+            isinstance(self.learning_starts, int) and self.learning_starts >= 0,
+            "learning_starts",
+            self.learning_starts,
+            "must be an integer >= 0",
+        )
+        for name in ("actor_lr", "critic_lr", "reward_scale", "max_grad_norm"):
+            _positive(name, getattr(self, name))
+        _non_negative("updates_per_step", self.updates_per_step)
+        _non_negative("noise_start", self.noise_start)
+        _non_negative("noise_end", self.noise_end)
+        _non_negative("actor_reg", self.actor_reg)
+        _require(
+            isinstance(self.gamma, (int, float)) and 0 <= self.gamma < 1,
+            "gamma",
+            self.gamma,
+            "must be in [0, 1)",
+        )
+        _require(
+            isinstance(self.tau, (int, float)) and 0 <= self.tau <= 1,
+            "tau",
+            self.tau,
+            "must be in [0, 1]",
+        )
+
+    def observation(self) -> str:
+        """The world observation this algorithm needs."""
+        return "matsmi" if self.algo == "matsmi" else "coords"
+
+
+def make_train_config(**values: Any) -> TrainConfig:
+    """A TrainConfig from keyword values, refusing unknown keys with the list of known ones."""
+    known = {f.name for f in fields(TrainConfig)}
+    unknown = sorted(set(values) - known)
+    if unknown:
+        raise ConfigError(
+            f"unknown training key {unknown[0]!r}; known keys: {', '.join(sorted(known))}"
+        )
+    floats = {f.name for f in fields(TrainConfig) if f.type in ("float", float)}
+    coerced = {
+        k: float(v) if k in floats and isinstance(v, int) and not isinstance(v, bool) else v
+        for k, v in values.items()
+    }
+    return TrainConfig(**coerced)

@@ -75,3 +75,123 @@ def results_table(
             f"{s['ast']:.1f} [{alo:.1f}, {ahi:.1f}] | {success} | {_pct(s['failures_left_area'])} | {ref} |"
         )
     return "\n".join(lines) + "\n"
+
+
+def _rolling(values: np.ndarray, window: int) -> np.ndarray:
+    """Trailing mean over ``window`` episodes (shorter at the start)."""
+    csum = np.cumsum(np.insert(values.astype(np.float64), 0, 0.0))
+    idx = np.arange(1, len(values) + 1)
+    lo = np.maximum(idx - window, 0)
+    return (csum[idx] - csum[lo]) / (idx - lo)
+
+
+def read_run(run_dir: Path) -> tuple[str, dict[str, np.ndarray]]:
+    """(label, columns) of a run's metrics.csv; the label is algo and target speed."""
+    import csv
+
+    import yaml
+
+    config = yaml.safe_load((Path(run_dir) / "config.yaml").read_text())
+    speed = config["scenario"]["drift"]["target_speed"]
+    label = f"{config['train']['algo'].upper()} {speed if speed is not None else 'native'} m/s"
+    with (Path(run_dir) / "metrics.csv").open() as fh:
+        rows = list(csv.DictReader(fh))
+    columns = {
+        k: np.array([float(r[k]) for r in rows])
+        for k in ("episode", "success", "search_time", "return")
+    }
+    return label, columns
+
+
+def _group(run_dirs: Sequence[Path], window: int) -> dict[str, dict[str, np.ndarray]]:
+    """label -> rolling curves [S, E] over the S seeds of that setting (truncated to the shortest)."""
+    groups: dict[str, list[dict[str, np.ndarray]]] = {}
+    for run_dir in run_dirs:
+        label, cols = read_run(run_dir)
+        groups.setdefault(label, []).append(
+            {
+                "assr": _rolling(cols["success"], window),
+                "ast": _rolling(cols["search_time"], window),
+                "return": _rolling(cols["return"], window),
+            }
+        )
+    out = {}
+    for label, runs in groups.items():
+        length = min(len(r["assr"]) for r in runs)
+        out[label] = {k: np.stack([r[k][:length] for r in runs]) for k in ("assr", "ast", "return")}
+    return out
+
+
+def _band(ax, curves: np.ndarray, label: str, colour=None) -> None:
+    """Mean over seeds, shaded between the lowest and highest seed."""
+    x = np.arange(1, curves.shape[1] + 1)
+    mean = curves.mean(axis=0)
+    (line,) = ax.plot(
+        x,
+        mean,
+        lw=1.4,
+        label=f"{label} ({curves.shape[0]} seed{'s' * (curves.shape[0] > 1)})",
+        color=colour,
+    )
+    if curves.shape[0] > 1:
+        ax.fill_between(
+            x, curves.min(axis=0), curves.max(axis=0), alpha=0.2, color=line.get_color()
+        )
+
+
+def plot_learning_curves(run_dirs: Sequence[Path], out: Path, window: int = 100) -> list[Path]:
+    """Figure 3 (ASSR, AST, reward against episodes) and, with both algorithms, Figure 4."""
+    groups = _group(run_dirs, window)
+    out.mkdir(parents=True, exist_ok=True)
+    fig, canvas = _figure(12.0, 3.6)
+    axes = [fig.add_subplot(1, 3, k + 1) for k in range(3)]
+    for label, curves in groups.items():
+        for ax, key in zip(axes, ("assr", "ast", "return"), strict=True):
+            _band(ax, curves[key], label)
+    for ax, title in zip(
+        axes,
+        (
+            f"(a) ASSR, rolling {window}",
+            f"(b) AST (steps), rolling {window}",
+            f"(c) episode reward, rolling {window}",
+        ),
+        strict=True,
+    ):
+        ax.set_title(title, fontsize=9)
+        ax.set_xlabel("episode")
+        ax.grid(alpha=0.3)
+    axes[0].set_ylim(0, 1)
+    axes[0].legend(fontsize=7)
+    fig.tight_layout()
+    paths = [out / "fig3_learning_curves.png"]
+    canvas.print_png(str(paths[0]))
+    algos = {label.split()[0] for label in groups}
+    if {"MATSMI", "MADDPG"} <= algos:
+        fig, canvas = _figure(9.0, 3.6)
+        axes = [fig.add_subplot(1, 2, k + 1) for k in range(2)]
+        for label, curves in groups.items():
+            for ax, key in zip(axes, ("assr", "ast"), strict=True):
+                _band(ax, curves[key], label)
+        axes[0].set_title(f"ASSR, rolling {window}", fontsize=9)
+        axes[1].set_title(f"AST (steps), rolling {window}", fontsize=9)
+        for ax in axes:
+            ax.set_xlabel("episode")
+            ax.grid(alpha=0.3)
+        axes[0].set_ylim(0, 1)
+        axes[0].legend(fontsize=7)
+        fig.tight_layout()
+        paths.append(out / "fig4_matsmi_vs_maddpg.png")
+        canvas.print_png(str(paths[-1]))
+    return paths
+
+
+def episodes_to_fraction(curve: np.ndarray, fraction: float = 0.95, tail: int = 500) -> int | None:
+    """First episode at which a rolling curve reaches ``fraction`` of its final level.
+
+    The final level is the mean of the last ``tail`` episodes (paper §4.3's convergence).
+    """
+    final = float(curve[-tail:].mean())
+    if final <= 0:
+        return None
+    hit = np.flatnonzero(curve >= fraction * final)
+    return int(hit[0]) + 1 if hit.size else None

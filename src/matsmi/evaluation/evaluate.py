@@ -53,12 +53,27 @@ def build_policy(spec: str, config: ScenarioConfig, world: World, seed: int) -> 
         from matsmi.policies.oracle import Oracle
 
         return Oracle(world)
-    path = Path(spec)
-    if path.is_dir():
+    if is_learned(spec):
         from matsmi.policies.learned import load_policy
 
-        return load_policy(path, config, world.num_envs)
+        return load_policy(spec, config)
     return make_policy(spec, config, world.num_envs, seed)
+
+
+def is_learned(spec: str) -> bool:
+    """A trained run directory or a shipped pretrained policy name."""
+    from matsmi.policies.learned import PRETRAINED
+
+    return spec in PRETRAINED or Path(spec).is_dir()
+
+
+def scenario_for(spec: str, config: ScenarioConfig) -> ScenarioConfig:
+    """The scenario a policy must be evaluated in: a learned one needs its own observation."""
+    if is_learned(spec):
+        from matsmi.policies.learned import policy_scenario
+
+        return policy_scenario(spec, config)
+    return config
 
 
 def evaluate(
@@ -71,6 +86,7 @@ def evaluate(
     on_episode: Callable[[int], None] | None = None,
 ) -> Evaluation:
     """Run ``spec`` on episodes 0..episodes-1 of ``seed`` and summarise them."""
+    config = scenario_for(spec, config)
     world = World(config, num_envs=num_envs or min(episodes, 1000), seed=seed)
     policy = build_policy(spec, config, world, seed)
     records = run_episodes(world, policy, episodes, seed, on_episode=on_episode)

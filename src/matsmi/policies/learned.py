@@ -1,0 +1,102 @@
+"""Trained actors behind the Policy interface: a run directory or a shipped pretrained policy.
+
+A run directory holds ``policy.pt`` (the actors and the run's full config). The shipped
+policies live in ``matsmi/pretrained/{algo}-{speed}mps.pt`` and are named
+``matsmi-pretrained`` / ``maddpg-pretrained``: the file matching the scenario's target speed is
+used. The evaluation world must give the actors the observation they were trained on, so
+:func:`policy_scenario` puts the run's observation and map settings into the scenario.
+"""
+
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from matsmi.config import ScenarioConfig
+from matsmi.errors import ConfigError, DataError
+
+PRETRAINED = ("matsmi-pretrained", "maddpg-pretrained")
+
+
+def pretrained_path(name: str, target_speed: float | None) -> Path:
+    """The shipped policy file for ``name`` at this target speed."""
+    algo = name.removesuffix("-pretrained")
+    folder = Path(str(resources.files("matsmi") / "pretrained"))
+    available = sorted(p.stem for p in folder.glob(f"{algo}-*mps.pt"))
+    speed = "native" if target_speed is None else f"{target_speed:g}"
+    path = folder / f"{algo}-{speed}mps.pt"
+    if not path.is_file():
+        raise ConfigError(
+            f"no pretrained {algo} policy for target speed {speed} m/s; shipped: "
+            f"{', '.join(available) or 'none'}"
+        )
+    return path
+
+
+def policy_file(spec: str, target_speed: float | None) -> Path:
+    """``policy.pt`` of a run directory, or a shipped pretrained file."""
+    if spec in PRETRAINED:
+        return pretrained_path(spec, target_speed)
+    path = Path(spec) / "policy.pt"
+    if not path.is_file():
+        raise DataError(f"{spec!r} is not a trained run: it has no policy.pt")
+    return path
+
+
+def _load(path: Path) -> dict:
+    try:
+        return torch.load(path, weights_only=False)
+    except Exception as exc:
+        raise DataError(
+            f"policy file {str(path)!r} cannot be read ({type(exc).__name__}: {exc})"
+        ) from exc
+
+
+def policy_scenario(spec: str, config: ScenarioConfig) -> ScenarioConfig:
+    """``config`` with the observation and map settings the trained actors expect."""
+    saved = _load(policy_file(spec, config.drift.target_speed))["config"]["scenario"]
+    env, cmap = saved["env"], saved["map"]
+    if env["num_agents"] != config.env.num_agents:
+        raise ConfigError(
+            f"policy {spec!r} was trained for num_agents={env['num_agents']}, "
+            f"the scenario has {config.env.num_agents}"
+        )
+    return config.replace(
+        observation=env["observation"],
+        observe_step_fraction=env["observe_step_fraction"],
+        **{f"map.{k}": v for k, v in cmap.items()},
+    )
+
+
+class LearnedPolicy:
+    """Noise-free trained actors: act(obs [B, N, D]) -> [B, N, 2]."""
+
+    def __init__(self, actors, name: str) -> None:
+        self.actors = actors
+        self.name = name
+
+    def reset(self, mask: np.ndarray) -> None:
+        """Actors are memoryless: nothing to reset."""
+
+    @torch.no_grad()
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        action, _ = self.actors(torch.as_tensor(observations, dtype=torch.float32).transpose(0, 1))
+        return action.transpose(0, 1).numpy()
+
+
+def load_policy(spec: str, config: ScenarioConfig) -> LearnedPolicy:
+    """Load the actors of a run directory or a pretrained name."""
+    from matsmi.rl.networks import Actors
+    from matsmi.rl.train import run_configs_from_dict
+
+    state = _load(policy_file(spec, config.drift.target_speed))
+    train_cfg, scenario = run_configs_from_dict(state["config"])
+    obs_dim = state["actors"]["net.weights.0"].shape[1]
+    actors = Actors(scenario.env.num_agents, obs_dim, train_cfg.hidden)
+    actors.load_state_dict(state["actors"])
+    actors.eval()
+    name = spec if spec in PRETRAINED else f"{train_cfg.algo} ({Path(spec).name})"
+    return LearnedPolicy(actors, name)

@@ -1,0 +1,1 @@
+"""MADDPG and MATSMI learners (PyTorch): networks, replay, the update, and training."""
