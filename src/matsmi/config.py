@@ -517,7 +517,7 @@ class TrainConfig:
     batch_size: int = 1024
     """Minibatch of transitions per update (MADDPG: 1024)."""
     buffer_size: int = 100_000
-    """Replay capacity in transitions (ours: about 400 episodes, keeps checkpoints small)."""
+    """Replay capacity in transitions (ours: the last 1 000-2 000 episodes here; keeps checkpoints small)."""
     learning_starts: int = 5_000
     """Transitions gathered before the first update (ours)."""
     updates_per_step: float = 0.5
