@@ -1,8 +1,9 @@
 """Timing of the exploration map's hot path: ``update`` + ``features`` per step (paper §3.2.1).
 
 Prints milliseconds per call (best of several repeats) at B = 1024 environments, N = 4 AUVs, for
-the 20 x 20 and 40 x 40 grids, rays and sectors, with and without a modem range. Never asserted
-in the tests; run ``.venv/bin/python benchmarks/bench_exploration.py``.
+the 20 x 20 and 40 x 40 grids, rays and sectors, with and without a modem range. Two clocks: wall
+time, and this thread's CPU time, which other processes on a shared machine disturb far less.
+Never asserted in the tests; run ``.venv/bin/python benchmarks/bench_exploration.py``.
 """
 
 from __future__ import annotations
@@ -16,15 +17,16 @@ from matsmi.config import MapConfig
 from matsmi.sim.exploration import ExplorationMap
 
 
-def time_calls(fn, calls: int, repeats: int) -> float:
-    """Best mean time of ``calls`` calls over ``repeats`` repeats, in milliseconds."""
-    best = np.inf
+def time_calls(fn, calls: int, repeats: int) -> tuple[float, float]:
+    """Best mean (wall, thread CPU) time of ``calls`` calls over ``repeats`` repeats, in ms."""
+    best_wall = best_cpu = np.inf
     for _ in range(repeats):
-        start = time.perf_counter()
+        wall, cpu = time.perf_counter(), time.thread_time()
         for _ in range(calls):
             fn()
-        best = min(best, (time.perf_counter() - start) / calls)
-    return 1e3 * best
+        best_wall = min(best_wall, (time.perf_counter() - wall) / calls)
+        best_cpu = min(best_cpu, (time.thread_time() - cpu) / calls)
+    return 1e3 * best_wall, 1e3 * best_cpu
 
 
 def bench(side: int, mode: str, comm_range_m: float | None, num_envs: int, calls: int) -> dict:
@@ -45,7 +47,7 @@ def bench(side: int, mode: str, comm_range_m: float | None, num_envs: int, calls
         m.update(pos_m, t)
         m.features(pos_m, t)
 
-    repeats = 7
+    repeats = 11
     return {
         "update": time_calls(lambda: m.update(pos_m, t), calls, repeats),
         "features": time_calls(lambda: m.features(pos_m, t), calls, repeats),
@@ -58,17 +60,17 @@ def main() -> None:
     parser.add_argument("--num-envs", type=int, default=1024)
     parser.add_argument("--calls", type=int, default=20)
     args = parser.parse_args()
-    print(f"B={args.num_envs}, N=4, ms per call (best of 7 x {args.calls} calls)")
-    print(f"{'grid':>7} {'features':>8} {'comm':>6} {'update':>8} {'features':>9} {'both':>7}")
+    print(f"B={args.num_envs}, N=4, ms per call, wall / CPU (best of 11 x {args.calls} calls)")
+    print(f"{'grid':>7} {'features':>8} {'comm':>5} {'update':>13} {'features':>13} {'both':>13}")
     for side in (20, 40):
         for mode in ("rays", "sectors"):
             for comm in (None, 5_000.0):
                 r = bench(side, mode, comm, args.num_envs, args.calls)
                 label = "-" if comm is None else f"{comm / 1000:g}km"
-                print(
-                    f"{side:>3}x{side:<3} {mode:>8} {label:>6} "
-                    f"{r['update']:8.3f} {r['features']:9.3f} {r['both']:7.3f}"
+                cells = " ".join(
+                    f"{r[k][0]:6.2f}/{r[k][1]:<6.2f}" for k in ("update", "features", "both")
                 )
+                print(f"{side:>3}x{side:<3} {mode:>8} {label:>5} {cells}")
 
 
 if __name__ == "__main__":

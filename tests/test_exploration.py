@@ -17,7 +17,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from matsmi.config import MapConfig
-from matsmi.sim.exploration import NEVER, RAY_STEPS, ExplorationMap, sector_weights, sonar_stencil
+from matsmi.sim.exploration import NEVER, RAY_STEPS, ExplorationMap, sector_groups, sonar_reach
 
 
 class Reference:
@@ -40,7 +40,8 @@ class Reference:
 
     @staticmethod
     def dist2(a, b):
-        return (a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2
+        dx, dy = a[0] - b[0], a[1] - b[1]
+        return dx * dx + dy * dy
 
     def value(self, last, count, c, t):
         return count[c] if t - last[c] < self.cfg.map_memory_steps else 0
@@ -96,7 +97,10 @@ class Reference:
     def values(self, t):
         cells = range(self.nx * self.ny)
         return np.array(
-            [[self.value(self.last[b], self.count[b], c, t[b]) for c in cells] for b in range(self.B)]
+            [
+                [self.value(self.last[b], self.count[b], c, t[b]) for c in cells]
+                for b in range(self.B)
+            ]
         )
 
     def explored(self, b, i, ix, iy, pos, t):
@@ -175,6 +179,8 @@ CASES = [
     (6, 8, 1000.0, 1000.0, 3, 2, "rays", False, 4000.0),
     (7, 12, 500.0, 800.0, 3, 3, "rays", True, None),
     (8, 12, 500.0, 1000.0, 3, 3, "sectors", True, 2000.0),
+    (9, 6.5, 1000.0, 1000.0, 3, 3, "rays", True, None),  # 6.5 km: the last cells poke out of D
+    (10, 6.5, 1000.0, 900.0, 3, 2, "sectors", True, 3000.0),
 ]
 
 
@@ -214,10 +220,49 @@ def test_matches_reference_over_random_trajectories(seed, side, cell, rng_m, B, 
             np.testing.assert_array_equal(fast.last_visit, np.array(slow.own_last))
             np.testing.assert_array_equal(fast.count, np.array(slow.own_count))
         np.testing.assert_array_equal(fast.values(t), slow.values(t.tolist()))
+        view = fast.explored_view(pos, t)  # [B, N, ny, nx]
+        ref_view = [
+            [
+                [
+                    [slow.explored(b, i, ix, iy, pos.tolist(), t.tolist()) for ix in range(fast.nx)]
+                    for iy in range(fast.ny)
+                ]
+                for i in range(N)
+            ]
+            for b in range(B)
+        ]
+        np.testing.assert_array_equal(view, np.array(ref_view, dtype=bool))
         feats = fast.features(pos, t)
         assert feats.shape == (B, N, 8)
         assert feats.dtype == np.float32
         np.testing.assert_allclose(feats, slow.features(pos.tolist(), t.tolist()), atol=1e-6)
+
+
+@given(
+    seed=st.integers(0, 2**16),
+    mode=st.sampled_from(["rays", "sectors"]),
+    comm=st.sampled_from([None, 2000.0]),
+    lattice=st.sampled_from([0.0, 250.0, 500.0]),
+)
+def test_preallocation_of_crowded_agents_matches_reference(seed, mode, comm, lattice):
+    """Agents within a few cells of each other: the other agent may be nearer to my own cell's
+    centre than I am, so claims reach into every direction, including right next to me."""
+    rng = np.random.default_rng(seed)
+    B, N, area_m = 3, 4, 7000.0
+    cfg = MapConfig(map_memory_steps=3, visual_cells=3, features=mode, comm_range_m=comm)
+    fast = ExplorationMap(cfg, area_m=area_m, sonar_range_m=600.0, num_envs=B, num_agents=N)
+    slow = Reference(cfg, area_m, 600.0, B, N)
+    centre = rng.uniform(1500.0, area_m - 1500.0, size=(B, 1, 2))
+    for t in (1, 2, 3):
+        pos = np.clip(centre + rng.uniform(-1500.0, 1500.0, size=(B, N, 2)), 0.0, area_m)
+        if lattice:
+            pos = np.round(pos / lattice) * lattice
+        ts = np.full(B, t)
+        fast.update(pos, ts)
+        slow.update(pos.tolist(), ts.tolist())
+        np.testing.assert_allclose(
+            fast.features(pos, ts), slow.features(pos.tolist(), ts.tolist()), atol=1e-6
+        )
 
 
 def test_values_and_features_later_than_the_last_update_follow_memory():
@@ -306,6 +351,20 @@ def test_two_auvs_split_the_grid_with_a_tie_column():
     assert no_pre.explored_view(pos, t).sum() == 0
 
 
+def test_negative_zero_coordinates_change_nothing():
+    # Agents level with each other (beta = 0 on some lines) at x = +0.0 or -0.0.
+    for mode in ("rays", "sectors"):
+        m = make(area_m=4000.0, num_agents=3, visual_cells=3, features=mode)
+        plus = pos_of((0.0, 500.0), (0.0, 2500.0), (1500.0, 0.0))
+        minus = pos_of((-0.0, 500.0), (0.0, 2500.0), (1500.0, -0.0))
+        t = np.array([0])
+        np.testing.assert_array_equal(m.features(plus, t), m.features(minus, t))
+        slow = Reference(m.cfg, 4000.0, 1000.0, 1, 3)
+        np.testing.assert_allclose(
+            m.features(minus, t), slow.features(minus.tolist(), [0]), atol=1e-6
+        )
+
+
 def test_value_returns_to_zero_exactly_t_m_steps_after_the_last_exploration():
     t_m = 5
     m = make(num_agents=1, map_memory_steps=t_m)
@@ -390,23 +449,27 @@ def test_reset_clears_only_the_masked_environments():
 # ------------------------------------------------------------------------------ tables
 def test_every_offset_belongs_to_exactly_one_sector():
     for lm in (1, 3, 10):
-        w = sector_weights(lm)
+        order, starts, sizes = sector_groups(lm)
         side = 2 * lm + 1
-        assert w.shape == (side * side, 8)
-        assert ((w > 0).sum(axis=1) == 1).sum() == side * side - 1
-        assert (w[lm * side + lm] == 0).all()
-        np.testing.assert_allclose(w.sum(axis=0), 1.0, rtol=1e-6)
+        centre = lm * side + lm
+        assert sorted(order.tolist()) == [c for c in range(side * side) if c != centre]
+        assert sizes.sum() == side * side - 1 and (sizes > 0).all()
+        assert starts.tolist() == np.concatenate([[0], np.cumsum(sizes)[:-1]]).tolist()
+        # The square is symmetric under quarter turns: axis sectors alike, diagonal ones alike.
+        assert len(set(sizes[0::2].tolist())) == 1 and len(set(sizes[1::2].tolist())) == 1
 
 
-def test_sonar_stencil_covers_every_reachable_cell():
-    for range_m, cell_m in ((1000.0, 1000.0), (700.0, 1000.0), (1500.0, 500.0)):
-        stencil = {tuple(o) for o in sonar_stencil(range_m, cell_m).tolist()}
-        for f in np.random.default_rng(0).random((300, 2)).tolist() + [[0, 0], [1, 1], [0, 1]]:
+def test_sonar_reach_covers_every_reachable_cell():
+    for range_m, cell_m in ((1000.0, 1000.0), (700.0, 1000.0), (1500.0, 500.0), (499.0, 1000.0)):
+        reach = sonar_reach(range_m, cell_m)
+        corners = [[0, 0], [1, 1], [0, 1], [0.5, 0.5]]
+        for f in np.random.default_rng(0).random((300, 2)).tolist() + corners:
             for dx in range(-6, 7):
                 for dy in range(-6, 7):
                     gap = ((dx + 0.5 - f[0]) * cell_m, (dy + 0.5 - f[1]) * cell_m)
                     if gap[0] ** 2 + gap[1] ** 2 <= range_m**2:
-                        assert (dx, dy) in stencil
+                        assert max(abs(dx), abs(dy)) <= reach
+    assert sonar_reach(1000.0, 1000.0) == 1 and sonar_reach(1000.0, 500.0) == 2
 
 
 # ---------------------------------------------------------------------------- properties

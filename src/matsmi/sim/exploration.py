@@ -64,7 +64,8 @@ Communication (``comm_range_m``, off by default)
     there is one shared map ([B, C]).
 
 Everything is batched over B environments and N agents with no Python loop over either; index
-tables (sonar stencil, ray and sector offsets) are built once in ``__init__``.
+tables (sonar reach, ray offsets, sector groups) are built once in ``__init__``. Measured costs
+are printed by ``benchmarks/bench_exploration.py``.
 """
 
 from __future__ import annotations
@@ -84,6 +85,9 @@ RAY_STEPS = np.array([(1, 0), (1, 1), (0, 1), (-1, 1), (-1, 0), (-1, -1), (0, -1
 """Unit cell step (dx, dy) of direction d = 0..7, at 45° * d from the x axis."""
 
 _COUNT_BITS = 32
+_COUNT_MASK = (1 << _COUNT_BITS) - 1
+NEVER_KEY = NEVER << _COUNT_BITS
+"""Packed record (last_visit, count) = (NEVER, 0) of a per-agent map cell never explored."""
 
 
 def grid_cells(area_m: float, cell_m: float) -> int:
@@ -91,20 +95,14 @@ def grid_cells(area_m: float, cell_m: float) -> int:
     return max(1, math.ceil(area_m / cell_m - 1e-9))
 
 
-def sonar_stencil(sonar_range_m: float, cell_m: float) -> np.ndarray:
-    """Cell offsets [S, 2] whose centre can be within sonar range of a point in the AUV's cell.
+def sonar_reach(sonar_range_m: float, cell_m: float) -> int:
+    """Cells h, per axis, from an AUV's cell to the farthest cell its sonar can explore.
 
-    A point anywhere in its cell (fraction f in [0, 1] per axis) is at least max(0, |d| - 1/2)
-    cells from the centre of the cell d cells away; offsets whose nearest possible distance exceeds
-    the range are dropped. The exact test against the true position is made every step.
+    A point anywhere in its cell is at least max(0, |d| - 1/2) cells, per axis, from the centre
+    of the cell d cells away, so only |d| <= range / cell + 1/2 can be in range. The exact test
+    against the true position is made every step on the (2 h + 1)^2 square of candidates.
     """
-    reach = int(math.ceil(sonar_range_m / cell_m + 0.5)) + 1
-    d = np.arange(-reach, reach + 1)
-    dx, dy = np.meshgrid(d, d, indexing="xy")
-    gap_x = np.maximum(0.0, np.abs(dx) - 0.5) * cell_m
-    gap_y = np.maximum(0.0, np.abs(dy) - 0.5) * cell_m
-    keep = gap_x**2 + gap_y**2 <= sonar_range_m**2 * (1 + 1e-9)
-    return np.stack([dx[keep], dy[keep]], axis=1)  # [S, 2]
+    return math.floor(sonar_range_m / cell_m + 0.5 + 1e-9)
 
 
 def sector_of(dx: np.ndarray, dy: np.ndarray) -> np.ndarray:
@@ -113,21 +111,28 @@ def sector_of(dx: np.ndarray, dy: np.ndarray) -> np.ndarray:
     return np.floor(angle / (2 * np.pi / NUM_DIRECTIONS)).astype(np.int64) % NUM_DIRECTIONS
 
 
-def sector_weights(visual_cells: int) -> np.ndarray:
-    """[(2 l + 1)^2, 8] float32 weights: 1/|sector| for each cell of the square, 0 for the centre.
+def sector_groups(visual_cells: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The (2 l + 1)^2 window's cells grouped by sector, for summing e per sector.
 
-    Rows follow the window layout (row = dy + l, column = dx + l, row-major), so a flattened 0/1
-    window times these weights gives the 8 sector means in one matrix product.
+    Window cells are numbered row-major (row = dy + l, column = dx + l). Returns ``order``
+    [(2l+1)^2 - 1], the cell numbers sorted by sector with the agent's own cell left out;
+    ``starts`` [8], where each sector begins in ``order``; ``sizes`` [8], its number of cells.
     """
-    side = 2 * visual_cells + 1
-    d = np.arange(-visual_cells, visual_cells + 1)
+    lm = visual_cells
+    d = np.arange(-lm, lm + 1)
     dx, dy = np.meshgrid(d, d, indexing="xy")  # [side, side]: row = dy, column = dx
     sector = sector_of(dx, dy).reshape(-1)
-    weights = np.zeros((side * side, NUM_DIRECTIONS))
-    weights[np.arange(side * side), sector] = 1.0
-    weights[visual_cells * side + visual_cells] = 0.0  # the agent's own cell
-    weights /= weights.sum(axis=0, keepdims=True)
-    return weights.astype(np.float32)
+    sector[lm * (2 * lm + 1) + lm] = -1  # the agent's own cell
+    order = np.argsort(sector, kind="stable")[1:]  # the single -1 sorts first
+    sizes = np.bincount(sector[order], minlength=NUM_DIRECTIONS)
+    starts = np.concatenate([[0], np.cumsum(sizes)[:-1]])
+    return order, starts, sizes
+
+
+def _read_only(array: np.ndarray) -> np.ndarray:
+    """The array, flagged read-only (a decoded copy: writing to it would change nothing)."""
+    array.flags.writeable = False
+    return array
 
 
 def _claimed_half_lines(alpha: np.ndarray, beta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -137,29 +142,52 @@ def _claimed_half_lines(alpha: np.ndarray, beta: np.ndarray) -> tuple[np.ndarray
     vector from p_i to a cell centre and g = p_j - p_i, ``|u|^2 - |u - g|^2 = 2 u.g - |g|^2`` is
     affine in s, ``alpha + beta * s``, and positive exactly where j is strictly nearer than i
     (pre-allocation, §3.2.1; a tie gives 0 and claims nothing). So each other agent claims a
-    half-line of s and all of them together claim ``{s >= lo} | {s <= hi}``: the work is per line,
-    [B, N, N, lines], not per cell. Agent j = i has alpha = beta = 0 (root NaN): it claims nothing.
+    half-line, s > -alpha/beta (beta > 0) or s < -alpha/beta (beta < 0), and all of them together
+    claim ``{s >= lo} | {s <= hi}``: the work is per line, not per cell. An agent j on top of i
+    has alpha = beta = 0 (ratio NaN): a tie everywhere, it claims nothing.
 
-    alpha, beta [B, N, N, L] (broadcastable; beta must not be -0.0). Returns lo, hi [B, N, L]
-    float64, +-inf when unbounded, NaN when nothing is claimed on that side.
+    alpha, beta [N - 1, L, N_i, B] (broadcastable): the other agents j lead, so the reduction
+    over them is a few vector operations. beta == 0 (j level with the line) gives ratio +-inf, claiming all or nothing;
+    division and copysign agree on the sign of a zero, so -0.0 lands on the same answer. Returns lo, hi [L, N_i, B] float64 integers
+    or +-inf (+inf / -inf: nothing claimed on that side).
     """
     with np.errstate(divide="ignore", invalid="ignore"):
-        root = -alpha / beta  # beta == 0: -inf (claims all), +inf (none) or NaN (none)
-    lo = np.fmin.reduce(np.where(beta >= 0, root, np.inf), axis=2)  # [B, N, L]
-    hi = np.fmax.reduce(np.where(beta < 0, root, -np.inf), axis=2)
-    return np.floor(lo) + 1.0, np.ceil(hi) - 1.0
+        ratio = alpha / beta  # beta == 0: +inf (claims all), -inf (none) or NaN (none)
+    # side = +inf where beta >= 0, -inf where beta < 0: min / max with it keeps the ratios of one
+    # side and sends the others out of the reduction (a NaN stays NaN, which fmax / fmin skip).
+    side = np.copysign(np.inf, beta)
+    from_ratio = np.fmax.reduce(np.minimum(ratio, side), axis=0, initial=-np.inf)  # beta >= 0
+    upto_ratio = np.fmin.reduce(np.maximum(ratio, side), axis=0, initial=np.inf)  # beta < 0
+    return 1.0 - np.ceil(from_ratio), -1.0 - np.floor(upto_ratio)  # [L, N_i, B] each
 
 
-def _pair_geometry(pos_m: np.ndarray, agent: np.ndarray, cell_m: float):
-    """Terms of ``alpha`` for every ordered pair (i, j), all [B, N, N].
+def _pair_geometry(pos_t: np.ndarray, agent_t: np.ndarray, others: np.ndarray, cell_m: float):
+    """Terms of ``alpha`` and ``beta`` for agent i and each other agent j: [N - 1, 1, N_i, B].
 
-    Returns g_x, g_y (p_j - p_i) and alpha0 = 2 u0.g - |g|^2, u0 = centre of i's cell - p_i.
+    pos_t, agent_t [2, N, B]: positions and agent cells with the batch axis last, so that every
+    operation here and in ``_claimed_half_lines`` runs over B contiguous values (a short inner
+    axis such as N = 4 makes numpy several times slower). ``others`` [N - 1, N]: row r holds the
+    r-th agent other than i. Returns 2 cell g_x, 2 cell g_y (g = p_j - p_i) and
+    alpha0 = 2 u0.g - |g|^2 with u0 = centre of i's own cell - p_i; the unit axis is for lines.
     """
-    u0_m = (agent + 0.5) * cell_m - pos_m  # [B, N, 2]
-    gx = pos_m[:, None, :, 0] - pos_m[:, :, None, 0]  # [B, N, N]
-    gy = pos_m[:, None, :, 1] - pos_m[:, :, None, 1]
-    alpha0 = gx * (2.0 * u0_m[..., 0, None] - gx) + gy * (2.0 * u0_m[..., 1, None] - gy)
-    return gx, gy, alpha0
+    u0 = (agent_t + 0.5) * cell_m - pos_t  # [2, N_i, B]
+    g = (pos_t[:, others] - pos_t[:, None])[:, :, None]  # [2, N - 1, 1, N_i, B]
+    alpha0 = g[0] * (2.0 * u0[0] - g[0]) + g[1] * (2.0 * u0[1] - g[1])
+    g *= 2.0 * cell_m
+    return g[0], g[1], alpha0
+
+
+def _claim_table(visual_cells: int) -> np.ndarray:
+    """[(2l+3)^2, 2l+1] bool rows ``(dx >= lo) | (dx <= hi)`` for every clipped (lo, hi) pair.
+
+    Looking a window row's claimed cells up by code is several times faster than comparing
+    every cell of every row (sector features).
+    """
+    lm = visual_cells
+    ends = np.arange(-lm - 1, lm + 2)  # [2l+3] clipped lo or hi
+    dx = np.arange(-lm, lm + 1)
+    rows = (dx >= ends[:, None, None]) | (dx <= ends[None, :, None])  # [lo, hi, dx]
+    return rows.reshape(-1, 2 * lm + 1)
 
 
 class ExplorationMap:
@@ -167,7 +195,10 @@ class ExplorationMap:
 
     ``last_visit`` and ``count`` are the maps the agents see: [B, C] shared, or [B, N, C] (one per
     agent) with ``comm_range_m``. ``shared_last_visit`` / ``shared_count`` are always the true team
-    map [B, C] (the same arrays when there is no communication limit).
+    map [B, C] (the same arrays when there is no communication limit). With ``comm_range_m`` the
+    per-agent maps are stored packed, one int64 ``last_visit << 32 | count`` per cell, so that
+    recording and merging touch one array; ``last_visit`` and ``count`` are then read-only
+    decoded copies.
     """
 
     def __init__(
@@ -190,69 +221,91 @@ class ExplorationMap:
         self.sonar_range_m = float(sonar_range_m)
         self._range2_m2 = self.sonar_range_m**2
         self._comm2_m2 = None if cfg.comm_range_m is None else float(cfg.comm_range_m) ** 2
-        self._stencil = sonar_stencil(self.sonar_range_m, self.cell_m)  # [S, 2]
+        reach = sonar_reach(self.sonar_range_m, self.cell_m)
+        self._reach = np.arange(-reach, reach + 1)[:, None, None]  # [2h+1, 1, 1] cell offsets
         b, n, c = self.num_envs, self.num_agents, self.num_cells
-        view_shape = (b, c) if self._comm2_m2 is None else (b, n, c)
-        self.last_visit = np.full(view_shape, NEVER, dtype=np.int32)
-        self.count = np.zeros(view_shape, dtype=np.int32)
+        self._last = np.full((b, c), NEVER, dtype=np.int32)  # the shared, true team map
+        self._count = np.zeros((b, c), dtype=np.int32)
         if self._comm2_m2 is not None:
-            self._shared_last = np.full((b, c), NEVER, dtype=np.int32)
-            self._shared_count = np.zeros((b, c), dtype=np.int32)
+            self._key = np.full((b, n, c), NEVER_KEY, dtype=np.int64)  # each agent's own map
         self._build_view_tables()
 
     # ----------------------------------------------------------------- tables
     def _build_view_tables(self) -> None:
-        """Index tables for update and features, built once.
+        """Index tables for the features, built once.
 
-        The remembered grid is padded by l_m cells of True on every side (outside D counts as
-        explored), so every cell in view of any agent is read with no bounds test. Rays are
-        gathered as [l, B, N, 8] so their mean is l vector additions.
+        Each ``features`` call first writes one remembered flag per cell of each view ("plane": the
+        shared map or one agent's own; bools, 4x less memory to gather from than the records).
+        Rays read it at flat offsets, gathered as [l, 8, N, B] so that every later operation runs
+        over long vectors and the mean is l vector additions. Sectors read a window of side
+        2 l_m + 1 from a copy padded by l_m cells of True on every side (outside D counts as
+        explored), so no bounds test is needed.
         """
         b, n, lm = self.num_envs, self.num_agents, self.visual_cells
-        self._env_base = (np.arange(b) * self.num_cells)[:, None, None]  # [B, 1, 1]
-        self._pad_w = self.nx + 2 * lm
-        self._pad_h = self.ny + 2 * lm
         planes = b if self._comm2_m2 is None else b * n
-        self._rem_pad = np.ones((planes, self._pad_h, self._pad_w), dtype=bool)
-        self._rem_inner = self._rem_pad[:, lm : lm + self.ny, lm : lm + self.nx]
         plane = np.arange(b)[:, None] if self._comm2_m2 is None else np.arange(b * n).reshape(b, n)
         self._plane = np.broadcast_to(plane, (b, n))  # [B, N] plane of agent i's view
+        if self.cfg.features == "rays":
+            self._rem = np.zeros((planes, self.ny, self.nx), dtype=bool)
+            self._rem_inner = self._rem
+            # Work buffers for the largest temporaries (reused: no fresh pages every call).
+            self._ray_idx = np.empty((lm, NUM_DIRECTIONS, n, b), dtype=np.intp)
+            self._ray_seen = np.empty((lm, NUM_DIRECTIONS, n, b), dtype=bool)
+            self._ray_claimed = np.empty((lm, NUM_DIRECTIONS, n, b), dtype=bool)
+        else:
+            self._rem = np.ones((planes, self.ny + 2 * lm, self.nx + 2 * lm), dtype=bool)
+            self._rem_inner = self._rem[:, lm : lm + self.ny, lm : lm + self.nx]
         k = np.arange(1, lm + 1)
-        self._ray_flat = (k[:, None] * (RAY_STEPS[:, 1] * self._pad_w + RAY_STEPS[:, 0]))[
-            :, None, None, :
-        ]  # [l, 1, 1, 8] offsets in the padded plane
-        self._ray_k = k.astype(np.float64)[:, None, None, None]  # [l, 1, 1, 1]
-        self._sector_w = sector_weights(lm)  # [(2l+1)^2, 8]
-        self._row_dy = np.arange(-lm, lm + 1, dtype=np.float64)  # [2l+1] window rows
-        self._row_dx = self._row_dy  # [2l+1] window columns
+        ray_flat = k[:, None] * (RAY_STEPS[:, 1] * self.nx + RAY_STEPS[:, 0])  # [l, 8]
+        self._ray_flat = ray_flat[:, :, None, None]  # [l, 8, 1, 1] offsets in a plane
+        self._ray_k = k.astype(np.int32)[:, None, None, None]  # [l, 1, 1, 1]
+        others = [[j for j in range(n) if j != i] for i in range(n)]
+        self._others = np.array(others, dtype=np.intp).reshape(n, n - 1).T  # [N - 1, N]
+        self._sector_order, self._sector_starts, sizes = sector_groups(lm)
+        self._sector_sizes = sizes.astype(np.float32)  # [8]
+        self._row_dy = np.arange(-lm, lm + 1, dtype=np.float64)[:, None, None]  # [rows, 1, 1]
+        self._claim_rows = _claim_table(lm)  # [(2l+3)^2, 2l+1]
 
     # ------------------------------------------------------------------ state
     @property
+    def last_visit(self) -> np.ndarray:
+        """[B, C] (or [B, N, C] with comm_range_m) int32 step of the last exploration, or NEVER."""
+        if self._comm2_m2 is None:
+            return self._last
+        return _read_only((self._key >> _COUNT_BITS).astype(np.int32))
+
+    @property
+    def count(self) -> np.ndarray:
+        """Same shape as ``last_visit``: explorations counted since the value was last zero."""
+        if self._comm2_m2 is None:
+            return self._count
+        return _read_only((self._key & _COUNT_MASK).astype(np.int32))
+
+    @property
     def shared_last_visit(self) -> np.ndarray:
         """[B, C] int32 last exploration step of the true team map."""
-        return self.last_visit if self._comm2_m2 is None else self._shared_last
+        return self._last
 
     @property
     def shared_count(self) -> np.ndarray:
         """[B, C] int32 exploration count of the true team map."""
-        return self.count if self._comm2_m2 is None else self._shared_count
+        return self._count
 
     def reset(self, env_mask: np.ndarray) -> None:
         """Clear the maps of the environments where ``env_mask`` [B] is True."""
         mask = np.asarray(env_mask, dtype=bool)
-        self.last_visit[mask] = NEVER
-        self.count[mask] = 0
+        self._last[mask] = NEVER
+        self._count[mask] = 0
         if self._comm2_m2 is not None:
-            self._shared_last[mask] = NEVER
-            self._shared_count[mask] = 0
+            self._key[mask] = NEVER_KEY
 
     def _steps(self, t: np.ndarray) -> np.ndarray:
         """The step per environment as int64 [B] (a scalar is broadcast)."""
         return np.broadcast_to(np.asarray(t, dtype=np.int64), (self.num_envs,))
 
     def _check_pos(self, pos_m: np.ndarray) -> np.ndarray:
-        """Positions as float64 [B, N, 2]; ``+ 0.0`` turns -0.0 into 0.0 (see pre-allocation)."""
-        pos = np.asarray(pos_m, dtype=np.float64) + 0.0
+        """Positions as float64 [B, N, 2], or a ValueError naming the expected shape."""
+        pos = np.asarray(pos_m, dtype=np.float64)
         if pos.shape != (self.num_envs, self.num_agents, 2):
             raise ValueError(
                 f"pos_m has shape {pos.shape}, expected [B, N, 2] = "
@@ -269,19 +322,24 @@ class ExplorationMap:
 
     # ----------------------------------------------------------------- update
     def _sonar_cells(self, pos_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Cells each AUV explores: flat indices [B, N, S] and a hit mask [B, N, S].
+        """Cells each AUV explores: flat indices [S, B, N] and a hit mask [S, B, N].
 
-        Hit = inside the grid and centre within range (squared distances, inclusive).
+        Hit = inside the grid and centre within range (squared distances, inclusive), over the
+        S = (2 h + 1)^2 candidate cells around the AUV's cell. Squared distances are separable,
+        dx^2 + dy^2, so each axis is done once on [2h+1, B, N] and the square is one broadcast
+        add; a candidate column or row off the grid gets dx^2 = inf and never hits.
         """
         agent = self.agent_cells(pos_m)  # [B, N, 2]
-        ix = agent[..., 0:1] + self._stencil[:, 0]  # [B, N, S]
-        iy = agent[..., 1:2] + self._stencil[:, 1]
-        dx_m = (ix + 0.5) * self.cell_m - pos_m[..., 0:1]
-        dy_m = (iy + 0.5) * self.cell_m - pos_m[..., 1:2]
-        hit = dx_m * dx_m + dy_m * dy_m <= self._range2_m2
-        hit &= (ix >= 0) & (ix < self.nx) & (iy >= 0) & (iy < self.ny)
-        flat = np.clip(iy, 0, self.ny - 1) * self.nx + np.clip(ix, 0, self.nx - 1)
-        return flat, hit
+        ix = agent[..., 0] + self._reach  # [2h+1, B, N]
+        iy = agent[..., 1] + self._reach
+        dx2 = ((ix + 0.5) * self.cell_m - pos_m[..., 0]) ** 2
+        dy2 = ((iy + 0.5) * self.cell_m - pos_m[..., 1]) ** 2
+        dx2[(ix < 0) | (ix >= self.nx)] = np.inf
+        dy2[(iy < 0) | (iy >= self.ny)] = np.inf
+        hit = dy2[:, None] + dx2 <= self._range2_m2  # [2h+1 (y), 2h+1 (x), B, N]
+        flat = np.clip(iy, 0, self.ny - 1)[:, None] * self.nx + np.clip(ix, 0, self.nx - 1)
+        s = hit.shape[0] * hit.shape[1]
+        return flat.reshape(s, *flat.shape[2:]), hit.reshape(s, *hit.shape[2:])
 
     def _record(
         self, last: np.ndarray, count: np.ndarray, idx: np.ndarray, t_idx: np.ndarray
@@ -304,44 +362,50 @@ class ExplorationMap:
         pos_m = self._check_pos(pos_m)
         t = self._steps(t)
         b, n, c = self.num_envs, self.num_agents, self.num_cells
-        flat, hit = self._sonar_cells(pos_m)  # [B, N, S]
-        s = flat.shape[-1]
-        where = np.flatnonzero(hit)  # [H] explorations (agent, cell) this step
-        cell = (flat + self._env_base).reshape(-1)[where]  # [H] into the raveled [B, C]
-        t_hit = t[where // (n * s)]  # [H]
-        explorers = np.bincount(cell, minlength=b * c)[cell]  # [H] AUVs exploring that cell
+        flat, hit = self._sonar_cells(pos_m)  # [S, B, N]
+        where = np.flatnonzero(hit)  # [H] explorations (stencil cell, env, agent) this step
+        env_agent = where % (b * n)  # [H] flat (env, agent) index
+        env = env_agent // n
+        cell = flat.reshape(-1)[where]  # [H] cell index in its map
+        shared = cell + env * c  # [H] into the raveled [B, C]
+        explorers = np.bincount(shared, minlength=b * c)[shared]  # [H] AUVs on that cell
         share = 1.0 / explorers
-        remembered = self._record(
-            self.shared_last_visit.reshape(-1), self.shared_count.reshape(-1), cell, t_hit
-        )
-        agent = where // s  # [H] flat (env, agent) index
-        revisited = np.bincount(agent, weights=share * remembered, minlength=b * n)
-        new = np.bincount(agent, weights=share, minlength=b * n) - revisited
+        remembered = self._record(self._last.reshape(-1), self._count.reshape(-1), shared, t[env])
+        new = np.bincount(env_agent, weights=share * ~remembered, minlength=b * n)
+        revisited = np.bincount(env_agent, weights=share * remembered, minlength=b * n)
         if self._comm2_m2 is not None:
-            own = (cell - (where // (n * s)) * c) + agent * c  # [H] into the raveled [B, N, C]
-            self._record(self.last_visit.reshape(-1), self.count.reshape(-1), own, t_hit)
+            own = cell + env_agent * c  # [H] into the raveled [B, N, C]
+            self._record_packed(own, t[env])
             self._merge_neighbours(pos_m)
         return new.reshape(b, n), revisited.reshape(b, n)
+
+    def _record_packed(self, idx: np.ndarray, t_idx: np.ndarray) -> None:
+        """``_record`` on the packed per-agent maps: flat cells ``idx`` of [B, N, C] at ``t_idx``.
+
+        A record is remembered iff its last_visit > t - t_m, i.e. its key exceeds the key of
+        (t - t_m, any count). Each agent's stencil cells are distinct: no duplicate indices.
+        """
+        key = self._key.reshape(-1)
+        old = key[idx]
+        remembered = old > (((t_idx - self.memory_steps) << _COUNT_BITS) | _COUNT_MASK)
+        key[idx] = (t_idx << _COUNT_BITS) | np.where(remembered, (old & _COUNT_MASK) + 1, 1)
 
     def _merge_neighbours(self, pos_m: np.ndarray) -> None:
         """Each agent takes, per cell, the latest record among itself and its neighbours in range.
 
-        Records are packed into one int64 key (last_visit high, count low) so the lexicographic
-        "later visit, then larger count" is one masked max over the neighbour axis, reduced from a
-        broadcast view (no [B, N, N, C] copy).
+        With records packed (last_visit high, count low) the lexicographic "later visit, then
+        larger count" is one masked max over the neighbour axis, reduced from a broadcast view
+        (no [B, N, N, C] copy). All agents read the maps as recorded this step: one hop per step.
         """
-        b, n, c = self.count.shape
+        b, n, c = self._key.shape
         gap = pos_m[:, :, None, :] - pos_m[:, None, :, :]  # [B, N, N, 2]
         near = np.einsum("bijk,bijk->bij", gap, gap) <= self._comm2_m2  # [B, N, N], diagonal True
-        key = (self.last_visit.astype(np.int64) << _COUNT_BITS) | self.count  # [B, N, C]
-        merged = np.maximum.reduce(
-            np.broadcast_to(key[:, None, :, :], (b, n, n, c)),
+        self._key = np.maximum.reduce(
+            np.broadcast_to(self._key[:, None, :, :], (b, n, n, c)),
             axis=2,
             where=near[..., None],
             initial=np.iinfo(np.int64).min,
         )  # [B, N, C]
-        self.last_visit[...] = merged >> _COUNT_BITS
-        self.count[...] = merged & ((1 << _COUNT_BITS) - 1)
 
     # ------------------------------------------------------------- read-outs
     def _threshold(self, t: np.ndarray) -> np.ndarray:
@@ -350,12 +414,12 @@ class ExplorationMap:
 
     def values(self, t: np.ndarray) -> np.ndarray:
         """[B, C] int32 remembered counts of the shared map (0 once t - last_visit >= t_m)."""
-        remembered = self.shared_last_visit > self._threshold(t)[:, None]
-        return np.where(remembered, self.shared_count, 0).astype(np.int32)
+        remembered = self._last > self._threshold(t)[:, None]
+        return np.where(remembered, self._count, 0).astype(np.int32)
 
     def recency(self, t: np.ndarray) -> np.ndarray:
         """[B, ny, nx] float32: 1 - (t - last_visit) / t_m where remembered, else 0 (rendering)."""
-        age = self._steps(t)[:, None] - self.shared_last_visit  # [B, C] int64
+        age = self._steps(t)[:, None] - self._last  # [B, C] int64
         fresh = np.where(age < self.memory_steps, 1.0 - age / self.memory_steps, 0.0)
         return fresh.astype(np.float32).reshape(self.num_envs, self.ny, self.nx)
 
@@ -381,48 +445,70 @@ class ExplorationMap:
     def features(self, pos_m: np.ndarray, t: np.ndarray) -> np.ndarray:
         """[B, N, 8] float32 in [0, 1]: per direction, the fraction of explored cells in view."""
         pos_m = self._check_pos(pos_m)
-        threshold = self._threshold(t)
-        if self._comm2_m2 is not None:
-            threshold = np.repeat(threshold, self.num_agents)
-        last = self.last_visit.reshape(-1, self.ny, self.nx)  # [planes, ny, nx]
-        np.greater(last, threshold[:, None, None], out=self._rem_inner)
-        agent = self.agent_cells(pos_m)  # [B, N, 2]
+        threshold = self._threshold(t)  # [B]
+        if self._comm2_m2 is None:
+            records = self._last  # [B, C]: remembered iff record > threshold
+        else:
+            records = self._key.reshape(-1, self.num_cells)  # [B N, C] packed
+            plane_threshold = np.repeat(threshold, self.num_agents).astype(np.int64)  # [B N]
+            threshold = (plane_threshold << _COUNT_BITS) | _COUNT_MASK  # beats any count
+        agent_t = np.ascontiguousarray(self.agent_cells(pos_m).transpose(2, 1, 0))  # [2, N, B]
         pair = None
         if self.cfg.preallocate and self.num_agents > 1:
-            pair = _pair_geometry(pos_m, agent, self.cell_m)
+            pos_t = np.ascontiguousarray(pos_m.transpose(2, 1, 0))  # [2, N, B]
+            pair = _pair_geometry(pos_t, agent_t, self._others, self.cell_m)
+        remembered = self._rem_inner  # [planes, ny, nx] view into the buffer the features read
+        np.greater(records.reshape(remembered.shape), threshold[:, None, None], out=remembered)
         if self.cfg.features == "rays":
-            return self._ray_features(agent, pair)
-        return self._sector_features(agent, pair)
+            return self._ray_features(agent_t, pair)
+        return self._sector_features(agent_t, pair)
 
-    def _ray_features(self, agent: np.ndarray, pair) -> np.ndarray:
-        """The 8 ray means: e at k * step_d, k = 1..l_m, in each agent's view. [B, N, 8]."""
-        lm = self.visual_cells
-        base = (self._plane * self._pad_h + agent[..., 1] + lm) * self._pad_w + agent[..., 0] + lm
-        seen = np.take(self._rem_pad.reshape(-1), base[..., None] + self._ray_flat)  # [l, B, N, 8]
+    def _ray_features(self, agent_t: np.ndarray, pair) -> np.ndarray:
+        """The 8 ray means: e at k * step_d, k = 1..l_m, in each agent's view. [B, N, 8].
+
+        A ray leaves the grid after ``room`` cells (the distance to the edge it heads for); from
+        k = room + 1 on its cells count as explored, which is one more "claimed from k on" bound
+        next to pre-allocation's, so off-grid reads (clipped, meaningless) are all overwritten.
+        """
+        lm, nx, ny = self.visual_cells, self.nx, self.ny
+        ax, ay = agent_t  # [N, B]
+        base = (self._plane.T * ny + ay) * nx + ax  # [N, B]
+        idx = np.add(base, self._ray_flat, out=self._ray_idx)  # [l, 8, N, B]
+        seen = np.take(self._rem.reshape(-1), idx, mode="clip", out=self._ray_seen)
+        room_x = np.take(np.stack([ax, np.full_like(ax, lm), nx - 1 - ax]), RAY_STEPS[:, 0] + 1, 0)
+        room_y = np.take(np.stack([ay, np.full_like(ay, lm), ny - 1 - ay]), RAY_STEPS[:, 1] + 1, 0)
+        lower = np.minimum(room_x, room_y) + 1.0  # [8, N, B]: off the grid from k = lower on
+        k = self._ray_k
         if pair is not None:
             gx, gy, alpha0 = pair
             # Directions 0..3 are lines through the agent with s = k; 4..7 the same lines, s = -k.
-            beta = (2.0 * self.cell_m) * np.stack([gx, gx + gy, gy, gy - gx], axis=-1)
-            lo, hi = _claimed_half_lines(alpha0[..., None], beta)  # [B, N, 4]
-            lower = np.concatenate([lo, -hi], axis=-1)  # [B, N, 8]: claimed where k >= lower
-            upper = np.concatenate([hi, -lo], axis=-1)  # or where k <= upper
-            k = self._ray_k
-            seen |= k >= lower
-            seen |= k <= upper
-        counts = seen.sum(axis=0, dtype=np.uint8 if lm < 256 else np.int64)  # [B, N, 8]
-        return counts.astype(np.float32) / np.float32(lm)
+            beta = np.concatenate([gx, gx + gy, gy, gy - gx], axis=1)  # [N - 1, 4, N_i, B]
+            lo, hi = _claimed_half_lines(alpha0, beta)  # [4, N, B]
+            lower = np.minimum(lower, np.concatenate([lo, -hi]))  # claimed from k on
+            upper = np.clip(np.concatenate([hi, -lo]), 0, lm + 1).astype(np.int32)
+            seen |= np.less_equal(k, upper, out=self._ray_claimed)  # claimed up to k
+        lower = np.clip(lower, 0, lm + 1).astype(np.int32)
+        seen |= np.greater_equal(k, lower, out=self._ray_claimed)
+        counts = seen.sum(axis=0, dtype=np.uint8 if lm < 256 else np.int64)  # [8, N, B]
+        means = counts.astype(np.float32) / np.float32(lm)
+        return np.ascontiguousarray(means.transpose(2, 1, 0))  # [B, N, 8]
 
-    def _sector_features(self, agent: np.ndarray, pair) -> np.ndarray:
+    def _sector_features(self, agent_t: np.ndarray, pair) -> np.ndarray:
         """The 8 sector means over the (2 l_m + 1)^2 window of each agent's view. [B, N, 8]."""
-        b, n, side = self.num_envs, self.num_agents, 2 * self.visual_cells + 1
-        windows = np.lib.stride_tricks.sliding_window_view(self._rem_pad, (side, side), (1, 2))
-        seen = windows[self._plane, agent[..., 1], agent[..., 0]]  # [B, N, side, side]
+        b, n, lm = self.num_envs, self.num_agents, self.visual_cells
+        side = 2 * lm + 1
+        windows = np.lib.stride_tricks.sliding_window_view(self._rem, (side, side), (1, 2))
+        seen = windows[self._plane.T, agent_t[1], agent_t[0]]  # [N, B, rows, cols]
         if pair is not None:
             gx, gy, alpha0 = pair
             # Window row dy is the line (0, dy) + s * (1, 0), s = dx.
-            alpha = alpha0[..., None] + (2.0 * self.cell_m) * gy[..., None] * self._row_dy
-            lo, hi = _claimed_half_lines(alpha, (2.0 * self.cell_m) * gx[..., None])  # [B, N, side]
-            seen |= self._row_dx >= lo[..., None]
-            seen |= self._row_dx <= hi[..., None]
-        explored = seen.reshape(b * n, side * side).astype(np.float32)
-        return (explored @ self._sector_w).reshape(b, n, NUM_DIRECTIONS)
+            lo, hi = _claimed_half_lines(alpha0 + gy * self._row_dy, gx)  # [rows, N, B]
+            lo = np.clip(lo, -lm - 1, lm + 1) + (lm + 1)
+            hi = np.clip(hi, -lm - 1, lm + 1) + (lm + 1)
+            code = (lo * (side + 2) + hi).astype(np.intp).transpose(1, 2, 0)  # [N, B, rows]
+            seen |= np.take(self._claim_rows, code, axis=0)  # [N, B, rows, cols]
+        explored = seen.reshape(n * b, side * side).view(np.uint8)
+        grouped = np.take(explored, self._sector_order, axis=1)  # [N B, cells by sector]
+        counts = np.add.reduceat(grouped, self._sector_starts, axis=1, dtype=np.int32)  # [N B, 8]
+        means = (counts.astype(np.float32) / self._sector_sizes).reshape(n, b, NUM_DIRECTIONS)
+        return np.ascontiguousarray(means.transpose(1, 0, 2))  # [B, N, 8]
