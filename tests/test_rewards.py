@@ -62,10 +62,9 @@ def test_matsmi_observation_in_world_and_env():
     assert obs.shape == (8, 4, 8 + 8 + 1)
     assert world.observations.names()[8:10] == ["map_0deg", "map_45deg"]
     assert ((obs >= 0) & (obs <= 1)).all()
-    # a corner AUV sees the directions off the map as explored at the start
-    np.testing.assert_array_equal(
-        obs[0, 0, 8:16] > 0, [False, False, False, True, True, True, True, True]
-    )
+    # a corner AUV sees the directions off the map as fully explored at the start; of the
+    # inward rays only the farthest cell (10.5 km, nearer a teammate) is pre-allocated
+    np.testing.assert_allclose(obs[0, 0, 8:16], [0.1, 0.1, 0.1, 1, 1, 1, 1, 1])
     env = make_env(observation="matsmi")
     o, _ = env.reset(seed=0)
     assert o["auv_0"].shape == (16,) and env.state().shape == (64,)
