@@ -140,7 +140,7 @@ def test_evaluate_all_on_a_tiny_config(tmp_path):
     assert "| policy |" in proc.stdout and "oracle (privileged)" in proc.stdout
     payload = json.loads(js.read_text())
     names = [r["policy"] for r in payload["results"]]
-    assert "random" in names and "oracle" in names
+    assert {"random", "spiral", "sweep", "bayes", "oracle"} <= set(names)
     for r in payload["results"]:
         for key in (
             "assr",

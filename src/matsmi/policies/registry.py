@@ -28,10 +28,17 @@ def _sweep(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
     return Sweep(config, num_envs, seed)
 
 
+def _bayes(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
+    from matsmi.policies.bayes import Bayes
+
+    return Bayes(config, num_envs, seed)
+
+
 PLANNERS: dict[str, Callable[[ScenarioConfig, int, int], Policy]] = {
     "random": _random,
     "spiral": _spiral,
     "sweep": _sweep,
+    "bayes": _bayes,
 }
 
 

@@ -35,7 +35,7 @@ class NonFiniteLoss(RuntimeError):
 def _check_finite(name: str, loss: torch.Tensor) -> None:
     """Stop before a non-finite loss reaches the optimiser (and so any later checkpoint)."""
     if not torch.isfinite(loss):
-        raise NonFiniteLoss(f"the {name} loss is {float(loss)}: training stopped")
+        raise NonFiniteLoss(f"the {name} loss is {float(loss.detach())}: training stopped")
 
 
 class MADDPG:

@@ -1,0 +1,189 @@
+"""The Bayesian (particle-belief) search planner: belief updates, zero belief, blindness to the
+true target, staying inside D, and the scenarios it must run in."""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+import pytest
+
+from matsmi import make_world
+from matsmi.config import load_scenario
+from matsmi.evaluation.rollout import run_episodes
+from matsmi.policies.bayes import Bayes
+
+L_M = 20_000.0
+
+
+def _obs(auv_xy_m: np.ndarray, num_agents: int) -> np.ndarray:
+    """Observations [B, N, 2N] whose own-position slots hold ``auv_xy_m`` [B, N, 2]."""
+    obs = np.zeros((*auv_xy_m.shape[:2], 2 * num_agents), dtype=np.float32)
+    obs[..., 0:2] = auv_xy_m / L_M
+    return obs
+
+
+def _complex(xy: np.ndarray) -> np.ndarray:
+    return xy[..., 0] + 1j * xy[..., 1]
+
+
+def _one_update(planner: Bayes, auv_xy_m: np.ndarray):
+    """Run the t=0 act, then the act of step 1; return (positions at step 1, weights before)."""
+    n = planner.num_agents
+    planner.act(_obs(auv_xy_m, n))  # t = 0: no detection test has happened yet
+    here = planner.positions(planner.t)  # [B, P] where the particles are at step 1
+    before = planner.weight.copy()
+    planner.act(_obs(auv_xy_m, n))
+    return here, before
+
+
+@pytest.mark.parametrize("sonar", ["disk", "sector_scan"])
+def test_belief_loses_mass_only_where_the_auvs_searched(sonar):
+    config = load_scenario("paper", sonar=sonar)
+    planner = Bayes(config, 3, seed=1, num_particles=1500)
+    auv = np.array([[[4_000.0, 4_000.0], [16_000, 4_000], [4_000, 16_000], [16_000, 16_000]]] * 3)
+    here, before = _one_update(planner, auv)
+    after = planner.weight
+    np.testing.assert_allclose(after.sum(axis=1), 1.0, rtol=1e-12)
+    dist = np.abs(here[:, :, None] - _complex(auv)[:, None, :]).min(axis=2)  # [B, P]
+    inside = (here.real > 0) & (here.real < L_M) & (here.imag > 0) & (here.imag < L_M)
+    far = (dist > 1_000 + 4 * 20) & inside
+    near = dist < 1_000 - 3 * 20
+    assert far.sum() > 1000 and near.sum() > 10
+    # Far from every AUV the weights keep their ratios: one normalising factor per env.
+    for b in range(3):
+        ratio = after[b, far[b]] / before[b, far[b]]
+        np.testing.assert_allclose(ratio, ratio[0], rtol=1e-9)
+        if sonar == "disk":
+            assert (after[b, near[b]] == 0).all()
+        else:  # the beam sweeps 270 of 360 degrees: a quarter of the mass in range stays
+            kept = after[b, near[b]] / before[b, near[b]]
+            np.testing.assert_allclose(kept, 0.25 * ratio[0], rtol=1e-5)
+    assert (after[~inside] == 0).all()
+
+
+def test_belief_sums_to_one_after_every_update_of_a_run():
+    world = make_world(4, seed=3)
+    planner = Bayes(world.config, 4, seed=3, num_particles=600, plan_particles=200)
+    obs = world.reset(3)
+    for _ in range(120):
+        obs, _, term, trunc, _ = world.step(planner.act(obs))
+        np.testing.assert_allclose(planner.weight.sum(axis=1), 1.0, rtol=1e-9)
+        assert np.isfinite(planner.weight).all() and (planner.weight >= 0).all()
+        planner.reset(term | trunc)
+
+
+def test_all_zero_belief_is_redrawn_without_warnings():
+    config = load_scenario("paper")
+    planner = Bayes(config, 2, seed=0, num_particles=800)
+    auv = np.array([[[9_000.0, 9_000.0], [11_000, 9_000], [9_000, 11_000], [11_000, 11_000]]] * 2)
+    obs = _obs(auv, 4)
+    for _ in range(5):
+        planner.act(obs)
+    planner.weight[0] = 0.0  # every particle explained away in env 0
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with np.errstate(all="raise"):
+            actions = planner.act(obs)
+    assert planner.redraws.tolist() == [1, 0]
+    assert np.isfinite(planner.weight).all() and np.isfinite(actions).all()
+    np.testing.assert_allclose(planner.weight.sum(axis=1), 1.0)
+    # The new belief sits in D, outside the cells just searched around the AUVs.
+    now = planner.positions(planner.t - 1)[0]
+    assert ((now.real >= 0) & (now.real <= L_M) & (now.imag >= 0) & (now.imag <= L_M)).all()
+    assert (np.abs(now[:, None] - _complex(auv[0])[None]).min(axis=1) > 500).all()
+
+
+def _retarget(world, window: int, angle_rad: float, start_m: tuple[float, float]) -> None:
+    """Give env 0 of ``world`` another true target (start, drift window and rotation)."""
+    world.drift.window[0] = window
+    world.drift.cos[0], world.drift.sin[0] = np.cos(angle_rad), np.sin(angle_rad)
+    world.drift.origin_m[0] = start_m
+    world.target_m[0] = start_m
+
+
+def test_true_target_does_not_change_the_actions_until_detection():
+    worlds = [make_world(1, seed=5), make_world(1, seed=5)]
+    planners = [Bayes(w.config, 1, seed=2, num_particles=800) for w in worlds]
+    obs = [w.reset(5) for w in worlds]
+    _retarget(worlds[0], 10, 0.3, (9_000.0, 10_000.0))
+    _retarget(worlds[1], 700, 2.5, (11_000.0, 9_000.0))
+    compared = 0
+    for _ in range(200):
+        actions = [p.act(o) for p, o in zip(planners, obs, strict=True)]
+        np.testing.assert_array_equal(actions[0], actions[1])
+        compared += 1
+        steps = [w.step(a) for w, a in zip(worlds, actions, strict=True)]
+        if any(s[2][0] or s[3][0] for s in steps):  # detection or the target left D
+            break
+        obs = [s[0] for s in steps]
+    assert compared >= 15
+    assert not np.array_equal(worlds[0].target_m, worlds[1].target_m)
+
+
+def test_same_seed_same_actions():
+    world = make_world(3, seed=0)
+    obs = world.reset(0)
+    a = Bayes(world.config, 3, seed=7, num_particles=500).act(obs)
+    b = Bayes(world.config, 3, seed=7, num_particles=500).act(obs)
+    np.testing.assert_array_equal(a, b)
+
+
+def test_keeps_the_auvs_inside_d_with_finite_bounded_actions():
+    world = make_world(8, seed=1)
+    planner = Bayes(world.config, 8, seed=1, num_particles=500, plan_particles=200)
+    obs = world.reset(1)
+    for _ in range(150):
+        actions = planner.act(obs)
+        assert actions.shape == (8, 4, 2)
+        assert np.isfinite(actions).all() and (np.abs(actions) <= 1.0).all()
+        obs, _, term, trunc, info = world.step(actions)
+        assert not info["wall_bump"].any()
+        planner.reset(term | trunc)
+
+
+@pytest.mark.parametrize("num_envs", [1, 8])
+@pytest.mark.parametrize(
+    "overrides",
+    [{}, {"sonar": "sector_scan"}, {"drift": "synthetic"}],
+    ids=["library-disk", "sector-scan", "synthetic"],
+)
+def test_runs_whole_episodes(num_envs, overrides):
+    world = make_world(num_envs, "tiny", seed=0, **overrides)
+    planner = Bayes(world.config, num_envs, seed=0, num_particles=300, plan_particles=100)
+    records = run_episodes(world, planner, max(2, num_envs), seed=0)
+    assert records.found.shape == (max(2, num_envs),)
+    assert (records.search_time >= 1).all() and (records.search_time <= 40).all()
+
+
+def test_field_drift_runs(data_dir):
+    path = str(data_dir / "maracoos_hfradar_currents_2022-02-21T1200.nc")
+    world = make_world(2, drift="field", field_path=path, max_steps=30, seed=0)
+    planner = Bayes(world.config, 2, seed=0, num_particles=300, plan_particles=100, bank_paths=64)
+    obs = world.reset(0)
+    for _ in range(30):
+        actions = planner.act(obs)
+        assert np.isfinite(actions).all()
+        obs, _, term, trunc, _ = world.step(actions)
+        planner.reset(term | trunc)
+    np.testing.assert_allclose(planner.weight.sum(axis=1), 1.0)
+
+
+def test_synthetic_bank_never_replays_the_worlds_episodes():
+    world = make_world(4, drift="synthetic", seed=0)
+    planner = Bayes(world.config, 4, seed=0, num_particles=200, bank_paths=16)
+    world.reset(0)
+    start = world.target_m.copy()
+    for _ in range(5):
+        world.step(np.zeros((4, 4, 2)))
+    true_disp = np.round(_complex(world.final_target_m - start), 3)  # [4] after 5 steps
+    bank = planner.bank_m.reshape(planner.bank_size, planner.bank_len)[:, 5]  # [W]
+    assert not np.isin(np.round(bank.astype(complex), 3), true_disp).any()
+
+
+def test_bad_arguments_are_refused():
+    config = load_scenario("paper")
+    with pytest.raises(ValueError, match=r"num_particles=0 is not allowed: must be an integer >= 1"):
+        Bayes(config, 1, num_particles=0)
+    with pytest.raises(ValueError, match="bearing_bins=64 must be a multiple of headings"):
+        Bayes(config, 1, headings=12, bearing_bins=64)
