@@ -183,7 +183,9 @@ def test_synthetic_bank_never_replays_the_worlds_episodes():
 
 def test_bad_arguments_are_refused():
     config = load_scenario("paper")
-    with pytest.raises(ValueError, match=r"num_particles=0 is not allowed: must be an integer >= 1"):
+    with pytest.raises(
+        ValueError, match=r"num_particles=0 is not allowed: must be an integer >= 1"
+    ):
         Bayes(config, 1, num_particles=0)
     with pytest.raises(ValueError, match="bearing_bins=64 must be a multiple of headings"):
         Bayes(config, 1, headings=12, bearing_bins=64)
