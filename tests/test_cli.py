@@ -23,7 +23,16 @@ def run(*args: str, check: bool = True) -> subprocess.CompletedProcess:
 
 def test_help_lists_every_command():
     out = run("--help").stdout
-    for command in ("simulate", "config", "data", "bench"):
+    for command in (
+        "simulate",
+        "config",
+        "data",
+        "bench",
+        "evaluate",
+        "train",
+        "plot",
+        "reproduce",
+    ):
         assert command in out
     assert "build-library" in run("data", "--help").stdout
     assert "--target-speed" in run("simulate", "--help").stdout

@@ -9,6 +9,7 @@ status 2.
 from __future__ import annotations
 
 import json
+import os
 import sys
 from pathlib import Path
 from typing import Annotated, Any
@@ -260,44 +261,13 @@ def render_cmd(
     episode: Annotated[int, typer.Option(help="Which episode of the set to draw.", min=0)] = 0,
 ) -> None:
     """Draw one episode like the paper's Figures 5-7: paths, swept areas, target track."""
-    from matsmi.evaluation.evaluate import build_policy, scenario_for
-    from matsmi.evaluation.rollout import record_episode
-    from matsmi.render import draw_episode, save_gif, save_png
-    from matsmi.sim.world import World
+    from matsmi.evaluation.evaluate import scenario_for
+    from matsmi.render import render_policy_episode
 
     if out.suffix not in (".png", ".gif"):
         raise ConfigError(f"--out {str(out)!r} is not allowed: the file must end in .png or .gif")
     config = scenario_for(policy, resolve(scenario, sets, target_speed, tracks))
-    world = World(config, num_envs=1, seed=seed)
-    actor = build_policy(policy, config, world, seed)
-    auv, target, info = record_episode(world, actor, seed, episode)
-    found = bool(info["found"][0])
-    steps = len(auv) - 1
-    name = getattr(actor, "name", policy)
-    outcome = (
-        f"found at step {steps}"
-        if found
-        else ("target left D" if info["left_area"][0] else "not found")
-    )
-    e = config.env
-
-    def frame(upto: int):
-        return draw_episode(
-            e.area_m,
-            auv[: upto + 1],
-            target[: upto + 1],
-            e.sonar_range_m,
-            found_at_m=target[upto] if found and upto == steps else None,
-            shade_coverage=True,
-            title=f"{name}, {config.name}, seed {seed}, episode {episode}: "
-            + (outcome if upto == steps else f"step {upto}"),
-        )
-
-    if out.suffix == ".png":
-        save_png(frame(steps), out)
-    else:
-        stride = max(1, steps // 60)
-        save_gif([frame(k) for k in [*range(0, steps, stride), steps]], out)
+    name, outcome = render_policy_episode(policy, config, seed, episode, out)
     typer.echo(f"wrote {out}: {name}, {outcome}")
 
 
@@ -387,6 +357,70 @@ def build_library_cmd(
     tracks = build_library(source, output, min_speed_mps=min_speed_mps)
     hours = sum(float(t[-1] - t[0]) for t in tracks.time_s) / 3600.0
     typer.echo(f"wrote {output}: {len(tracks.track_ids)} tracks, {hours:.1f} h of drift")
+
+
+@app.command("reproduce")
+def reproduce_cmd(
+    out: Annotated[
+        Path, typer.Option(help="Directory for the grid's trials, results and figures.")
+    ],
+    preset: Annotated[
+        str,
+        typer.Option(
+            help="Grid preset (smoke: a tiny grid in about a minute; paper: the paper's budget) "
+            "or a YAML file of the same keys (see docs/reproduce.md)."
+        ),
+    ] = "paper",
+    ray_address: Annotated[
+        str | None,
+        typer.Option(
+            help="Run each trial as a Ray task: 'local' (start Ray here), 'auto' (join the running "
+            "cluster) or a cluster address. Needs pip install 'matsmi[ray]'."
+        ),
+    ] = None,
+    workers: Annotated[
+        int | None,
+        typer.Option(
+            help="Local worker processes (default: all CPUs); with 'local' Ray, its CPUs.", min=1
+        ),
+    ] = None,
+) -> None:
+    """Reproduce the paper: train and evaluate a grid of trials, then write results.csv,
+    table1.md and the figures. Rerunning the same command skips finished trials and resumes
+    interrupted training."""
+    from tqdm import tqdm
+
+    from matsmi.reproduce.grid import load_grid
+    from matsmi.reproduce.report import write_outputs
+    from matsmi.reproduce.runner import require_ray, run_grid
+
+    grid = load_grid(preset)
+    if ray_address is not None:
+        require_ray()
+    slots = workers or os.cpu_count() or 1
+    with tqdm(desc=f"grid {grid.name}", unit="trial") as bar:
+
+        def on_update(report, outstanding: int) -> None:
+            bar.total = report.total
+            bar.n = report.skipped + len(report.finished) + len(report.failed)
+            bar.set_postfix_str(
+                f"done {report.skipped + len(report.finished)}, running "
+                f"{min(slots, outstanding)}, failed {len(report.failed)}"
+            )
+            bar.refresh()
+
+        report = run_grid(grid, out, workers=workers, ray_address=ray_address, on_update=on_update)
+    for trial, error in report.failed.items():
+        typer.echo(f"trial {trial} failed: {error}", err=True)
+    written = write_outputs(grid, out)
+    typer.echo(
+        f"grid {grid.name}: {report.skipped + len(report.finished)} of {report.total} trials "
+        f"finished ({report.skipped} already done, {len(report.finished)} now, "
+        f"{len(report.failed)} failed) in {report.seconds:.0f} s; wrote "
+        + ", ".join(str(p) for p in written if p.parent == out)
+    )
+    if not report.ok:
+        raise typer.Exit(1)
 
 
 @app.command("bench")

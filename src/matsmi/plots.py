@@ -77,7 +77,7 @@ def results_table(
     return "\n".join(lines) + "\n"
 
 
-def _rolling(values: np.ndarray, window: int) -> np.ndarray:
+def rolling(values: np.ndarray, window: int) -> np.ndarray:
     """Trailing mean over ``window`` episodes (shorter at the start)."""
     csum = np.cumsum(np.insert(values.astype(np.float64), 0, 0.0))
     idx = np.arange(1, len(values) + 1)
@@ -110,9 +110,9 @@ def _group(run_dirs: Sequence[Path], window: int) -> dict[str, dict[str, np.ndar
         label, cols = read_run(run_dir)
         groups.setdefault(label, []).append(
             {
-                "assr": _rolling(cols["success"], window),
-                "ast": _rolling(cols["search_time"], window),
-                "return": _rolling(cols["return"], window),
+                "assr": rolling(cols["success"], window),
+                "ast": rolling(cols["search_time"], window),
+                "return": rolling(cols["return"], window),
             }
         )
     out = {}

@@ -1,0 +1,279 @@
+"""The grid's results as files: ``results.csv``, ``timings.csv``, ``table1.md`` and figures.
+
+``results.csv`` holds results only (no timings, paths or host names), one row per trial and
+metric, in the grid's fixed trial order, so one grid gives the same file wherever it ran.
+
+Intervals in ``table1.md``: a learned setting's ASSR and AST are the mean over its training
+seeds with a 95 % Student-t interval over the seeds (the spread a reader cares about: how much
+a new training run varies); with one seed, the episode-bootstrap interval of that run. A
+planner has no training seed: its interval is the episode bootstrap (2 000 resamples, fixed
+seed) of its one evaluation.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from scipy import stats as sps
+
+from matsmi.evaluation.paper import paper_rows
+from matsmi.evaluation.stats import paired_difference
+from matsmi.reproduce.grid import GridConfig
+from matsmi.reproduce.trials import speed_tag
+
+METRICS = (
+    "assr",
+    "assr_ci95_lo",
+    "assr_ci95_hi",
+    "ast",
+    "ast_ci95_lo",
+    "ast_ci95_hi",
+    "ast_success_only",
+    "failures_left_area",
+)
+LABELS = {"matsmi": "MATSMI", "maddpg": "MADDPG"}
+
+
+def _metrics(result: dict[str, Any]) -> dict[str, float | None]:
+    s = result["summary"]
+    values = {
+        "assr": s["assr"],
+        "assr_ci95_lo": s["assr_ci95"][0],
+        "assr_ci95_hi": s["assr_ci95"][1],
+        "ast": s["ast"],
+        "ast_ci95_lo": s["ast_ci95"][0],
+        "ast_ci95_hi": s["ast_ci95"][1],
+        "ast_success_only": s["ast_success_only"],
+        "failures_left_area": s["failures_left_area"],
+    }
+    if result["kind"] == "learned":
+        values["episodes_to_95pct_assr"] = result["episodes_to_95pct_assr"]
+    return values
+
+
+def results_csv(results: Sequence[dict[str, Any]]) -> str:
+    """One row per trial and metric; an empty value where a metric is undefined."""
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(["trial", "kind", "policy", "target_speed", "seed", "metric", "value"])
+    for r in results:
+        for metric, value in _metrics(r).items():
+            writer.writerow(
+                [
+                    r["id"],
+                    r["kind"],
+                    r["policy"],
+                    f"{r['target_speed']:g}",
+                    "" if r["seed"] is None else r["seed"],
+                    metric,
+                    "" if value is None else repr(round(float(value), 6)),
+                ]
+            )
+    return out.getvalue()
+
+
+def timings_csv(results: Sequence[dict[str, Any]]) -> str:
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(["trial", "seconds", "host"])
+    for r in results:
+        writer.writerow([r["id"], r["seconds"], r["host"]])
+    return out.getvalue()
+
+
+def mean_interval(values: Sequence[float]) -> tuple[float, float, float]:
+    """Mean and 95 % Student-t interval over seeds (the mean twice for one value)."""
+    x = np.asarray(values, dtype=np.float64)
+    mean = float(x.mean())
+    if x.size < 2:
+        return mean, mean, mean
+    half = float(sps.t.ppf(0.975, x.size - 1) * x.std(ddof=1) / np.sqrt(x.size))
+    return mean, mean - half, mean + half
+
+
+def _cell(results: list[dict[str, Any]], key: str, scale: float, digits: int) -> str:
+    if len(results) == 1:
+        s = results[0]["summary"]
+        mean, lo, hi = s[key], *s[f"{key}_ci95"]
+    else:
+        mean, lo, hi = mean_interval([r["summary"][key] for r in results])
+        top = 1.0 if key == "assr" else results[0]["summary"]["max_steps"]
+        lo, hi = max(lo, 0.0), min(hi, top)  # a t-interval over few seeds can overshoot
+    return f"{scale * mean:.{digits}f} [{scale * lo:.{digits}f}, {scale * hi:.{digits}f}]"
+
+
+def _methods(grid: GridConfig) -> list[str]:
+    return [*grid.algos, *grid.planners]
+
+
+def table1_markdown(grid: GridConfig, results: Sequence[dict[str, Any]]) -> str:
+    """The paper's Table 1 layout (methods x speeds) with our numbers beside the paper's, the
+    convergence comparison (§4.3) and the paired differences MATSMI - planner."""
+    by = {(r["policy"], r["target_speed"]): [] for r in results}
+    for r in results:
+        by[(r["policy"], r["target_speed"])].append(r)
+    seeds = ", ".join(str(s) for s in grid.seeds)
+    paper_world = grid.scenario == "paper"
+    lines = [
+        f"# Table 1 in matsmi's world: grid `{grid.name}`",
+        "",
+        f"Scenario `{grid.scenario}`, {grid.eval_episodes} paired evaluation episodes "
+        f"(episode set of seed {grid.eval_seed}); learned policies trained for "
+        f"{grid.train_episodes} episodes with seeds {seeds}: mean over seeds [95 % t-interval "
+        "over seeds]; planners: [95 % bootstrap interval over episodes]. Paper values are "
+        "Table 1 of the paper (mean ± its reported spread), shown for the `paper` scenario "
+        "only; `-` where the paper has none. t-intervals are clipped to the possible range.",
+        "",
+    ]
+    header = "| method |"
+    rule = "| --- |"
+    for v in grid.target_speeds:
+        header += f" ASSR % at {v:g} m/s | paper | AST at {v:g} m/s | paper |"
+        rule += " --- | --- | --- | --- |"
+    lines += [header, rule]
+    for method in _methods(grid):
+        row = f"| {LABELS.get(method, method)} |"
+        for v in grid.target_speeds:
+            paper = paper_rows(v).get(method, ("-", "-")) if paper_world else ("-", "-")
+            runs = by.get((method, v), [])
+            if runs:
+                row += f" {_cell(runs, 'assr', 100, 1)} | {paper[0]} | {_cell(runs, 'ast', 1, 1)} | {paper[1]} |"
+            else:
+                row += f" not run | {paper[0]} | not run | {paper[1]} |"
+        lines.append(row)
+    lines += _convergence(grid, by) + _paired(grid, by)
+    return "\n".join(lines) + "\n"
+
+
+def _convergence(grid: GridConfig, by: dict) -> list[str]:
+    lines = [
+        "",
+        "## Convergence (paper §4.3)",
+        "",
+        "Episodes until the rolling (100-episode) training ASSR first reaches 95 % of its final "
+        "level (mean of the last 500 episodes), per seed.",
+        "",
+        "| algorithm | target speed (m/s) | per seed | mean |",
+        "| --- | ---: | --- | ---: |",
+    ]
+    for algo in grid.algos:
+        for v in grid.target_speeds:
+            runs = sorted(by.get((algo, v), []), key=lambda r: r["seed"])
+            if not runs:
+                continue
+            hits = [r["episodes_to_95pct_assr"] for r in runs]
+            per = ", ".join(
+                f"seed {r['seed']}: {h if h is not None else 'never'}"
+                for r, h in zip(runs, hits, strict=True)
+            )
+            known = [h for h in hits if h is not None]
+            mean = f"{np.mean(known):.0f}" if known else "-"
+            lines.append(f"| {LABELS[algo]} | {v:g} | {per} | {mean} |")
+    return lines
+
+
+def _paired(grid: GridConfig, by: dict) -> list[str]:
+    """MATSMI minus each planner on the same episodes, per seed (ASSR percentage points)."""
+    if "matsmi" not in grid.algos or not grid.planners:
+        return []
+    lines = [
+        "",
+        "## Does MATSMI beat the planners? (paired, same episodes)",
+        "",
+        "ASSR of MATSMI minus the planner's, percentage points, with the 95 % bootstrap "
+        "interval of the paired difference over episodes, per training seed.",
+        "",
+        "| planner | target speed (m/s) | MATSMI - planner, per seed |",
+        "| --- | ---: | --- |",
+    ]
+    for name in grid.planners:
+        for v in grid.target_speeds:
+            base = by.get((name, v))
+            runs = sorted(by.get(("matsmi", v), []), key=lambda r: r["seed"])
+            if not base or not runs:
+                continue
+            parts = []
+            for r in runs:
+                d = paired_difference(np.array(r["found"]), np.array(base[0]["found"]))
+                lo, hi = d["ci95"]
+                parts.append(
+                    f"seed {r['seed']}: {100 * d['mean']:+.1f} [{100 * lo:+.1f}, {100 * hi:+.1f}]"
+                )
+            lines.append(f"| {name} | {v:g} | {'; '.join(parts)} |")
+    return lines
+
+
+def write_figures(grid: GridConfig, results: Sequence[dict[str, Any]], out: Path) -> list[Path]:
+    """Learning curves (Figures 3-4), detection curves and one episode's search paths per
+    method (Figures 5-7), per target speed."""
+    from matsmi.evaluation.evaluate import reference_curves, scenario_for
+    from matsmi.plots import plot_detection_curves, plot_learning_curves
+    from matsmi.render import render_policy_episode
+    from matsmi.reproduce.trials import scenario_of
+
+    figures = out / "figures"
+    paths: list[Path] = []
+    for v in grid.target_speeds:
+        tag = speed_tag(v)
+        here = [r for r in results if r["target_speed"] == v]
+        if not here:
+            continue
+        learned = [r for r in here if r["kind"] == "learned"]
+        run_dirs = [out / "trials" / r["id"] / "run" for r in learned]
+        if run_dirs:
+            paths += plot_learning_curves(run_dirs, figures / f"learning-{tag}")
+        config = scenario_of(
+            {"scenario": grid.scenario, "scenario_set": grid.scenario_set, "target_speed": v}
+        )
+        curves: dict[str, np.ndarray] = {}
+        for method in _methods(grid):
+            runs = [r for r in here if r["policy"] == method]
+            if runs:
+                label = LABELS.get(method, method)
+                if len(runs) > 1:
+                    label += f" (mean of {len(runs)} seeds)"
+                curves[label] = np.mean([r["detection_curve"] for r in runs], axis=0)
+        paths.append(
+            plot_detection_curves(
+                curves,
+                reference_curves(config),
+                figures / f"detection-{tag}.png",
+                f"{config.name}, target speed {v:g} m/s, {grid.eval_episodes} episodes "
+                f"(seed {grid.eval_seed})",
+            )
+        )
+        for method in _methods(grid):
+            runs = sorted((r for r in here if r["policy"] == method), key=lambda r: r["seed"] or 0)
+            if not runs:
+                continue
+            r = runs[0]
+            spec = str(out / "trials" / r["id"] / "run") if r["kind"] == "learned" else method
+            path = figures / f"paths-{tag}-{method}.png"
+            render_policy_episode(
+                spec, scenario_for(spec, config), grid.eval_seed, grid.render_episode, path
+            )
+            paths.append(path)
+    return paths
+
+
+def write_outputs(grid: GridConfig, out: Path, *, figures: bool = True) -> list[Path]:
+    """Write results.csv, timings.csv, table1.md (and the figures) from the finished trials."""
+    from matsmi.reproduce.runner import load_results
+
+    results = load_results(grid, out)
+    written = []
+    for name, text in (
+        ("results.csv", results_csv(results)),
+        ("timings.csv", timings_csv(results)),
+        ("table1.md", table1_markdown(grid, results)),
+    ):
+        (out / name).write_text(text)
+        written.append(out / name)
+    if figures and results:
+        written += write_figures(grid, results, out)
+    return written

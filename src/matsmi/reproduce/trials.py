@@ -1,0 +1,137 @@
+"""One trial of a grid: a pure function of its spec (config in, metrics and files out).
+
+A trial is either *learned* (train one algorithm at one target speed and seed, then evaluate
+its noise-free policy on the grid's paired episode set) or *planner* (evaluate one planner on
+that same set). :func:`run_trial` needs nothing but its spec and a directory, so it runs the
+same in a local worker process or as a Ray task; it writes ``result.json`` atomically as its
+last act, so a trial either has its whole result or none. A learned trial that was killed
+resumes from its run's last checkpoint.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import socket
+import time
+from pathlib import Path
+from typing import Any
+
+from matsmi.reproduce.grid import GridConfig
+
+RESULT = "result.json"
+
+
+def speed_tag(speed_mps: float) -> str:
+    return f"{speed_mps:g}mps"
+
+
+def trial_specs(grid: GridConfig) -> list[dict[str, Any]]:
+    """Every trial of the grid, in a fixed order: learned ones (algo x speed x seed), then
+    planners (planner x speed)."""
+    common = {
+        "scenario": grid.scenario,
+        "scenario_set": dict(grid.scenario_set),
+        "eval_episodes": grid.eval_episodes,
+        "eval_seed": grid.eval_seed,
+    }
+    specs = []
+    for algo in grid.algos:
+        for speed in grid.target_speeds:
+            for seed in grid.seeds:
+                specs.append(
+                    {
+                        "id": f"{algo}-{speed_tag(speed)}-seed{seed}",
+                        "kind": "learned",
+                        "policy": algo,
+                        "target_speed": speed,
+                        "seed": seed,
+                        "train": {
+                            **grid.train_set,
+                            "algo": algo,
+                            "seed": seed,
+                            "episodes": grid.train_episodes,
+                        },
+                        **common,
+                    }
+                )
+    for name in grid.planners:
+        for speed in grid.target_speeds:
+            specs.append(
+                {
+                    "id": f"{name}-{speed_tag(speed)}",
+                    "kind": "planner",
+                    "policy": name,
+                    "target_speed": speed,
+                    "seed": None,
+                    **common,
+                }
+            )
+    return specs
+
+
+def scenario_of(spec: dict[str, Any]):
+    """The scenario of a trial spec (or of its result, which carries the same keys)."""
+    from matsmi.config import load_scenario
+
+    return load_scenario(
+        spec["scenario"], **{**spec["scenario_set"], "target_speed": spec["target_speed"]}
+    )
+
+
+def _train(spec: dict[str, Any], run_dir: Path) -> int | None:
+    """Train (or resume) the trial's run; the episode at which its rolling ASSR first reaches
+    95 % of its final level (paper §4.3), ``None`` if it never does."""
+    from matsmi.config import make_train_config
+    from matsmi.plots import episodes_to_fraction, read_run, rolling
+    from matsmi.rl.train import CHECKPOINT, train
+
+    train_cfg = make_train_config(**spec["train"])
+    scenario = scenario_of(spec)
+    resume = (run_dir / CHECKPOINT).is_file()
+    if not resume and run_dir.exists():
+        shutil.rmtree(run_dir)  # killed before its first checkpoint: nothing to keep
+    trainer = train(train_cfg, scenario, run_dir, resume=resume, progress=False)
+    if trainer.episode < train_cfg.episodes:
+        raise RuntimeError(f"training stopped at episode {trainer.episode}")
+    _, columns = read_run(run_dir)
+    window = min(100, len(columns["success"]))
+    return episodes_to_fraction(
+        rolling(columns["success"], window), 0.95, tail=min(500, len(columns["success"]))
+    )
+
+
+def run_trial(spec: dict[str, Any], trial_dir: str) -> dict[str, Any]:
+    """Run one trial into ``trial_dir`` and return its result (also written to result.json)."""
+    from matsmi.evaluation.evaluate import evaluate
+
+    started = time.perf_counter()
+    folder = Path(trial_dir)
+    folder.mkdir(parents=True, exist_ok=True)
+    result: dict[str, Any] = {
+        key: spec[key] for key in ("id", "kind", "policy", "target_speed", "seed")
+    }
+    if spec["kind"] == "learned":
+        run_dir = folder / "run"
+        result["episodes_to_95pct_assr"] = _train(spec, run_dir)
+        policy = str(run_dir)
+    else:
+        policy = spec["policy"]
+    evaluation = evaluate(
+        policy, scenario_of(spec), episodes=spec["eval_episodes"], seed=spec["eval_seed"]
+    )
+    summary = {k: v for k, v in evaluation.summary.items() if k not in ("run_dir", "policy")}
+    result.update(
+        {
+            "summary": summary,
+            "found": evaluation.records.found.astype(int).tolist(),
+            "detection_curve": evaluation.curve.round(6).tolist(),
+            "seconds": round(time.perf_counter() - started, 2),
+            "host": socket.gethostname(),
+        }
+    )
+    tmp = folder / f".{RESULT}.{os.getpid()}.tmp"
+    tmp.write_text(json.dumps(result))
+    os.replace(tmp, folder / RESULT)
+    return result

@@ -1,0 +1,213 @@
+"""``matsmi reproduce``: the smoke grid end to end, locally and on a real local Ray instance,
+reruns that skip finished work, a kill mid-training, failing trials and bad grids."""
+
+from __future__ import annotations
+
+import csv
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+from matsmi.config import preset_dir
+from matsmi.errors import ConfigError
+from matsmi.reproduce.grid import load_grid
+from matsmi.reproduce.report import mean_interval
+from matsmi.reproduce.runner import run_grid
+from matsmi.reproduce.trials import trial_specs
+
+
+def run(*args: str, check: bool = True) -> subprocess.CompletedProcess:
+    proc = subprocess.run(
+        [sys.executable, "-m", "matsmi", *args], capture_output=True, text=True, timeout=900
+    )
+    if check:
+        assert proc.returncode == 0, proc.stderr
+    return proc
+
+
+def result_times(out: Path) -> dict[str, int]:
+    return {p.parent.name: p.stat().st_mtime_ns for p in (out / "trials").glob("*/result.json")}
+
+
+@pytest.fixture(scope="module")
+def smoke_local(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("smoke") / "local"
+    proc = run("reproduce", "--preset", "smoke", "--out", str(out), "--workers", "2")
+    assert "12 of 12 trials finished (0 already done, 12 now, 0 failed)" in proc.stdout
+    return out
+
+
+def test_smoke_grid_writes_results_table_and_figures(smoke_local):
+    grid = load_grid("smoke")
+    specs = trial_specs(grid)
+    assert len(specs) == 2 * 2 * 2 + 2 * 2  # algos x speeds x seeds + planners x speeds
+    rows = list(csv.DictReader((smoke_local / "results.csv").open()))
+    assert {r["trial"] for r in rows} == {s["id"] for s in specs}
+    assert len(rows) == 8 * 9 + 4 * 8  # learned trials also report their convergence episode
+    text = (smoke_local / "results.csv").read_text()
+    assert text.startswith("trial,kind,policy,target_speed,seed,metric,value\n")
+    assert "seconds" not in text and "/" not in text  # results only: no timings, no paths
+    table = (smoke_local / "table1.md").read_text()
+    for method in ("MATSMI", "MADDPG", "spiral", "bayes"):
+        assert f"| {method} |" in table
+    assert "## Convergence" in table and "MATSMI - planner" in table
+    figures = smoke_local / "figures"
+    for tag in ("1mps", "2mps"):
+        assert (figures / f"learning-{tag}" / "fig3_learning_curves.png").is_file()
+        assert (figures / f"learning-{tag}" / "fig4_matsmi_vs_maddpg.png").is_file()
+        assert (figures / f"detection-{tag}.png").is_file()
+        for method in ("matsmi", "maddpg", "spiral", "bayes"):
+            assert (figures / f"paths-{tag}-{method}.png").is_file()
+    saved = yaml.safe_load((smoke_local / "grid.yaml").read_text())
+    assert saved["grid"] == grid.to_dict() and "matsmi_version" in saved
+    timings = list(csv.DictReader((smoke_local / "timings.csv").open()))
+    assert len(timings) == 12 and all(float(t["seconds"]) > 0 for t in timings)
+
+
+def test_rerun_after_completion_does_no_work(smoke_local):
+    before = result_times(smoke_local)
+    proc = run("reproduce", "--preset", "smoke", "--out", str(smoke_local))
+    assert "12 of 12 trials finished (12 already done, 0 now, 0 failed)" in proc.stdout
+    assert result_times(smoke_local) == before
+
+
+def test_ray_gives_the_same_numbers_as_local_workers(smoke_local, tmp_path):
+    ray = pytest.importorskip("ray")
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    try:
+        report = run_grid(load_grid("smoke"), tmp_path / "ray", ray_address="local")
+    finally:
+        ray.shutdown()
+    assert report.ok and len(report.finished) == 12
+    from matsmi.reproduce.report import write_outputs
+
+    write_outputs(load_grid("smoke"), tmp_path / "ray", figures=False)
+    assert (tmp_path / "ray" / "results.csv").read_text() == (
+        smoke_local / "results.csv"
+    ).read_text()
+
+
+def _grid_file(tmp_path: Path, **values) -> Path:
+    base = yaml.safe_load((preset_dir() / "grids" / "smoke.yaml").read_text())
+    base.update(values)
+    path = tmp_path / "grid.yaml"
+    path.write_text(yaml.safe_dump(base))
+    return path
+
+
+def test_rerun_after_a_kill_mid_training_finishes_without_repeating(tmp_path):
+    grid_path = _grid_file(
+        tmp_path,
+        algos=["maddpg"],
+        target_speeds=[1.0],
+        seeds=[0, 1],
+        planners=["spiral"],
+        train_episodes=200,
+    )
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "matsmi", "reproduce", "--preset", str(grid_path)]
+    cmd += ["--out", str(out), "--workers", "1"]
+    proc = subprocess.Popen(
+        cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
+    )
+    first, second = out / "trials" / "maddpg-1mps-seed0", out / "trials" / "maddpg-1mps-seed1"
+    deadline = time.monotonic() + 300
+    while not ((first / "result.json").is_file() and (second / "run" / "checkpoint.pt").is_file()):
+        assert proc.poll() is None and time.monotonic() < deadline, "the grid ended before the kill"
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert not (second / "result.json").is_file()
+    killed_at = sum(1 for _ in (second / "run" / "metrics.csv").open()) - 1
+    assert 0 < killed_at < 200
+    before = result_times(out)
+    rerun = run("reproduce", "--preset", str(grid_path), "--out", str(out), "--workers", "1")
+    assert "3 of 3 trials finished (1 already done, 2 now, 0 failed)" in rerun.stdout
+    after = result_times(out)
+    assert after["maddpg-1mps-seed0"] == before["maddpg-1mps-seed0"]
+    episodes = [int(r["episode"]) for r in csv.DictReader((second / "run" / "metrics.csv").open())]
+    assert episodes == list(range(1, 201))  # nothing lost, nothing counted twice
+
+
+def test_a_failing_trial_is_reported_and_the_others_finish(tmp_path):
+    grid_path = _grid_file(
+        tmp_path,
+        algos=["maddpg"],
+        target_speeds=[1.0, -1.0],
+        seeds=[0],
+        planners=["spiral"],
+        train_episodes=20,
+    )
+    proc = run("reproduce", "--preset", str(grid_path), "--out", str(tmp_path / "o"), check=False)
+    assert proc.returncode == 1
+    assert (
+        "trial maddpg--1mps-seed0 failed: ConfigError: target_speed=-1.0 is not allowed"
+        in proc.stderr
+    )
+    assert "trial spiral--1mps failed: ConfigError: target_speed=-1.0 is not allowed" in proc.stderr
+    assert "2 of 4 trials finished (0 already done, 2 now, 2 failed)" in proc.stdout
+    rows = list(csv.DictReader((tmp_path / "o" / "results.csv").open()))
+    assert {r["trial"] for r in rows} == {"maddpg-1mps-seed0", "spiral-1mps"}
+
+
+def test_ray_address_without_ray_is_refused(tmp_path):
+    code = (
+        "import sys; sys.modules['ray'] = None\n"
+        "from matsmi.cli import main\n"
+        f"sys.argv = ['matsmi', 'reproduce', '--preset', 'smoke', '--out', {str(tmp_path / 'o')!r},"
+        " '--ray-address', 'local']\n"
+        "main()\n"
+    )
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 2
+    assert proc.stderr.strip() == (
+        "error: --ray-address needs Ray, which is not installed: pip install 'matsmi[ray]'"
+    )
+
+
+@pytest.mark.parametrize(
+    ("values", "message"),
+    [
+        ({"algos": ["ppo"]}, "algos holds 'ppo': allowed: matsmi, maddpg"),
+        (
+            {"planners": ["lawnmower"]},
+            "planners holds 'lawnmower': allowed: random, spiral, sweep, bayes",
+        ),
+        ({"seeds": []}, "seeds is empty: list at least one"),
+        ({"train_episodes": 0}, "train_episodes=0 is not allowed: must be an integer >= 1"),
+        ({"speed": 2}, "unknown key 'speed'; known keys: algos, eval_episodes"),
+        (
+            {"render_episode": 50},
+            "render_episode=50 is not allowed: must be below eval_episodes=50",
+        ),
+    ],
+)
+def test_bad_grids_are_refused(tmp_path, values, message):
+    with pytest.raises(ConfigError, match=message.replace("(", r"\(")):
+        load_grid(_grid_file(tmp_path, **values))
+
+
+def test_unknown_preset_and_a_directory_holding_another_grid(tmp_path, smoke_local):
+    proc = run("reproduce", "--preset", "atlantis", "--out", str(tmp_path), check=False)
+    assert proc.returncode == 2
+    assert proc.stderr.strip() == (
+        "error: unknown grid preset 'atlantis'; presets: paper, smoke (or give a YAML file)"
+    )
+    other = _grid_file(tmp_path, seeds=[0])
+    proc = run("reproduce", "--preset", str(other), "--out", str(smoke_local), check=False)
+    assert proc.returncode == 2 and "holds another grid (differs in seeds)" in proc.stderr
+
+
+def test_mean_interval_by_hand():
+    mean, lo, hi = mean_interval([0.5, 0.7])  # t(0.975, 1) = 12.706; sd = 0.1414; se = 0.1
+    assert mean == pytest.approx(0.6)
+    assert hi - mean == pytest.approx(12.7062 * 0.1, rel=1e-4) and lo == pytest.approx(
+        2 * mean - hi
+    )
+    assert mean_interval([0.3]) == (0.3, 0.3, 0.3)
