@@ -243,3 +243,42 @@ def test_render_an_episode(tmp_path, suffix):
 def test_render_refuses_other_formats(tmp_path):
     proc = run("render", "--policy", "random", "--out", str(tmp_path / "x.jpg"), check=False)
     assert proc.returncode == 2 and "must end in .png or .gif" in proc.stderr
+
+
+def test_shipped_pretrained_policies_evaluate_at_each_speed(tmp_path):
+    for speed in ("1", "2", "3"):
+        js = tmp_path / f"p{speed}.json"
+        run(
+            "evaluate",
+            "--policy",
+            "matsmi-pretrained",
+            "--target-speed",
+            speed,
+            "--episodes",
+            "16",
+            "--json",
+            str(js),
+        )
+        payload = json.loads(js.read_text())
+        assert payload["policy"] == "matsmi-pretrained" and payload["episodes"] == 16
+        assert payload["target_speed"] == float(speed)
+    proc = run("evaluate", "--policy", "all", "--scenario", "tiny", "--episodes", "4")
+    assert "| matsmi-pretrained |" in proc.stdout and "| maddpg-pretrained |" in proc.stdout
+
+
+def test_pretrained_policy_for_an_unshipped_speed_is_refused():
+    proc = run(
+        "evaluate",
+        "--policy",
+        "maddpg-pretrained",
+        "--target-speed",
+        "1.5",
+        "--episodes",
+        "4",
+        check=False,
+    )
+    assert proc.returncode == 2
+    assert proc.stderr.strip() == (
+        "error: no pretrained maddpg policy for target speed 1.5 m/s; shipped: "
+        "maddpg-1mps, maddpg-2mps, maddpg-3mps"
+    )

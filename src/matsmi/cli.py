@@ -160,11 +160,22 @@ def simulate_cmd(
     typer.echo(f"wrote {png} and {out / 'summary.json'}")
 
 
-def _policy_specs(policy: str) -> list[str]:
+def _policy_specs(policy: str, target_speed: float | None) -> list[str]:
+    """``all``: the shipped pretrained policies for this speed, every planner, the oracle."""
     from matsmi.evaluation.evaluate import ORACLE
+    from matsmi.policies.learned import PRETRAINED, pretrained_path
     from matsmi.policies.registry import planner_names
 
-    return [*planner_names(), ORACLE] if policy == "all" else [policy]
+    if policy != "all":
+        return [policy]
+    shipped = []
+    for name in PRETRAINED:
+        try:
+            pretrained_path(name, target_speed)
+        except ConfigError:
+            continue
+        shipped.append(name)
+    return [*shipped, *planner_names(), ORACLE]
 
 
 @app.command("evaluate")
@@ -173,7 +184,9 @@ def evaluate_cmd(
         str,
         typer.Option(
             help="A planner (random, spiral, sweep, bayes), 'oracle' (privileged intercept "
-            "bound), a trained run directory, or 'all' (every planner and the oracle)."
+            "bound), a trained run directory, 'matsmi-pretrained' or 'maddpg-pretrained' (shipped "
+            "policies for 1, 2, 3 m/s), or 'all' (the pretrained policies for this speed, every "
+            "planner and the oracle)."
         ),
     ],
     scenario: ScenarioOpt = "paper",
@@ -199,12 +212,14 @@ def evaluate_cmd(
     """Evaluate policies on a fixed, paired episode set: ASSR, AST, 95 % bootstrap intervals."""
     from tqdm import tqdm
 
-    from matsmi.evaluation.evaluate import evaluate, reference_curves
+    from matsmi.evaluation.evaluate import evaluate, reference_curves, scenario_for
     from matsmi.evaluation.paper import paper_rows
     from matsmi.plots import plot_detection_curves, results_table
 
     config = resolve(scenario, sets, target_speed, tracks)
-    specs = _policy_specs(policy)
+    specs = _policy_specs(policy, config.drift.target_speed)
+    for spec in specs:  # refuse a missing run or pretrained file before any work starts
+        scenario_for(spec, config)
     results = []
     with tqdm(total=episodes * len(specs), desc="episodes", unit="ep") as bar:
         for spec in specs:
