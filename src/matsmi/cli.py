@@ -413,18 +413,26 @@ def reproduce_cmd(
     if ray_address is not None:
         require_ray()
     slots = workers or os.cpu_count() or 1
-    with tqdm(desc=f"grid {grid.name}", unit="trial") as bar:
+    bars: list = []  # the grid's one progress bar, made when the number of trials is known
 
-        def on_update(report, outstanding: int) -> None:
-            bar.total = report.total
-            bar.n = report.skipped + len(report.finished) + len(report.failed)
-            bar.set_postfix_str(
-                f"done {report.skipped + len(report.finished)}, running "
-                f"{min(slots, outstanding)}, failed {len(report.failed)}"
+    def on_update(report, outstanding: int) -> None:
+        ended = report.skipped + len(report.finished) + len(report.failed)
+        if not bars:  # finished trials are the bar's start, so its time estimate is honest
+            bars.append(
+                tqdm(total=report.total, initial=ended, desc=f"grid {grid.name}", unit="trial")
             )
-            bar.refresh()
+        bar = bars[0]
+        bar.update(ended - bar.n)
+        bar.set_postfix_str(
+            f"done {report.skipped + len(report.finished)}, running "
+            f"{min(slots, outstanding)}, failed {len(report.failed)}"
+        )
 
+    try:
         report = run_grid(grid, out, workers=workers, ray_address=ray_address, on_update=on_update)
+    finally:
+        for bar in bars:
+            bar.close()
     for trial, error in report.failed.items():
         typer.echo(f"trial {trial} failed: {error}", err=True)
     written = write_outputs(grid, out)

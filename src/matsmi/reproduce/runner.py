@@ -122,7 +122,7 @@ def run_grid(
     on_update: Callable[[GridReport, int], None] | None = None,
 ) -> GridReport:
     """Run every unfinished trial of ``grid`` into ``out/trials``; ``on_update(report,
-    running)`` after each trial ends."""
+    outstanding)`` once at the start and after each trial ends."""
     out = Path(out)
     if ray_address is not None:
         require_ray()
@@ -131,6 +131,8 @@ def run_grid(
     todo = [s for s in specs if not (out / "trials" / s["id"] / RESULT).is_file()]
     report = GridReport(total=len(specs), skipped=len(specs) - len(todo))
     started = time.perf_counter()
+    if on_update is not None:
+        on_update(report, len(todo))
     if todo:
         if ray_address is not None:
             stream = _ray(todo, out, ray_address, workers)
