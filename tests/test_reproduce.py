@@ -13,6 +13,7 @@ from pathlib import Path
 
 import pytest
 import yaml
+from cli_helpers import run
 
 from matsmi.config import preset_dir
 from matsmi.errors import ConfigError
@@ -20,15 +21,6 @@ from matsmi.reproduce.grid import load_grid
 from matsmi.reproduce.report import mean_interval
 from matsmi.reproduce.runner import run_grid
 from matsmi.reproduce.trials import trial_specs
-
-
-def run(*args: str, check: bool = True) -> subprocess.CompletedProcess:
-    proc = subprocess.run(
-        [sys.executable, "-m", "matsmi", *args], capture_output=True, text=True, timeout=900
-    )
-    if check:
-        assert proc.returncode == 0, proc.stderr
-    return proc
 
 
 def result_times(out: Path) -> dict[str, int]:
