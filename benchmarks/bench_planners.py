@@ -1,0 +1,111 @@
+"""Wall-clock time to evaluate 1 000 episodes of every planner (paper scenario, 400 steps).
+
+    python benchmarks/bench_planners.py [--episodes 1000] [--target-speed 1] [--markdown PATH]
+
+Each planner runs the same episode set (seed 0) through ``matsmi.evaluation.rollout``, all
+episodes stepped together as one batch. Planners end episodes at different times, so the
+comparison is per batch step: the reference in the same run is the world alone stepping the
+same episodes with zero actions, and the ratio is a planner's time per batch step (its
+``act`` plus the world's step) over the world's alone; the machine is shared, so ratios travel
+better than seconds.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from datetime import UTC, datetime
+from pathlib import Path
+
+import numpy as np
+
+from matsmi.bench import machine
+from matsmi.config import load_scenario
+from matsmi.evaluation.rollout import run_episodes
+from matsmi.policies.registry import make_policy, planner_names
+from matsmi.sim.world import World
+
+
+class Counted:
+    """Counts the batch steps a policy acts in."""
+
+    def __init__(self, policy) -> None:
+        self.policy, self.calls = policy, 0
+
+    def reset(self, mask: np.ndarray) -> None:
+        self.policy.reset(mask)
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        self.calls += 1
+        return self.policy.act(observations)
+
+
+class Still:
+    """Zero actions: the world's own cost, the reference."""
+
+    name = "world alone (zero actions)"
+
+    def __init__(self, num_envs: int, num_agents: int) -> None:
+        self.actions = np.zeros((num_envs, num_agents, 2))
+
+    def reset(self, mask: np.ndarray) -> None:
+        pass
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        return self.actions
+
+
+def timed(config, policy_name: str | None, episodes: int) -> tuple[float, float, float]:
+    """(seconds, seconds per batch step, ASSR) for ``episodes`` episodes of seed 0."""
+    world = World(config, num_envs=episodes, seed=0)
+    e = config.env
+    policy = Counted(
+        Still(episodes, e.num_agents)
+        if policy_name is None
+        else make_policy(policy_name, config, episodes, 0)
+    )
+    started = time.perf_counter()
+    records = run_episodes(world, policy, episodes, 0)
+    seconds = time.perf_counter() - started
+    return seconds, seconds / policy.calls, records.assr
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--episodes", type=int, default=1000)
+    parser.add_argument("--target-speed", type=float, default=1.0)
+    parser.add_argument("--markdown", type=Path, default=None, help="append a dated section")
+    args = parser.parse_args()
+    config = load_scenario("paper", target_speed=args.target_speed)
+    seconds, reference, _ = timed(config, None, args.episodes)
+    rows = [("world alone (zero actions)", seconds, reference, None)]
+    for name in planner_names():
+        rows.append((name, *timed(config, name, args.episodes)))
+    for name, seconds, per_step, assr in rows:
+        extra = "" if assr is None else f"  ASSR {assr:.3f}"
+        print(f"{name:28s} {seconds:8.2f} s  {per_step / reference:6.2f}x per step{extra}")
+    if args.markdown:
+        date = datetime.now(UTC).strftime("%Y-%m-%d")
+        text = [
+            "",
+            f"### Planner evaluation time, {date}",
+            "",
+            f"Command: `python benchmarks/bench_planners.py --episodes {args.episodes} "
+            f"--target-speed {args.target_speed:g} --markdown {args.markdown}`  ",
+            f"Machine: {machine()}. {args.episodes} episodes of the paper scenario (400 steps) "
+            f"at {args.target_speed:g} m/s, seed 0, stepped as one batch. Goal: spiral under 10 s.",
+            "",
+            "| policy | seconds for all episodes | ms per batch step | x world alone, per step | ASSR |",
+            "| --- | ---: | ---: | ---: | ---: |",
+        ]
+        for name, seconds, per_step, assr in rows:
+            shown = "-" if assr is None else f"{assr:.3f}"
+            text.append(
+                f"| {name} | {seconds:.2f} | {1000 * per_step:.2f} | {per_step / reference:.2f} | {shown} |"
+            )
+        with args.markdown.open("a") as fh:
+            fh.write("\n".join(text) + "\n")
+
+
+if __name__ == "__main__":
+    main()
