@@ -132,7 +132,7 @@ def main() -> None:
             "",
             f"### Learner updates, {date}",
             "",
-            f"Command: `python benchmarks/bench_learner.py --batch {b} --agents {n} --markdown {args.markdown}`  ",
+            f"Command: `python benchmarks/bench_learner.py{f' --threads {args.threads}' if args.threads else ''} --batch {b} --agents {n} --markdown {args.markdown}`  ",
             f"Machine: {machine()}; torch {torch.__version__}, {torch.get_num_threads()} threads.",
             "",
             "| implementation | updates/s |",

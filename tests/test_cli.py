@@ -116,6 +116,8 @@ def test_bench_quick_runs(tmp_path):
     figures = json.loads((tmp_path / "b.json").read_text())
     assert figures["env_steps_per_s"]["batched world, coords, 1024 envs"] > 0
     assert "MPE" in proc.stdout and "| benchmark |" in md.read_text()
+    mpe = next(line for line in proc.stdout.splitlines() if line.startswith("MPE"))
+    assert "n/a" not in mpe  # the reference is measured: mpe2 comes with the test tools
 
 
 def test_evaluate_all_on_a_tiny_config(tmp_path):

@@ -11,6 +11,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 from cli_helpers import run
@@ -49,6 +50,8 @@ def test_smoke_grid_writes_results_table_and_figures(smoke_local):
     for method in ("MATSMI", "MADDPG", "spiral", "bayes"):
         assert f"| {method} |" in table
     assert "## Convergence" in table and "MATSMI - planner" in table
+    against_spiral = table.split("## Planners against the paper's spiral")[1]
+    assert against_spiral.count("| bayes | ") == 1 and "| spiral | " not in against_spiral
     figures = smoke_local / "figures"
     for tag in ("1mps", "2mps"):
         assert (figures / f"learning-{tag}" / "fig3_learning_curves.png").is_file()
@@ -203,3 +206,17 @@ def test_mean_interval_by_hand():
         2 * mean - hi
     )
     assert mean_interval([0.3]) == (0.3, 0.3, 0.3)
+
+
+def test_convergence_counts_full_windows_only():
+    from matsmi.plots import episodes_to_fraction
+
+    # A lucky first episode, then 0.5 success from episode 11 on: final level 0.5, 95 % = 0.475.
+    success = np.array([1] + [0] * 9 + [1, 0] * 45)  # 100 episodes
+    # Window 10: the first full window (episodes 1-10) has mean 0.1; the one ending at episode
+    # 18 (episodes 9-18) holds 4 successes, 0.4; the one ending at 19 (episodes 10-19) holds
+    # 5 (episodes 11, 13, 15, 17, 19), 0.5 >= 0.475. Partial windows (episode 1: 1.0) don't count.
+    assert episodes_to_fraction(success, window=10, tail=50) == 19
+    assert episodes_to_fraction(np.zeros(50), window=10) is None
+    never = np.array([0] * 90 + [1] * 10)  # final level 1.0 over the last 10, reached at 100
+    assert episodes_to_fraction(never, window=10, tail=10) == 100

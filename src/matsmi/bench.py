@@ -2,7 +2,7 @@
 
 Every figure is env-steps per second (one env-step = one step of one environment, all agents),
 best of a few repeats, measured in the same run as a reference: PettingZoo's MPE
-``simple_spread_v3`` (package ``mpe2``) stepped the same way, so the ratio survives a noisy,
+``simple_spread`` (package ``mpe2``) stepped the same way, so the ratio survives a noisy,
 shared machine. Timings are reported, never asserted.
 """
 
@@ -68,12 +68,19 @@ def parallel_env_rate(env, steps: int, repeats: int) -> float:
 
 
 def mpe_rate(steps: int, repeats: int) -> float | None:
-    """Reference: MPE simple_spread_v3 (continuous actions), or None without ``mpe2``."""
+    """Reference: MPE simple_spread (continuous actions), or None without ``mpe2``.
+
+    ``mpe2`` 1.2 renamed ``simple_spread_v3`` to ``simple_spread_v4`` (the same task); the
+    newer name is used when present.
+    """
     try:
-        from mpe2 import simple_spread_v3
+        from mpe2 import simple_spread_v4 as simple_spread
     except ImportError:
-        return None
-    env = simple_spread_v3.parallel_env(N=4, max_cycles=400, continuous_actions=True)
+        try:
+            from mpe2 import simple_spread_v3 as simple_spread
+        except ImportError:
+            return None
+    env = simple_spread.parallel_env(N=4, max_cycles=400, continuous_actions=True)
     return parallel_env_rate(env, steps, repeats)
 
 
@@ -101,7 +108,7 @@ def run_benchmarks(
     repeats = 2 if quick else 3
     rows: list[tuple[str, float | None, str]] = []
     reference = mpe_rate(steps * 4, repeats)
-    rows.append(("MPE simple_spread_v3 ParallelEnv (reference)", reference, "-"))
+    rows.append(("MPE simple_spread ParallelEnv (reference)", reference, "-"))
     pz = parallel_env_rate(make_env(), steps * 4, repeats)
     rows.append(("matsmi PettingZoo env, coords", pz, ">= 10 000"))
     for num_envs in (1, 64, 1024):

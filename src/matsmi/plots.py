@@ -185,13 +185,21 @@ def plot_learning_curves(run_dirs: Sequence[Path], out: Path, window: int = 100)
     return paths
 
 
-def episodes_to_fraction(curve: np.ndarray, fraction: float = 0.95, tail: int = 500) -> int | None:
-    """First episode at which a rolling curve reaches ``fraction`` of its final level.
+def episodes_to_fraction(
+    success: np.ndarray, fraction: float = 0.95, window: int = 100, tail: int = 500
+) -> int | None:
+    """The paper's convergence measure (§4.3): the first episode at which the rolling ASSR
+    over ``window`` episodes reaches ``fraction`` of its final level, ``None`` if never.
 
-    The final level is the mean of the last ``tail`` episodes (paper §4.3's convergence).
+    ``success`` [E] holds each training episode's outcome (0/1). The final level is the mean
+    success of the last ``tail`` episodes. Only full windows count: a rolling mean over the
+    first few episodes is one lucky detection away from any level.
     """
-    final = float(curve[-tail:].mean())
+    success = np.asarray(success, dtype=np.float64)
+    window = min(window, success.size)
+    final = float(success[-min(tail, success.size) :].mean())
     if final <= 0:
         return None
-    hit = np.flatnonzero(curve >= fraction * final)
-    return int(hit[0]) + 1 if hit.size else None
+    curve = rolling(success, window)
+    hit = np.flatnonzero(curve[window - 1 :] >= fraction * final)
+    return int(hit[0]) + window if hit.size else None

@@ -177,34 +177,51 @@ def _convergence(grid: GridConfig, by: dict) -> list[str]:
     return lines
 
 
+def _difference(a: dict[str, Any], b: dict[str, Any]) -> str:
+    """ASSR of result a minus result b on the same episodes, points, with its interval."""
+    d = paired_difference(np.array(a["found"]), np.array(b["found"]))
+    lo, hi = d["ci95"]
+    return f"{100 * d['mean']:+.1f} [{100 * lo:+.1f}, {100 * hi:+.1f}]"
+
+
 def _paired(grid: GridConfig, by: dict) -> list[str]:
-    """MATSMI minus each planner on the same episodes, per seed (ASSR percentage points)."""
-    if "matsmi" not in grid.algos or not grid.planners:
-        return []
-    lines = [
-        "",
-        "## Does MATSMI beat the planners? (paired, same episodes)",
-        "",
-        "ASSR of MATSMI minus the planner's, percentage points, with the 95 % bootstrap "
-        "interval of the paired difference over episodes, per training seed.",
-        "",
-        "| planner | target speed (m/s) | MATSMI - planner, per seed |",
-        "| --- | ---: | --- |",
-    ]
-    for name in grid.planners:
-        for v in grid.target_speeds:
-            base = by.get((name, v))
-            runs = sorted(by.get(("matsmi", v), []), key=lambda r: r["seed"])
-            if not base or not runs:
-                continue
-            parts = []
-            for r in runs:
-                d = paired_difference(np.array(r["found"]), np.array(base[0]["found"]))
-                lo, hi = d["ci95"]
-                parts.append(
-                    f"seed {r['seed']}: {100 * d['mean']:+.1f} [{100 * lo:+.1f}, {100 * hi:+.1f}]"
-                )
-            lines.append(f"| {name} | {v:g} | {'; '.join(parts)} |")
+    """MATSMI minus each planner, and each planner minus spiral, on the same episodes."""
+    lines = []
+    if "matsmi" in grid.algos and grid.planners:
+        lines += [
+            "",
+            "## Does MATSMI beat the planners? (paired, same episodes)",
+            "",
+            "ASSR of MATSMI minus the planner's, percentage points, with the 95 % bootstrap "
+            "interval of the paired difference over episodes, per training seed.",
+            "",
+            "| planner | target speed (m/s) | MATSMI - planner, per seed |",
+            "| --- | ---: | --- |",
+        ]
+        for name in grid.planners:
+            for v in grid.target_speeds:
+                base = by.get((name, v))
+                runs = sorted(by.get(("matsmi", v), []), key=lambda r: r["seed"])
+                if base and runs:
+                    parts = [f"seed {r['seed']}: {_difference(r, base[0])}" for r in runs]
+                    lines.append(f"| {name} | {v:g} | {'; '.join(parts)} |")
+    others = [p for p in grid.planners if p != "spiral"]
+    if "spiral" in grid.planners and others:
+        lines += [
+            "",
+            "## Planners against the paper's spiral (paired, same episodes)",
+            "",
+            "ASSR of each planner minus spiral's, percentage points [95 % bootstrap interval].",
+            "",
+            "| planner - spiral |" + "".join(f" {v:g} m/s |" for v in grid.target_speeds),
+            "| --- |" + " --- |" * len(grid.target_speeds),
+        ]
+        for name in others:
+            cells = []
+            for v in grid.target_speeds:
+                a, b = by.get((name, v)), by.get(("spiral", v))
+                cells.append(_difference(a[0], b[0]) if a and b else "not run")
+            lines.append(f"| {name} | " + " | ".join(cells) + " |")
     return lines
 
 

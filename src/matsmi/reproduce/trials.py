@@ -84,7 +84,7 @@ def _train(spec: dict[str, Any], run_dir: Path) -> int | None:
     """Train (or resume) the trial's run; the episode at which its rolling ASSR first reaches
     95 % of its final level (paper §4.3), ``None`` if it never does."""
     from matsmi.config import make_train_config
-    from matsmi.plots import episodes_to_fraction, read_run, rolling
+    from matsmi.plots import episodes_to_fraction, read_run
     from matsmi.rl.train import CHECKPOINT, train
 
     train_cfg = make_train_config(**spec["train"])
@@ -96,10 +96,7 @@ def _train(spec: dict[str, Any], run_dir: Path) -> int | None:
     if trainer.episode < train_cfg.episodes:
         raise RuntimeError(f"training stopped at episode {trainer.episode}")
     _, columns = read_run(run_dir)
-    window = min(100, len(columns["success"]))
-    return episodes_to_fraction(
-        rolling(columns["success"], window), 0.95, tail=min(500, len(columns["success"]))
-    )
+    return episodes_to_fraction(columns["success"])
 
 
 def run_trial(spec: dict[str, Any], trial_dir: str) -> dict[str, Any]:
