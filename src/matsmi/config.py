@@ -307,6 +307,9 @@ class RewardConfig:
     """Subtracted per cell explored again while it is still remembered."""
     step_penalty: float = 0.0
     """Subtracted every step, a plain time cost."""
+    exit_penalty: float = 0.0
+    """Subtracted from every agent when the target leaves D unfound (ours, off by default: the
+    paper's reward has no such term; it tells a learner that an exit is a loss)."""
     shared_reward: bool = True
     """Pay every agent the team's total (cooperative search) instead of its own terms."""
 
@@ -318,6 +321,7 @@ class RewardConfig:
             "new_cell_reward",
             "revisit_penalty",
             "step_penalty",
+            "exit_penalty",
         ):
             _finite(name, getattr(self, name))
         _require(

@@ -8,7 +8,9 @@ Per agent and step, before sharing:
 - ``new_cells``: ``new_cell_reward`` per newly explored map cell (credit split among the AUVs
   that explored it);
 - ``revisits``: ``-revisit_penalty`` per cell explored again while still remembered;
-- ``step``: ``-step_penalty`` every step.
+- ``step``: ``-step_penalty`` every step;
+- ``exit``: ``-exit_penalty`` split equally among the AUVs when the target leaves D unfound
+  (ours, 0 by default; not in the paper).
 
 With ``shared_reward`` (the default) every agent is paid the team's total of each term: the
 search is cooperative, any AUV's detection is the team's success, and the paper's rewards are
@@ -22,7 +24,7 @@ import numpy as np
 
 from matsmi.config import ScenarioConfig
 
-TERMS = ("target", "wall", "new_cells", "revisits", "step")
+TERMS = ("target", "wall", "new_cells", "revisits", "step", "exit")
 
 
 def reward_terms(
@@ -32,11 +34,13 @@ def reward_terms(
     wall_bump: np.ndarray,
     new_cells: np.ndarray | None,
     revisits: np.ndarray | None,
+    left_area: np.ndarray | None = None,
 ) -> dict[str, np.ndarray]:
     """Reward terms as paid to each agent: name -> [B, N] float64.
 
     t [B] the step just taken; detected_by, wall_bump [B, N] bool; new_cells, revisits [B, N]
-    cell credits (None when the scenario keeps no exploration map). The terms are rows of one
+    cell credits (None when the scenario keeps no exploration map); left_area [B] bool, the
+    target left D unfound this step. The terms are rows of one
     [K, B, N] array, so summing them is a single reduction.
     """
     r, e = config.reward, config.env
@@ -51,6 +55,8 @@ def reward_terms(
         stacked[2] = r.new_cell_reward * new_cells
         stacked[3] = -r.revisit_penalty * revisits
     stacked[4] = -r.step_penalty
+    if left_area is not None and r.exit_penalty:
+        stacked[5] = -(r.exit_penalty / n) * left_area[:, None]
     if r.shared_reward:
         stacked = np.repeat(stacked.sum(axis=2, keepdims=True), n, axis=2)
     return dict(zip(TERMS, stacked, strict=True))

@@ -176,7 +176,7 @@ class World:
         if self.map is not None:
             new_cells, revisits = self.map.update(self.pos_m, t_next)
         terms = reward_terms(
-            self.config, t_next, detected_by, wall_bump, new_cells, revisits
+            self.config, t_next, detected_by, wall_bump, new_cells, revisits, left_area
         )  # name -> [B, N]
         rewards = np.add.reduce(list(terms.values()))
 
