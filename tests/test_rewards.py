@@ -97,7 +97,7 @@ def test_render_shades_the_map():
 def test_exit_penalty_when_the_target_leaves_unfound(still_world, shared, each):
     world = still_world(shared_reward=shared, exit_penalty=8.0)
     world.target_m[0] = (-10.0, 10_000.0)  # outside D, far from every AUV: it left, unfound
-    _, rewards, terminated, _, info = world.step(np.zeros((1, 4, 2)))
+    _, _, terminated, _, info = world.step(np.zeros((1, 4, 2)))
     assert info["left_area"][0] and terminated[0]
     np.testing.assert_allclose(info["reward_terms"]["exit"][0], [each] * 4)  # 8 split 4 ways
     plain = still_world(shared_reward=shared)  # off by default, as in the paper
