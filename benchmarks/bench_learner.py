@@ -14,13 +14,12 @@ from __future__ import annotations
 import argparse
 import copy
 import time
-from datetime import UTC, datetime
 from pathlib import Path
 
 import torch
 from torch import nn
 
-from matsmi.bench import machine
+from matsmi.bench import append_markdown_section, machine
 from matsmi.config import TrainConfig
 from matsmi.rl.maddpg import MADDPG
 
@@ -127,23 +126,21 @@ def main() -> None:
     ]
     print("\n".join(lines))
     if args.markdown:
-        date = datetime.now(UTC).strftime("%Y-%m-%d")
-        text = [
-            "",
-            f"### Learner updates, {date}",
-            "",
-            f"Command: `python benchmarks/bench_learner.py{f' --threads {args.threads}' if args.threads else ''} --batch {b} --agents {n} --markdown {args.markdown}`  ",
+        threads = f" --threads {args.threads}" if args.threads else ""
+        append_markdown_section(
+            args.markdown,
+            "Learner updates",
+            f"python benchmarks/bench_learner.py{threads} --batch {b} --agents {n} "
+            f"--markdown {args.markdown}",
             f"Machine: {machine()}; torch {torch.__version__}, {torch.get_num_threads()} threads.",
-            "",
-            "| implementation | updates/s |",
-            "| --- | ---: |",
-            f"| stacked agents (matsmi) | {stacked:,.1f} |",
-            f"| per-agent loop (reference) | {loop:,.1f} |",
-            "",
-            f"Ratio {stacked / loop:.2f}x (goal >= 3x).",
-        ]
-        with args.markdown.open("a") as fh:
-            fh.write("\n".join(text) + "\n")
+            [
+                "| implementation | updates/s |",
+                "| --- | ---: |",
+                f"| stacked agents (matsmi) | {stacked:,.1f} |",
+                f"| per-agent loop (reference) | {loop:,.1f} |",
+            ],
+            [f"Ratio {stacked / loop:.2f}x (goal >= 3x)."],
+        )
 
 
 if __name__ == "__main__":

@@ -14,12 +14,11 @@ from __future__ import annotations
 
 import argparse
 import time
-from datetime import UTC, datetime
 from pathlib import Path
 
 import numpy as np
 
-from matsmi.bench import machine
+from matsmi.bench import append_markdown_section, machine
 from matsmi.config import load_scenario
 from matsmi.evaluation.rollout import run_episodes
 from matsmi.policies.registry import make_policy, planner_names
@@ -85,26 +84,25 @@ def main() -> None:
         extra = "" if assr is None else f"  ASSR {assr:.3f}"
         print(f"{name:28s} {seconds:8.2f} s  {per_step / reference:6.2f}x per step{extra}")
     if args.markdown:
-        date = datetime.now(UTC).strftime("%Y-%m-%d")
-        text = [
-            "",
-            f"### Planner evaluation time, {date}",
-            "",
-            f"Command: `python benchmarks/bench_planners.py --episodes {args.episodes} "
-            f"--target-speed {args.target_speed:g} --markdown {args.markdown}`  ",
-            f"Machine: {machine()}. {args.episodes} episodes of the paper scenario (400 steps) "
-            f"at {args.target_speed:g} m/s, seed 0, stepped as one batch. Goal: spiral under 10 s.",
-            "",
+        table = [
             "| policy | seconds for all episodes | ms per batch step | x world alone, per step | ASSR |",
             "| --- | ---: | ---: | ---: | ---: |",
         ]
         for name, seconds, per_step, assr in rows:
             shown = "-" if assr is None else f"{assr:.3f}"
-            text.append(
+            table.append(
                 f"| {name} | {seconds:.2f} | {1000 * per_step:.2f} | {per_step / reference:.2f} | {shown} |"
             )
-        with args.markdown.open("a") as fh:
-            fh.write("\n".join(text) + "\n")
+        append_markdown_section(
+            args.markdown,
+            "Planner evaluation time",
+            f"python benchmarks/bench_planners.py --episodes {args.episodes} "
+            f"--target-speed {args.target_speed:g} --markdown {args.markdown}",
+            f"Machine: {machine()}. {args.episodes} episodes of the paper scenario (400 steps) "
+            f"at {args.target_speed:g} m/s, seed 0, stepped as one batch. Goal: spiral under 10 s.",
+            table,
+            [],
+        )
 
 
 if __name__ == "__main__":

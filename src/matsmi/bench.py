@@ -156,6 +156,20 @@ def run_benchmarks(
     return figures
 
 
+def append_markdown_section(
+    path: Path, title: str, command: str, about: str, table: list[str], after: list[str]
+) -> None:
+    """Append a dated benchmark section to ``path``: a title with today's date, the command,
+    a line about the machine and the run, a table and closing lines."""
+    date = datetime.now(UTC).strftime("%Y-%m-%d")
+    lines = ["", f"### {title}, {date}", "", f"Command: `{command}`  ", about, "", *table]
+    if after:
+        lines += ["", *after]
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with path.open("a") as fh:
+        fh.write("\n".join(lines) + "\n")
+
+
 def _append_markdown(
     path: Path,
     figures: dict[str, Any],
@@ -163,30 +177,26 @@ def _append_markdown(
     reference: float | None,
     quick: bool,
 ) -> None:
-    lines = [
-        "",
-        f"### World throughput, {figures['date']}",
-        "",
-        f"Command: `matsmi bench{' --quick' if quick else ''} --markdown {path}`  ",
-        f"Machine: {figures['machine']}; matsmi {figures['matsmi_version']}.",
-        "",
-        "| benchmark | env-steps/s | x MPE | goal |",
-        "| --- | ---: | ---: | --- |",
-    ]
+    table = ["| benchmark | env-steps/s | x MPE | goal |", "| --- | ---: | ---: | --- |"]
     for name, rate, goal in rows:
         shown = "n/a" if rate is None else f"{rate:,.0f}"
         ratio = "-" if rate is None or not reference else f"{rate / reference:.1f}"
-        lines.append(f"| {name} | {shown} | {ratio} | {goal} |")
+        table.append(f"| {name} | {shown} | {ratio} | {goal} |")
+    after = []
     if "matsmi_cost_ratio_20x20" in figures:
-        lines.append("")
-        lines.append(
+        after.append(
             f"`matsmi` observation cost vs `coords` at 20x20, 1024 envs: "
-            f"{figures['matsmi_cost_ratio_20x20']:.2f}x (goal <= 2x)."
+            f"{figures['matsmi_cost_ratio_20x20']:.2f}x (goal <= 2x).  "
         )
-    lines.append(
+    after.append(
         f"World memory at 1024 envs (`matsmi` observation, drift windows included): "
         f"{figures['world_memory_mb_1024_envs_matsmi']:.1f} MB (goal < 50 MB)."
     )
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("a") as fh:
-        fh.write("\n".join(lines) + "\n")
+    append_markdown_section(
+        path,
+        "World throughput",
+        f"matsmi bench{' --quick' if quick else ''} --markdown {path}",
+        f"Machine: {figures['machine']}; matsmi {figures['matsmi_version']}.",
+        table,
+        after,
+    )

@@ -316,8 +316,8 @@ def train(
     from tqdm import tqdm
 
     run_dir = Path(run_dir)
-    # The networks are small: one thread is faster than two here (benchmarks/bench_learner.py)
-    # and leaves the other core to the world.
+    # One thread per training process: `matsmi reproduce` runs one process per core, and a
+    # second thread each would oversubscribe them (docs/benchmarks.md, learner sections).
     torch.set_num_threads(1)
     trainer = Trainer(train_cfg, scenario, run_dir)
     config = run_config(train_cfg, trainer.scenario)
