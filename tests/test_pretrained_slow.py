@@ -1,6 +1,6 @@
 """Slow: the shipped pretrained policies are what ``matsmi train`` makes with their seed.
 
-Run with ``./scripts/test-slow`` (about 4 minutes on two cores): retrains MADDPG at 3 m/s
+Run with ``./scripts/test-slow`` (about 1.5 minutes here): retrains MADDPG at 3 m/s
 (the quickest of the six, 10 000 episodes) and compares every actor weight with the shipped
 file bit for bit.
 """
