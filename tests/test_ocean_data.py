@@ -1,7 +1,7 @@
 """Tests for matsmi.sim.ocean_data: drifter tracks, the drift library and current fields.
 
-Real files (copies in ``tests/data/``, sources in ``tests/data/SOURCES.md``): the Barents drifters, one MARACOOS HF-radar map
-and a ROMS Nordic-4km subset. ``tracks_xy_small.csv`` is a hand-made fixture (two straight
+Real files (copies in ``tests/data/``, sources in ``tests/data/SOURCES.md``): the Barents
+drifters, one MARACOOS HF-radar map and a ROMS Nordic-4km subset. ``tracks_xy_small.csv`` is a hand-made fixture (two straight
 tracks, 30-min fixes over 12 h). Everything else is written into ``tmp_path``.
 """
 
