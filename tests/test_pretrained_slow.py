@@ -1,8 +1,8 @@
 """Slow: the shipped pretrained policies are what ``matsmi train`` makes with their seed.
 
-Run with ``./scripts/test-slow`` (about 1.5 minutes here): retrains MADDPG at 3 m/s
-(the quickest of the six, 10 000 episodes) and compares every actor weight with the shipped
-file bit for bit.
+Run with ``./scripts/test-slow`` (about 3.5 minutes here): retrains MADDPG and MATSMI at
+3 m/s (the quickest of the six settings, 10 000 episodes each) and compares every actor weight
+with the shipped file bit for bit.
 """
 
 from __future__ import annotations
@@ -15,12 +15,13 @@ from matsmi.policies.learned import pretrained_path
 
 
 @pytest.mark.slow
-def test_shipped_maddpg_3mps_is_reproduced_by_training(tmp_path):
-    run_dir = tmp_path / "maddpg-3"
+@pytest.mark.parametrize("algo", ["maddpg", "matsmi"])
+def test_shipped_3mps_policies_are_reproduced_by_training(tmp_path, algo):
+    run_dir = tmp_path / f"{algo}-3"
     run(
         "train",
         "--algo",
-        "maddpg",
+        algo,
         "--target-speed",
         "3",
         "--episodes",
@@ -31,7 +32,7 @@ def test_shipped_maddpg_3mps_is_reproduced_by_training(tmp_path):
         str(run_dir),
     )
     trained = torch.load(run_dir / "policy.pt", weights_only=False)["actors"]
-    shipped = torch.load(pretrained_path("maddpg-pretrained", 3.0), weights_only=False)["actors"]
+    shipped = torch.load(pretrained_path(f"{algo}-pretrained", 3.0), weights_only=False)["actors"]
     assert trained.keys() == shipped.keys()
     for key in trained:
         assert torch.equal(trained[key], shipped[key]), key

@@ -247,3 +247,29 @@ def test_memory_at_1024_envs_is_small():
     world = make_world(1024, observation="matsmi")
     world.reset(0)
     assert world.memory_bytes() < 50e6
+
+
+@pytest.mark.parametrize(
+    "overrides",
+    [
+        {},
+        {"features": "sectors"},
+        {"comm_range_m": 5000.0},
+        {"observe_step_fraction": True, "preallocate": False},
+    ],
+    ids=["rays", "sectors", "comm-range", "time-no-prealloc"],
+)
+def test_autoreset_observations_equal_a_full_recomputation(overrides):
+    """Autoreset reuses the constant first-step map features; it must equal the full path."""
+    world = make_world(32, observation="matsmi", target_speed=3.0, seed=4, **overrides)
+    world.reset(4)
+    rng = np.random.default_rng(1)
+    resets = 0
+    for _ in range(120):
+        obs, _, term, trunc, info = world.step(rng.uniform(-1, 1, (32, 4, 2)))
+        np.testing.assert_array_equal(obs, world._observe())
+        done = term | trunc
+        resets += int(done.sum())
+        if done.any():  # the finished episodes' last observation is kept apart
+            assert not np.array_equal(info["final_obs"][done], obs[done])
+    assert resets > 10

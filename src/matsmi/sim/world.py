@@ -32,7 +32,7 @@ from matsmi.config import ScenarioConfig
 from matsmi.sim import rng, sonar
 from matsmi.sim.drift import make_drift
 from matsmi.sim.exploration import ExplorationMap
-from matsmi.sim.observations import ObservationBuilder
+from matsmi.sim.observations import NUM_FEATURES, ObservationBuilder
 from matsmi.sim.rewards import reward_terms
 
 
@@ -86,6 +86,7 @@ class World:
         self.beam_start_rad = np.zeros((b, n))  # sector-scan beam bearing at the step's start
         self.final_pos_m = self.pos_m.copy()
         self.final_target_m = self.target_m.copy()
+        self._start_features: np.ndarray | None = None  # [N, 8], set by reset()
 
     # ------------------------------------------------------------------ reset
     def reset(self, seed: int | None = None) -> np.ndarray:
@@ -96,7 +97,14 @@ class World:
         self.episodes_started[:] = 0
         everyone = np.arange(self.num_envs)
         self._start_episodes(everyone)
-        return self._observe()
+        obs = self._observe()
+        if self.config.env.observation == "matsmi":
+            # Every episode starts from the same corners on a fresh map, so its first map
+            # features are one constant [N, 8]: autoreset reuses it instead of a second
+            # whole-batch features call (benchmarks: about a third of the step).
+            first = self.observations.coord_dim
+            self._start_features = obs[0, :, first : first + NUM_FEATURES].copy()
+        return obs
 
     def _start_episodes(self, env: np.ndarray) -> None:
         """Begin the next episode in environments ``env`` ([K] indices)."""
@@ -129,6 +137,17 @@ class World:
             )
             pos = pos + sigma * noise.reshape(pos.shape)
         self.observed_m[env] = pos
+
+    def _observe_started(self, env: np.ndarray) -> np.ndarray:
+        """Observations [K, N, obs_dim] of environments ``env`` [K] just started (t = 0)."""
+        features = None
+        if self.config.env.observation == "matsmi":
+            if self._start_features is None:  # stepped before any reset: no shortcut known
+                return self._observe()[env]
+            features = np.broadcast_to(
+                self._start_features, (len(env), *self._start_features.shape)
+            )
+        return self.observations.build(self.observed_m[env], self.t[env], features)
 
     def _observe(self) -> np.ndarray:
         features = None
@@ -203,8 +222,10 @@ class World:
         if done.any():
             self.pos_m = self.pos_m.copy()
             self.target_m = self.target_m.copy()
-            self._start_episodes(np.flatnonzero(done))
-            obs = self._observe()
+            started = np.flatnonzero(done)
+            self._start_episodes(started)
+            obs = obs.copy()  # info["final_obs"] keeps the finished episodes' last observation
+            obs[started] = self._observe_started(started)
         return obs, rewards, terminated, truncated, info
 
     def _check_actions(self, actions: np.ndarray) -> np.ndarray:
