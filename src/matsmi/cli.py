@@ -163,19 +163,12 @@ def simulate_cmd(
 def _policy_specs(policy: str, target_speed: float | None) -> list[str]:
     """``all``: the shipped pretrained policies for this speed, every planner, the oracle."""
     from matsmi.evaluation.evaluate import ORACLE
-    from matsmi.policies.learned import PRETRAINED, pretrained_path
+    from matsmi.policies.learned import shipped_for
     from matsmi.policies.registry import planner_names
 
     if policy != "all":
         return [policy]
-    shipped = []
-    for name in PRETRAINED:
-        try:
-            pretrained_path(name, target_speed)
-        except ConfigError:
-            continue
-        shipped.append(name)
-    return [*shipped, *planner_names(), ORACLE]
+    return [*shipped_for(target_speed), *planner_names(), ORACLE]
 
 
 @app.command("evaluate")
@@ -382,8 +375,8 @@ def reproduce_cmd(
     preset: Annotated[
         str,
         typer.Option(
-            help="Grid preset (smoke: a tiny grid in about a minute; paper: the paper's budget) "
-            "or a YAML file of the same keys (see docs/reproduce.md)."
+            help="Grid preset (smoke: a tiny grid in under a minute; paper: the paper's budget) "
+            "or a YAML file with the keys of the shipped presets (matsmi/configs/grids/)."
         ),
     ] = "paper",
     ray_address: Annotated[
@@ -407,16 +400,14 @@ def reproduce_cmd(
 
     from matsmi.reproduce.grid import load_grid
     from matsmi.reproduce.report import write_outputs
-    from matsmi.reproduce.runner import require_ray, run_grid
+    from matsmi.reproduce.runner import run_grid
 
     grid = load_grid(preset)
-    if ray_address is not None:
-        require_ray()
     slots = workers or os.cpu_count() or 1
     bars: list = []  # the grid's one progress bar, made when the number of trials is known
 
     def on_update(report, outstanding: int) -> None:
-        ended = report.skipped + len(report.finished) + len(report.failed)
+        ended = report.done + len(report.failed)
         if not bars:  # finished trials are the bar's start, so its time estimate is honest
             bars.append(
                 tqdm(total=report.total, initial=ended, desc=f"grid {grid.name}", unit="trial")
@@ -424,8 +415,7 @@ def reproduce_cmd(
         bar = bars[0]
         bar.update(ended - bar.n)
         bar.set_postfix_str(
-            f"done {report.skipped + len(report.finished)}, running "
-            f"{min(slots, outstanding)}, failed {len(report.failed)}"
+            f"done {report.done}, running {min(slots, outstanding)}, failed {len(report.failed)}"
         )
 
     try:
@@ -437,7 +427,7 @@ def reproduce_cmd(
         typer.echo(f"trial {trial} failed: {error}", err=True)
     written = write_outputs(grid, out)
     typer.echo(
-        f"grid {grid.name}: {report.skipped + len(report.finished)} of {report.total} trials "
+        f"grid {grid.name}: {report.done} of {report.total} trials "
         f"finished ({report.skipped} already done, {len(report.finished)} now, "
         f"{len(report.failed)} failed) in {report.seconds:.0f} s; wrote "
         + ", ".join(str(p) for p in written if p.parent == out)

@@ -147,11 +147,9 @@ class Bayes:
             if not isinstance(value, int) or value < 1:
                 raise ValueError(f"{name}={value!r} is not allowed: must be an integer >= 1")
         e = config.env
-        self.config = config
         self.num_envs = num_envs
         self.num_agents = e.num_agents
         self.num_particles = num_particles
-        self.plan_particles = plan_particles
         self.area_m = e.area_m
         self.max_steps = e.max_steps
         self.range_m = e.sonar_range_m
@@ -247,7 +245,7 @@ class Bayes:
         fine = math.ceil(reach_m / bin_m)
         coarse_m = 4 * bin_m
         coarse = math.ceil((math.sqrt(2) * self.area_m - fine * bin_m) / coarse_m) + 1
-        self.bin_m, self.coarse_m, self.fine_bins = bin_m, coarse_m, fine
+        self.bin_m = bin_m
         self.fine_edge_m = fine * bin_m
         nr = self.radial_bins = fine + max(coarse, 1)
         nb = self.bearing_bins = bearing_bins

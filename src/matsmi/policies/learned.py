@@ -21,16 +21,28 @@ from matsmi.errors import ConfigError, DataError
 PRETRAINED = ("matsmi-pretrained", "maddpg-pretrained")
 
 
+def _speed_text(target_speed: float | None) -> str:
+    return "native" if target_speed is None else f"{target_speed:g}"
+
+
+def _shipped_file(name: str, target_speed: float | None) -> Path:
+    folder = Path(str(resources.files("matsmi") / "pretrained"))
+    return folder / f"{name.removesuffix('-pretrained')}-{_speed_text(target_speed)}mps.pt"
+
+
+def shipped_for(target_speed: float | None) -> list[str]:
+    """The pretrained policy names shipped for this target speed."""
+    return [name for name in PRETRAINED if _shipped_file(name, target_speed).is_file()]
+
+
 def pretrained_path(name: str, target_speed: float | None) -> Path:
     """The shipped policy file for ``name`` at this target speed."""
     algo = name.removesuffix("-pretrained")
-    folder = Path(str(resources.files("matsmi") / "pretrained"))
-    available = sorted(p.stem for p in folder.glob(f"{algo}-*mps.pt"))
-    speed = "native" if target_speed is None else f"{target_speed:g}"
-    path = folder / f"{algo}-{speed}mps.pt"
+    path = _shipped_file(name, target_speed)
+    available = sorted(p.stem for p in path.parent.glob(f"{algo}-*mps.pt"))
     if not path.is_file():
         raise ConfigError(
-            f"no pretrained {algo} policy for target speed {speed} m/s; shipped: "
+            f"no pretrained {algo} policy for target speed {_speed_text(target_speed)} m/s; shipped: "
             f"{', '.join(available) or 'none'}"
         )
     return path

@@ -24,7 +24,7 @@ from scipy import stats as sps
 from matsmi.evaluation.paper import paper_rows
 from matsmi.evaluation.stats import paired_difference
 from matsmi.reproduce.grid import GridConfig
-from matsmi.reproduce.trials import speed_tag
+from matsmi.reproduce.trials import speed_tag, trial_dir
 
 METRICS = (
     "assr",
@@ -231,7 +231,7 @@ def write_figures(grid: GridConfig, results: Sequence[dict[str, Any]], out: Path
     from matsmi.evaluation.evaluate import reference_curves, scenario_for
     from matsmi.plots import plot_detection_curves, plot_learning_curves
     from matsmi.render import render_policy_episode
-    from matsmi.reproduce.trials import scenario_of
+    from matsmi.reproduce.trials import scenario_at
 
     figures = out / "figures"
     paths: list[Path] = []
@@ -241,12 +241,10 @@ def write_figures(grid: GridConfig, results: Sequence[dict[str, Any]], out: Path
         if not here:
             continue
         learned = [r for r in here if r["kind"] == "learned"]
-        run_dirs = [out / "trials" / r["id"] / "run" for r in learned]
+        run_dirs = [trial_dir(out, r["id"]) / "run" for r in learned]
         if run_dirs:
             paths += plot_learning_curves(run_dirs, figures / f"learning-{tag}")
-        config = scenario_of(
-            {"scenario": grid.scenario, "scenario_set": grid.scenario_set, "target_speed": v}
-        )
+        config = scenario_at(grid.scenario, grid.scenario_set, v)
         curves: dict[str, np.ndarray] = {}
         for method in _methods(grid):
             runs = [r for r in here if r["policy"] == method]
@@ -269,7 +267,7 @@ def write_figures(grid: GridConfig, results: Sequence[dict[str, Any]], out: Path
             if not runs:
                 continue
             r = runs[0]
-            spec = str(out / "trials" / r["id"] / "run") if r["kind"] == "learned" else method
+            spec = str(trial_dir(out, r["id"]) / "run") if r["kind"] == "learned" else method
             path = figures / f"paths-{tag}-{method}.png"
             render_policy_episode(
                 spec, scenario_for(spec, config), grid.eval_seed, grid.render_episode, path

@@ -27,7 +27,7 @@ import yaml
 from matsmi import __version__
 from matsmi.errors import ConfigError
 from matsmi.reproduce.grid import GridConfig
-from matsmi.reproduce.trials import RESULT, run_trial, trial_specs
+from matsmi.reproduce.trials import RESULT, run_trial, trial_dir, trial_specs
 
 GRID_FILE = "grid.yaml"
 
@@ -41,6 +41,11 @@ class GridReport:
     finished: list[str] = field(default_factory=list)
     failed: dict[str, str] = field(default_factory=dict)  # trial id -> error
     seconds: float = 0.0
+
+    @property
+    def done(self) -> int:
+        """Trials with a result: finished earlier or now."""
+        return self.skipped + len(self.finished)
 
     @property
     def ok(self) -> bool:
@@ -69,7 +74,7 @@ def _check_grid_file(grid: GridConfig, out: Path) -> None:
 def _local(specs: list[dict], out: Path, workers: int) -> Iterator[tuple[dict, Any, int]]:
     """(spec, result or exception, still outstanding) as trials finish, on local processes."""
     with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
-        pending = {pool.submit(run_trial, s, str(out / "trials" / s["id"])): s for s in specs}
+        pending = {pool.submit(run_trial, s, str(trial_dir(out, s["id"]))): s for s in specs}
         while pending:
             done, _ = wait(pending, return_when=FIRST_COMPLETED)
             for future in done:
@@ -100,7 +105,7 @@ def _ray(
         else:
             ray.init(address=address, log_to_driver=False)
     task = ray.remote(num_cpus=1)(run_trial)
-    pending = {task.remote(s, str(out / "trials" / s["id"])): s for s in specs}
+    pending = {task.remote(s, str(trial_dir(out, s["id"]))): s for s in specs}
     while pending:
         ready, _ = ray.wait(list(pending), num_returns=1)
         spec = pending.pop(ready[0])
@@ -128,7 +133,7 @@ def run_grid(
         require_ray()
     _check_grid_file(grid, out)
     specs = trial_specs(grid)
-    todo = [s for s in specs if not (out / "trials" / s["id"] / RESULT).is_file()]
+    todo = [s for s in specs if not (trial_dir(out, s["id"]) / RESULT).is_file()]
     report = GridReport(total=len(specs), skipped=len(specs) - len(todo))
     started = time.perf_counter()
     if on_update is not None:
@@ -153,7 +158,7 @@ def load_results(grid: GridConfig, out: Path) -> list[dict[str, Any]]:
     """The results of the grid's finished trials, in the grid's trial order."""
     results = []
     for spec in trial_specs(grid):
-        path = Path(out) / "trials" / spec["id"] / RESULT
+        path = trial_dir(out, spec["id"]) / RESULT
         if path.is_file():
             results.append(json.loads(path.read_text()))
     return results

@@ -11,13 +11,13 @@ resumes from its run's last checkpoint.
 from __future__ import annotations
 
 import json
-import os
 import shutil
 import socket
 import time
 from pathlib import Path
 from typing import Any
 
+from matsmi.files import atomic_write_bytes
 from matsmi.reproduce.grid import GridConfig
 
 RESULT = "result.json"
@@ -27,57 +27,52 @@ def speed_tag(speed_mps: float) -> str:
     return f"{speed_mps:g}mps"
 
 
+def trial_dir(out: Path, trial_id: str) -> Path:
+    """Where a grid written to ``out`` keeps the trial ``trial_id``."""
+    return Path(out) / "trials" / trial_id
+
+
 def trial_specs(grid: GridConfig) -> list[dict[str, Any]]:
     """Every trial of the grid, in a fixed order: learned ones (algo x speed x seed), then
     planners (planner x speed)."""
-    common = {
-        "scenario": grid.scenario,
-        "scenario_set": dict(grid.scenario_set),
-        "eval_episodes": grid.eval_episodes,
-        "eval_seed": grid.eval_seed,
-    }
+
+    def spec(trial_id: str, kind: str, policy: str, speed: float, seed: int | None, **extra):
+        return {
+            "id": trial_id,
+            "kind": kind,
+            "policy": policy,
+            "target_speed": speed,
+            "seed": seed,
+            "scenario": grid.scenario,
+            "scenario_set": dict(grid.scenario_set),
+            "eval_episodes": grid.eval_episodes,
+            "eval_seed": grid.eval_seed,
+            **extra,
+        }
+
     specs = []
     for algo in grid.algos:
         for speed in grid.target_speeds:
             for seed in grid.seeds:
-                specs.append(
-                    {
-                        "id": f"{algo}-{speed_tag(speed)}-seed{seed}",
-                        "kind": "learned",
-                        "policy": algo,
-                        "target_speed": speed,
-                        "seed": seed,
-                        "train": {
-                            **grid.train_set,
-                            "algo": algo,
-                            "seed": seed,
-                            "episodes": grid.train_episodes,
-                        },
-                        **common,
-                    }
-                )
+                train = {**grid.train_set, "algo": algo, "seed": seed}
+                train["episodes"] = grid.train_episodes
+                trial_id = f"{algo}-{speed_tag(speed)}-seed{seed}"
+                specs.append(spec(trial_id, "learned", algo, speed, seed, train=train))
     for name in grid.planners:
         for speed in grid.target_speeds:
-            specs.append(
-                {
-                    "id": f"{name}-{speed_tag(speed)}",
-                    "kind": "planner",
-                    "policy": name,
-                    "target_speed": speed,
-                    "seed": None,
-                    **common,
-                }
-            )
+            specs.append(spec(f"{name}-{speed_tag(speed)}", "planner", name, speed, None))
     return specs
 
 
-def scenario_of(spec: dict[str, Any]):
-    """The scenario of a trial spec (or of its result, which carries the same keys)."""
+def scenario_at(scenario: str, overrides: dict[str, Any], speed_mps: float):
+    """A grid's scenario (preset or YAML, with its overrides) at one target speed."""
     from matsmi.config import load_scenario
 
-    return load_scenario(
-        spec["scenario"], **{**spec["scenario_set"], "target_speed": spec["target_speed"]}
-    )
+    return load_scenario(scenario, **{**overrides, "target_speed": speed_mps})
+
+
+def _scenario(spec: dict[str, Any]):
+    return scenario_at(spec["scenario"], spec["scenario_set"], spec["target_speed"])
 
 
 def _train(spec: dict[str, Any], run_dir: Path) -> int | None:
@@ -87,14 +82,12 @@ def _train(spec: dict[str, Any], run_dir: Path) -> int | None:
     from matsmi.plots import episodes_to_fraction, read_run
     from matsmi.rl.train import CHECKPOINT, train
 
-    train_cfg = make_train_config(**spec["train"])
-    scenario = scenario_of(spec)
     resume = (run_dir / CHECKPOINT).is_file()
     if not resume and run_dir.exists():
         shutil.rmtree(run_dir)  # killed before its first checkpoint: nothing to keep
-    trainer = train(train_cfg, scenario, run_dir, resume=resume, progress=False)
-    if trainer.episode < train_cfg.episodes:
-        raise RuntimeError(f"training stopped at episode {trainer.episode}")
+    train(
+        make_train_config(**spec["train"]), _scenario(spec), run_dir, resume=resume, progress=False
+    )
     _, columns = read_run(run_dir)
     return episodes_to_fraction(columns["success"])
 
@@ -116,7 +109,7 @@ def run_trial(spec: dict[str, Any], trial_dir: str) -> dict[str, Any]:
     else:
         policy = spec["policy"]
     evaluation = evaluate(
-        policy, scenario_of(spec), episodes=spec["eval_episodes"], seed=spec["eval_seed"]
+        policy, _scenario(spec), episodes=spec["eval_episodes"], seed=spec["eval_seed"]
     )
     summary = {k: v for k, v in evaluation.summary.items() if k not in ("run_dir", "policy")}
     result.update(
@@ -128,7 +121,5 @@ def run_trial(spec: dict[str, Any], trial_dir: str) -> dict[str, Any]:
             "host": socket.gethostname(),
         }
     )
-    tmp = folder / f".{RESULT}.{os.getpid()}.tmp"
-    tmp.write_text(json.dumps(result))
-    os.replace(tmp, folder / RESULT)
+    atomic_write_bytes(folder / RESULT, json.dumps(result).encode())
     return result

@@ -25,7 +25,6 @@ from __future__ import annotations
 
 import csv
 import io
-import os
 import pickle
 import time
 from collections import deque
@@ -41,6 +40,7 @@ from matsmi import __version__
 from matsmi.config import ScenarioConfig, TrainConfig, load_scenario, make_train_config
 from matsmi.errors import ConfigError
 from matsmi.evaluation.rollout import run_episodes
+from matsmi.files import atomic_write_bytes
 from matsmi.rl.maddpg import MADDPG
 from matsmi.rl.replay import ReplayBuffer
 from matsmi.sim.rewards import TERMS
@@ -85,15 +85,6 @@ def noise_std(cfg: TrainConfig, episode: int) -> float:
     """Linear schedule from noise_start to noise_end over noise_decay_episodes."""
     frac = min(1.0, episode / cfg.noise_decay_episodes)
     return cfg.noise_start + frac * (cfg.noise_end - cfg.noise_start)
-
-
-def _atomic_write_bytes(path: Path, data: bytes) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    with tmp.open("wb") as fh:
-        fh.write(data)
-        fh.flush()
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
 
 
 def _differences(saved: dict, current: dict, prefix: str = "") -> list[str]:
@@ -181,7 +172,7 @@ class Trainer:
         buffer = io.BytesIO()
         torch.save(self.state_dict(), buffer)
         data = buffer.getvalue()
-        _atomic_write_bytes(self.run_dir / CHECKPOINT, data)
+        atomic_write_bytes(self.run_dir / CHECKPOINT, data)
         self.save_policy()
 
     def save_policy(self) -> None:
@@ -194,7 +185,7 @@ class Trainer:
             },
             buffer,
         )
-        _atomic_write_bytes(self.run_dir / POLICY, buffer.getvalue())
+        atomic_write_bytes(self.run_dir / POLICY, buffer.getvalue())
 
     # ----------------------------------------------------------------- loop
     def _act(self, sigma: float) -> np.ndarray:

@@ -34,14 +34,14 @@ def reward_terms(
     wall_bump: np.ndarray,
     new_cells: np.ndarray | None,
     revisits: np.ndarray | None,
-    left_area: np.ndarray | None = None,
+    left_area: np.ndarray,
 ) -> dict[str, np.ndarray]:
     """Reward terms as paid to each agent: name -> [B, N] float64.
 
     t [B] the step just taken; detected_by, wall_bump [B, N] bool; new_cells, revisits [B, N]
     cell credits (None when the scenario keeps no exploration map); left_area [B] bool, the
-    target left D unfound this step. The terms are rows of one
-    [K, B, N] array, so summing them is a single reduction.
+    target left D unfound this step. The terms are rows of one [K, B, N] array, so summing
+    them is a single reduction.
     """
     r, e = config.reward, config.env
     b, n = detected_by.shape
@@ -55,7 +55,7 @@ def reward_terms(
         stacked[2] = r.new_cell_reward * new_cells
         stacked[3] = -r.revisit_penalty * revisits
     stacked[4] = -r.step_penalty
-    if left_area is not None and r.exit_penalty:
+    if r.exit_penalty:
         stacked[5] = -(r.exit_penalty / n) * left_area[:, None]
     if r.shared_reward:
         stacked = np.repeat(stacked.sum(axis=2, keepdims=True), n, axis=2)
