@@ -115,10 +115,13 @@ def test_oracle_is_a_ceiling_over_random():
     assert not (random.records.found & ~oracle.records.found).sum() > 5
 
 
-def test_oracle_refuses_a_drift_without_a_known_future():
-    config = load_scenario("paper", drift="synthetic")
-    with pytest.raises(ValueError, match=r"policy 'oracle' needs drift=library"):
-        evaluate("oracle", config, episodes=2, seed=0)
+def test_oracle_knows_the_future_of_every_drift_model():
+    """The oracle's track comes from the shared sampler, so synthetic drift has one too; it
+    still bounds random search there."""
+    config = load_scenario("paper", drift="synthetic", target_speed=2.0)
+    oracle = evaluate("oracle", config, episodes=60, seed=0)
+    random = evaluate("random", config, episodes=60, seed=0)
+    assert oracle.summary["assr"] > random.summary["assr"] + 0.2
 
 
 def test_unknown_policy():

@@ -8,6 +8,9 @@ from pettingzoo.test import api_test, parallel_api_test
 from pettingzoo.utils.conversions import parallel_to_aec
 
 from matsmi import make_env, make_world
+from matsmi.config import load_scenario
+from matsmi.envs.parallel import SearchParallelEnv
+from matsmi.sim.world import World
 
 
 def test_parallel_api():
@@ -87,13 +90,45 @@ def test_env_matches_the_batched_world_over_whole_episodes():
         assert infos["auv_0"]["found"] == w_info["found"][0]
 
 
-def test_info_carries_found_left_area_and_reward_terms():
+def test_infos_have_the_same_flat_numeric_keys_at_reset_and_step():
     env = make_env(max_steps=5)
-    env.reset(seed=0)
+    _, reset_infos = env.reset(seed=0)
     _, rew, _, _, infos = env.step({a: np.zeros(2, np.float32) for a in env.agents})
+    for agent in env.possible_agents:
+        assert set(reset_infos[agent]) == set(infos[agent])
+        for key, value in infos[agent].items():
+            assert type(value) is type(reset_infos[agent][key]), key
+            assert isinstance(value, bool | int | float), key
     info = infos["auv_0"]
-    assert {"found", "left_area", "reward_terms", "detection_step", "search_time"} <= set(info)
-    assert sum(info["reward_terms"].values()) == pytest.approx(rew["auv_0"])
+    assert {"found", "left_area", "detection_step", "search_time", "reward_target"} <= set(info)
+    terms = sum(v for k, v in info.items() if k.startswith("reward_"))
+    assert terms == pytest.approx(rew["auv_0"])
+
+
+def test_several_episodes_in_a_row_match_the_batched_world_every_step():
+    """reset() after an episode ends gives the new episode's first observation and state, not
+    the finished episode's last ones; checked over several episodes against a World."""
+    config = load_scenario("tiny", observation="matsmi", max_steps=30)
+    env = SearchParallelEnv(config)
+    world = World(config, num_envs=1, seed=4)
+    rng = np.random.default_rng(1)
+    obs, _ = env.reset(seed=4)
+    w_obs = world.reset(4)
+    episodes = 0
+    while episodes < 4:
+        np.testing.assert_array_equal(np.stack(list(obs.values())), w_obs[0])
+        np.testing.assert_array_equal(env.state(), world.state(w_obs)[0])
+        act = rng.uniform(-1, 1, (1, config.env.num_agents, 2))
+        obs, _, term, trunc, infos = env.step({a: act[0, i] for i, a in enumerate(env.agents)})
+        w_obs, _, w_term, w_trunc, w_info = world.step(act)
+        assert (term["auv_0"], trunc["auv_0"]) == (w_term[0], w_trunc[0])
+        if w_term[0] or w_trunc[0]:
+            np.testing.assert_array_equal(np.stack(list(obs.values())), w_info["final_obs"][0])
+            assert infos["auv_0"]["episode_id"] == episodes
+            episodes += 1
+            obs, reset_infos = env.reset()
+            assert reset_infos["auv_0"]["episode_id"] == episodes == world.episode_id[0]
+            np.testing.assert_allclose(env.world.pos_m[0], np.asarray(config.env.starts()), atol=0)
 
 
 def test_rgb_array_render():

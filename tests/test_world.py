@@ -144,7 +144,7 @@ def test_noise_is_on_observations_only():
 
 def test_noise_free_observation_layout(still_world):
     world = still_world()
-    obs = world._observe()
+    obs = world.observe()
     # own position first, then the others in agent order, all divided by L
     own_first = np.array(
         [
@@ -267,7 +267,7 @@ def test_autoreset_observations_equal_a_full_recomputation(overrides):
     resets = 0
     for _ in range(120):
         obs, _, term, trunc, info = world.step(rng.uniform(-1, 1, (32, 4, 2)))
-        np.testing.assert_array_equal(obs, world._observe())
+        np.testing.assert_array_equal(obs, world.observe())
         done = term | trunc
         resets += int(done.sum())
         if done.any():  # the finished episodes' last observation is kept apart

@@ -6,9 +6,9 @@
 | action | ``Box(-1, 1, (2,), float32)``: commanded velocity / ``max_speed_mps`` (4 m/s); a vector longer than 1 is scaled back to length 1; one step lasts ``step_s`` (120 s) |
 | observation | ``Box(0, 1, (obs_dim,), float32)``: [0:2] own noisy x, y / L; [2:2N] the other agents' noisy x, y / L in agent order; with ``observation="matsmi"`` 8 map features in [0, 1] at 0°, 45°, ..., 315°; with ``observe_step_fraction`` the last entry is t / max_steps |
 | state | ``Box(0, 1, (N * obs_dim,), float32)``: every agent's observation, agent order (centralised critic) |
-| rewards | ``target`` (detection, larger when earlier), ``wall`` (-R_punish per wall bump), ``new_cells`` and ``revisits`` (exploration map), ``step``; shared by the team by default; each term in ``infos[agent]["reward_terms"]`` |
+| rewards | ``target`` (detection, larger when earlier), ``wall`` (-R_punish per wall bump), ``new_cells`` and ``revisits`` (exploration map), ``step``; shared by the team by default; each term in ``infos[agent]["reward_<term>"]`` |
 | endings | termination on detection (``found``) or when the target leaves D (``left_area``); truncation at ``max_steps`` (400) |
-| info | ``found``, ``left_area``, ``detection_step`` (-1 until found), ``search_time``, ``episode_id``, ``wall_bump``, ``collision``, ``reward_terms`` |
+| info | the same flat keys with numeric values at ``reset()`` and at every ``step()``: ``found``, ``left_area``, ``wall_bump``, ``collision`` (bool), ``detection_step`` (-1 until found), ``search_time`` (0 at reset), ``episode_id``, ``steps`` (int), ``reward_<term>`` (float, 0 at reset) for every reward term. Wrappers that build their specs from the first infos (TorchRL's ``PettingZooWrapper``) see every key from the start |
 
 Seeding: ``reset(seed=s)`` starts episode 0 of seed ``s``; later ``reset()`` calls run episodes
 1, 2, ... of the same seed, exactly as a batched :class:`~matsmi.sim.world.World` with one
@@ -25,6 +25,7 @@ from pettingzoo import ParallelEnv
 
 from matsmi.config import ScenarioConfig
 from matsmi.render import draw_episode
+from matsmi.sim.rewards import TERMS
 from matsmi.sim.world import World
 
 
@@ -52,7 +53,7 @@ class SearchParallelEnv(ParallelEnv):
         self._act_spaces = {a: act_box for a in self.possible_agents}
         self.state_space = spaces.Box(0.0, 1.0, (self.world.state_dim,), np.float32)
         self._obs = np.zeros((1, self.world.num_agents, self.world.obs_dim), np.float32)
-        self._fresh = False  # the world already started the next episode (autoreset)
+        self._next_obs: np.ndarray | None = None  # first obs of the episode the world autoreset
         self._seeded = False
         self._history: list[tuple[np.ndarray, np.ndarray]] = []
         self._found_at: np.ndarray | None = None
@@ -70,15 +71,32 @@ class SearchParallelEnv(ParallelEnv):
         elif not self._seeded:
             self._obs = self.world.reset(int(np.random.SeedSequence().entropy % 2**31))
             self._seeded = True
-        elif not self._fresh:
-            self.world._start_episodes(np.array([0]))
-            self._obs = self.world._observe()
-        self._fresh = False
+        elif self._next_obs is not None:  # the world already started the next episode
+            self._obs = self._next_obs
+        else:  # reset in mid-episode: abandon it for the next one
+            self._obs = self.world.start_episodes(np.array([0]))
+        self._next_obs = None
         self.agents = list(self.possible_agents)
         self._history = [(self.world.pos_m[0].copy(), self.world.target_m[0].copy())]
         self._found_at = None
         observations = {a: self._obs[0, i] for i, a in enumerate(self.agents)}
-        infos = {a: {"episode_id": int(self.world.episode_id[0])} for a in self.agents}
+        shared = {
+            "found": False,
+            "left_area": False,
+            "detection_step": -1,
+            "search_time": 0,
+            "episode_id": int(self.world.episode_id[0]),
+            "steps": 0,
+        }
+        infos = {
+            a: {
+                **shared,
+                "wall_bump": False,
+                "collision": False,
+                **{f"reward_{t}": 0.0 for t in TERMS},
+            }
+            for a in self.agents
+        }
         return observations, infos
 
     def step(self, actions: dict[str, Any]):
@@ -96,7 +114,7 @@ class SearchParallelEnv(ParallelEnv):
         if info["found"][0]:
             self._found_at = self.world.final_target_m[0].copy()
         self._obs = info["final_obs"] if done else obs
-        self._fresh = done
+        self._next_obs = obs if done else None
         agents = self.agents
         observations = {a: self._obs[0, i] for i, a in enumerate(agents)}
         reward = {a: float(rewards[0, i]) for i, a in enumerate(agents)}
@@ -108,13 +126,14 @@ class SearchParallelEnv(ParallelEnv):
             "detection_step": int(info["detection_step"][0]),
             "search_time": int(info["search_time"][0]),
             "episode_id": int(info["episode_id"][0]),
+            "steps": int(info["steps"][0]),
         }
         infos = {
             a: {
                 **shared,
                 "wall_bump": bool(info["wall_bump"][0, i]),
                 "collision": bool(info["collision"][0, i]),
-                "reward_terms": {k: float(v[0, i]) for k, v in info["reward_terms"].items()},
+                **{f"reward_{t}": float(info["reward_terms"][t][0, i]) for t in TERMS},
             }
             for i, a in enumerate(agents)
         }
@@ -133,7 +152,7 @@ class SearchParallelEnv(ParallelEnv):
         recency = None
         if self.world.map is not None:
             t = np.array([len(self._history) - 1])
-            recency = self.world.map.recency(t)[0] if not self._fresh else None
+            recency = self.world.map.recency(t)[0] if self._next_obs is None else None
         e = self.config.env
         return draw_episode(
             e.area_m,

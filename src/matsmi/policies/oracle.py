@@ -1,48 +1,50 @@
 """The full-information intercept bound (DESIGN §1, §5). PRIVILEGED: not a baseline to beat.
 
-The oracle reads the episode's true future target track from the world, something no real
-search can know, and sends every AUV at full speed toward the point where it can first meet
-that track (the earliest future step s at which the target is within sonar range of a point
-the AUV can reach by then). It re-plans every step. What it finds bounds every honest search:
-targets it misses leave D before any AUV can reach them. Only the ``library`` drift has a
-known future; other drift models are refused.
+The oracle knows each episode's true future target track, something no real search can know:
+it draws it from the scenario's generator with the world's seed and the running episode's id
+(:class:`matsmi.sim.futures.FutureSampler`, the very track the world drives the target along),
+and sends every AUV at full speed toward the point where it can first meet that track (the
+earliest future step s at which the target is within sonar range of a point the AUV can reach
+by then). It re-plans every step. What it finds bounds every honest search: targets it misses
+leave D before any AUV can reach them. The target's drift never depends on the AUVs, so every
+drift model has a known future.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from matsmi.errors import ConfigError
-from matsmi.sim.drift import LibraryDrift
+from matsmi.sim.futures import FutureSampler
 
 
 class Oracle:
-    """Intercepts the true track; needs the world itself, hence privileged."""
+    """Intercepts the true track; needs the world's seed and episode ids, hence privileged."""
 
     name = "oracle"
     privileged = True
 
     def __init__(self, world) -> None:
-        if not isinstance(world.drift, LibraryDrift):
-            raise ConfigError(
-                f"policy 'oracle' needs drift=library (a known future track), "
-                f"not drift={world.config.drift.drift!r}"
-            )
         self.world = world
         e = world.config.env
         self.move_m = e.max_speed_mps * e.step_s
         self.range_m = e.sonar_range_m
+        self.sampler = FutureSampler(world.config, chunk=min(world.num_envs, 4096))
+        self.track_m = np.zeros((world.num_envs, e.max_steps + 1, 2))  # [B, T+1, 2]
+        self.track_id = np.full(world.num_envs, -1, dtype=np.int64)  # episode of track_m[b]
 
     def reset(self, mask: np.ndarray) -> None:
-        """Nothing to forget: the plan is recomputed from the world every step."""
+        """Forget the tracks of the environments that began a new episode."""
+        self.track_id[np.asarray(mask, dtype=bool)] = -1
 
     def _future_track(self) -> np.ndarray:
         """[B, T+1, 2] true target positions at every step of the current episodes."""
-        d = self.world.drift
-        disp = d.windows.disp_m[d.window].astype(np.float64)  # [B, T+1, 2]
-        x, y = disp[..., 0], disp[..., 1]
-        cos, sin = d.cos[:, None], d.sin[:, None]
-        return d.origin_m[:, None, :] + np.stack([cos * x - sin * y, sin * x + cos * y], -1)
+        w = self.world
+        stale = np.flatnonzero(self.track_id != w.episode_id)
+        if stale.size:
+            ids = w.episode_id[stale]
+            self.track_m[stale] = self.sampler.sample(w.seed, ids).track_m
+            self.track_id[stale] = ids
+        return self.track_m
 
     def act(self, observations: np.ndarray) -> np.ndarray:
         w = self.world

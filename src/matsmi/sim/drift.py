@@ -43,6 +43,7 @@ from matsmi.sim.ocean_data import (
     read_current_field,
     read_tracks,
 )
+from matsmi.sim.statedict import load_arrays, save_arrays
 
 M2_PERIOD_S = 12.42 * 3600.0
 DEFAULT_LIBRARY = "barents_drifters_2022.npz"
@@ -134,16 +135,29 @@ def cut_windows(
     )
 
 
+class _Stateful:
+    """Per-episode draws as named arrays: ``state_dict`` / ``load_state_dict`` (no objects)."""
+
+    STATE: tuple[str, ...] = ()
+
+    def state_dict(self) -> dict[str, np.ndarray]:
+        return save_arrays(self, self.STATE)
+
+    def load_state_dict(self, state: dict) -> None:
+        load_arrays(self, state, self.STATE)
+
+
 def _rotate(vec_m: np.ndarray, cos: np.ndarray, sin: np.ndarray) -> np.ndarray:
     """Rotate [K, 2] vectors by per-row angles given as cos/sin [K]."""
     x, y = vec_m[:, 0], vec_m[:, 1]
     return np.stack([cos * x - sin * y, sin * x + cos * y], axis=1)
 
 
-class LibraryDrift:
+class LibraryDrift(_Stateful):
     """Real drifter windows, rotated and translated (paper §4.1)."""
 
     uniform_current = True
+    STATE = ("window", "cos", "sin", "origin_m")
 
     def __init__(self, config: ScenarioConfig, num_envs: int, seed: int) -> None:
         d, e = config.drift, config.env
@@ -184,10 +198,11 @@ class LibraryDrift:
         return self.origin_m + _rotate(disp, self.cos, self.sin)
 
 
-class SyntheticDrift:
+class SyntheticDrift(_Stateful):
     """Residual + M2 tidal ellipse + Ornstein-Uhlenbeck noise (DESIGN §2)."""
 
     uniform_current = True
+    STATE = ("residual", "tide_cos", "tide_sin", "tide_phase", "ou_mps")
 
     def __init__(self, config: ScenarioConfig, num_envs: int, seed: int) -> None:
         d, e = config.drift, config.env
@@ -232,7 +247,7 @@ class SyntheticDrift:
         return target_m + tide + (self.residual + 0.5 * (old + self.ou_mps)) * self.step_s
 
 
-class FieldDrift:
+class FieldDrift(_Stateful):
     """Advection through a gridded current field (DESIGN §2)."""
 
     uniform_current = False

@@ -75,6 +75,8 @@ import math
 import numpy as np
 
 from matsmi.config import MapConfig
+from matsmi.errors import DataError
+from matsmi.sim.statedict import load_arrays, save_arrays
 
 NEVER = -(2**30)
 """``last_visit`` of a cell never explored (far enough below any step for ``t - NEVER`` to fit)."""
@@ -290,6 +292,22 @@ class ExplorationMap:
     def shared_count(self) -> np.ndarray:
         """[B, C] int32 exploration count of the true team map."""
         return self._count
+
+    def _state_names(self) -> tuple[str, ...]:
+        return ("_last", "_count") if self._comm2_m2 is None else ("_last", "_count", "_key")
+
+    def state_dict(self) -> dict[str, np.ndarray]:
+        """The maps as plain arrays (see :mod:`matsmi.sim.statedict`)."""
+        return {
+            name.lstrip("_"): value
+            for name, value in save_arrays(self, self._state_names()).items()
+        }
+
+    def load_state_dict(self, state: dict) -> None:
+        names = self._state_names()
+        if not isinstance(state, dict):
+            raise DataError("exploration map state must be a dict of arrays")
+        load_arrays(self, {f"_{k}": v for k, v in state.items()}, names)
 
     def reset(self, env_mask: np.ndarray) -> None:
         """Clear the maps of the environments where ``env_mask`` [B] is True."""

@@ -18,8 +18,17 @@ environment at once:
 Finished episodes reset themselves inside ``step`` ("same-step autoreset"): the observation
 returned for a finished environment is the first observation of its next episode, and the last
 observation of the finished one is in ``info["final_obs"]`` (as are ``final_pos_m`` and
-``final_target_m``). The j-th episode run by environment b has id ``b + j * num_envs``; every
-random draw of an episode is a function of (seed, episode id) only (:mod:`matsmi.sim.rng`).
+``final_target_m``). The j-th episode run by environment b has id ``first_b + j * num_envs``,
+where ``first_b`` is b unless ``reset(episode_ids=...)`` chose it; every random draw of an
+episode is a function of (seed, episode id) only (:mod:`matsmi.sim.rng`), so an episode can be
+started directly by its id.
+
+The public interface, which everything outside ``matsmi.sim`` uses: ``reset`` (optionally with
+given episode ids), ``start_episodes`` (restart chosen environments), ``step``, ``observe``,
+``state`` / ``global_state`` (the centralised critic's input), the read-only state arrays
+(``pos_m``, ``target_m``, ``t``, ``episode_id``, ...), ``state_dict`` / ``load_state_dict``
+(plain arrays, for checkpoints that hold no pickled objects), and
+:class:`matsmi.sim.futures.FutureSampler` for the target's prior.
 """
 
 from __future__ import annotations
@@ -29,11 +38,14 @@ from typing import Any
 import numpy as np
 
 from matsmi.config import ScenarioConfig
+from matsmi.errors import DataError
 from matsmi.sim import rng, sonar
 from matsmi.sim.drift import make_drift
 from matsmi.sim.exploration import ExplorationMap
+from matsmi.sim.futures import target_starts
 from matsmi.sim.observations import NUM_FEATURES, ObservationBuilder
 from matsmi.sim.rewards import reward_terms
+from matsmi.sim.statedict import array_like, load_arrays, save_arrays
 
 
 class World:
@@ -82,22 +94,26 @@ class World:
         self.target_start_m = np.zeros((b, 2))  # where the current episode's target started
         self.t = np.zeros(b, dtype=np.int64)  # steps taken in the current episode
         self.episode_id = np.arange(b, dtype=np.int64)
-        self.episodes_started = np.zeros(b, dtype=np.int64)
+        self.next_episode_id = np.arange(b, dtype=np.int64)  # id the next start in b runs
         self.beam_start_rad = np.zeros((b, n))  # sector-scan beam bearing at the step's start
         self.final_pos_m = self.pos_m.copy()
         self.final_target_m = self.target_m.copy()
         self._start_features: np.ndarray | None = None  # [N, 8], set by reset()
 
     # ------------------------------------------------------------------ reset
-    def reset(self, seed: int | None = None) -> np.ndarray:
-        """Start episode ids 0..B-1 in every environment; returns observations [B, N, obs_dim]."""
+    def reset(self, seed: int | None = None, episode_ids: np.ndarray | None = None) -> np.ndarray:
+        """Start episode ``episode_ids[b]`` (default b) in environment b; later episodes of b
+        follow at strides of ``num_envs``. Returns observations [B, N, obs_dim]."""
         if seed is not None:
             self.seed = int(seed)
             self.drift.seed = self.seed
-        self.episodes_started[:] = 0
+        if episode_ids is None:
+            self.next_episode_id = np.arange(self.num_envs, dtype=np.int64)
+        else:
+            self.next_episode_id = self._check_ids(episode_ids, self.num_envs).copy()
         everyone = np.arange(self.num_envs)
         self._start_episodes(everyone)
-        obs = self._observe()
+        obs = self.observe()
         if self.config.env.observation == "matsmi":
             # Every episode starts from the same corners on a fresh map, so its first map
             # features are one constant [N, 8]: autoreset reuses it instead of a second
@@ -106,13 +122,31 @@ class World:
             self._start_features = obs[0, :, first : first + NUM_FEATURES].copy()
         return obs
 
+    def start_episodes(self, env: np.ndarray, episode_ids: np.ndarray | None = None) -> np.ndarray:
+        """Abandon the current episodes of environments ``env`` [K] and start new ones: the
+        environments' next ids, or ``episode_ids`` [K]. Returns their observations [K, N, obs_dim].
+        """
+        env = np.asarray(env, dtype=np.int64).reshape(-1)
+        if env.size and (env.min() < 0 or env.max() >= self.num_envs):
+            raise ValueError(f"environment indices must lie in [0, {self.num_envs})")
+        if episode_ids is not None:
+            self.next_episode_id[env] = self._check_ids(episode_ids, len(env))
+        self._start_episodes(env)
+        return self._observe_started(env)
+
+    @staticmethod
+    def _check_ids(episode_ids: np.ndarray, count: int) -> np.ndarray:
+        ids = np.asarray(episode_ids)
+        if ids.shape != (count,) or not np.issubdtype(ids.dtype, np.integer) or (ids < 0).any():
+            raise ValueError(f"episode_ids must be {count} non-negative integers, got {ids!r}")
+        return ids.astype(np.int64)
+
     def _start_episodes(self, env: np.ndarray) -> None:
         """Begin the next episode in environments ``env`` ([K] indices)."""
-        ids = env + self.episodes_started[env] * self.num_envs
-        self.episodes_started[env] += 1
+        ids = self.next_episode_id[env]
+        self.next_episode_id[env] += self.num_envs
         self.episode_id[env] = ids
-        u = rng.uniform(self.seed, ids, rng.EPISODE, 0, 8)  # [K, 8]; columns 4.. for drift
-        start_m = u[:, 0:2] * self.area_m
+        start_m = target_starts(self.seed, ids, self.area_m)
         self.target_m[env] = start_m
         self.target_start_m[env] = start_m
         self.pos_m[env] = self._starts_m
@@ -143,13 +177,14 @@ class World:
         features = None
         if self.config.env.observation == "matsmi":
             if self._start_features is None:  # stepped before any reset: no shortcut known
-                return self._observe()[env]
+                return self.observe()[env]
             features = np.broadcast_to(
                 self._start_features, (len(env), *self._start_features.shape)
             )
         return self.observations.build(self.observed_m[env], self.t[env], features)
 
-    def _observe(self) -> np.ndarray:
+    def observe(self) -> np.ndarray:
+        """Observations [B, N, obs_dim] of the current state (paper §3.2.1)."""
         features = None
         if self.config.env.observation == "matsmi":
             features = self.map.features(self.pos_m, self.t)
@@ -200,7 +235,7 @@ class World:
         rewards = np.add.reduce(list(terms.values()))
 
         self._sense(slice(None))
-        obs = self._observe()
+        obs = self.observe()
         done = terminated | truncated
         info: dict[str, Any] = {
             "found": found,
@@ -269,6 +304,60 @@ class World:
     def state(self, obs: np.ndarray) -> np.ndarray:
         """Centralised-critic state [B, N * obs_dim]: every agent's observation."""
         return obs.reshape(self.num_envs, self.state_dim)
+
+    def global_state(self) -> np.ndarray:
+        """:meth:`state` of the current observations, [B, N * obs_dim]."""
+        return self.state(self.observe())
+
+    # ------------------------------------------------------------ checkpoints
+    _STATE = (
+        "pos_m",
+        "observed_m",
+        "target_m",
+        "target_start_m",
+        "t",
+        "episode_id",
+        "next_episode_id",
+        "beam_start_rad",
+        "final_pos_m",
+        "final_target_m",
+    )
+
+    def state_dict(self) -> dict[str, Any]:
+        """Everything that changes while the world runs, as plain numpy arrays and numbers
+        (no objects: a checkpoint of it loads with ``torch.load(weights_only=True)``). The
+        configuration is not in it: load it into a world built from the same config."""
+        state: dict[str, Any] = {
+            "num_envs": self.num_envs,
+            "num_agents": self.num_agents,
+            "seed": self.seed,
+            **save_arrays(self, self._STATE),
+            "drift": self.drift.state_dict(),
+        }
+        if self._start_features is not None:
+            state["start_features"] = self._start_features.copy()
+        if self.map is not None:
+            state["map"] = self.map.state_dict()
+        return state
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        """Restore :meth:`state_dict`; refuses a state of another shape or layout."""
+        expected = {"num_envs": self.num_envs, "num_agents": self.num_agents}
+        for key, value in expected.items():
+            if state.get(key) != value:
+                raise DataError(f"world state has {key}={state.get(key)!r}, this world {value}")
+        if ("map" in state) != (self.map is not None):
+            raise DataError("world state and this world disagree on having an exploration map")
+        for name in self._STATE:  # check before anything changes
+            array_like(state, name, getattr(self, name))
+        self.drift.load_state_dict(state.get("drift"))
+        if self.map is not None:
+            self.map.load_state_dict(state["map"])
+        load_arrays(self, state, self._STATE)
+        self.seed = int(state["seed"])
+        self.drift.seed = self.seed
+        features = state.get("start_features")
+        self._start_features = None if features is None else np.asarray(features).copy()
 
     def memory_bytes(self) -> int:
         """Bytes held in this world's arrays (state, drift windows, exploration map)."""
