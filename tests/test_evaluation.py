@@ -125,5 +125,20 @@ def test_oracle_knows_the_future_of_every_drift_model():
 
 
 def test_unknown_policy():
-    with pytest.raises(ValueError, match=r"unknown policy 'greedy'; planners: random"):
+    with pytest.raises(ValueError, match=r"unknown policy 'greedy'; accepted: planners random"):
         evaluate("greedy", load_scenario("tiny"), episodes=2, seed=0)
+    with pytest.raises(
+        ValueError, match=r"policy path 'runs/nope' does not exist; accepted: .*maddpg-pretrained"
+    ):
+        evaluate("runs/nope", load_scenario("tiny"), episodes=2, seed=0)
+
+
+def test_a_directory_named_like_a_planner_does_not_replace_it(tmp_path, monkeypatch):
+    """With ./spiral/policy.pt present, 'spiral' is still the planner; './spiral' the directory."""
+    (tmp_path / "spiral").mkdir()
+    (tmp_path / "spiral" / "policy.pt").write_bytes(b"not a policy")
+    monkeypatch.chdir(tmp_path)
+    result = evaluate("spiral", load_scenario("tiny"), episodes=2, seed=0)
+    assert result.summary["policy"] == "spiral"
+    with pytest.raises(ValueError, match=r"policy file 'spiral/policy\.pt' cannot be read"):
+        evaluate("./spiral", load_scenario("tiny"), episodes=2, seed=0)

@@ -11,7 +11,7 @@ import pytest
 import torch
 from cli_helpers import run
 
-from matsmi.policies.learned import pretrained_path
+from matsmi.rl.policy import pretrained_path
 
 
 @pytest.mark.slow

@@ -8,13 +8,14 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
 import torch
 
 from matsmi.config import TrainConfig, load_scenario, make_train_config
-from matsmi.errors import ConfigError
+from matsmi.errors import ConfigError, DataError
 from matsmi.rl.maddpg import MADDPG, NonFiniteLoss
 from matsmi.rl.networks import Actors, soft_update
 from matsmi.rl.train import ResumeError, train
@@ -180,8 +181,6 @@ def test_resume_after_a_kill_reproduces_the_uninterrupted_run(tmp_path):
 
 def test_refused_resumes(tmp_path):
     scen = load_scenario("tiny")
-    with pytest.raises(ResumeError, match=r"no config\.yaml \(not a matsmi run\)"):
-        train(tiny_cfg(), scen, tmp_path / "empty", resume=True, progress=False)
     run = tmp_path / "run"
     train(tiny_cfg(episodes=10), scen, run, progress=False)
     with pytest.raises(ConfigError, match="already holds a run: pass --resume"):
@@ -195,11 +194,61 @@ def test_refused_resumes(tmp_path):
             tiny_cfg(episodes=10), scen.replace(target_speed=2.0), run, resume=True, progress=False
         )
     (run / "checkpoint.pt").write_bytes(b"not a checkpoint")
-    with pytest.raises(ResumeError, match=r"checkpoint checkpoint\.pt is corrupt"):
+    with pytest.raises(ResumeError, match=r"checkpoint '.*checkpoint\.pt' cannot be read"):
         train(tiny_cfg(episodes=10), scen, run, resume=True, progress=False)
+    torch.save({"learner": {}}, run / "checkpoint.pt")
+    with pytest.raises(
+        ResumeError, match=r"checkpoint\.pt is not a matsmi checkpoint \(it lacks buffer"
+    ):
+        train(tiny_cfg(episodes=10), scen, run, resume=True, progress=False)
+
+
+class _Payload:
+    """Unpickling this runs code: what a crafted checkpoint or policy file would carry."""
+
+    def __reduce__(self):
+        import os
+
+        return (os.system, ("touch " + str(self.marker),))
+
+    def __init__(self, marker: Path) -> None:
+        self.marker = marker
+
+
+def test_a_crafted_pickle_in_a_checkpoint_or_policy_is_refused_and_runs_nothing(tmp_path):
+    from matsmi.evaluation.evaluate import evaluate
+
+    scen = load_scenario("tiny")
+    run = tmp_path / "run"
+    train(tiny_cfg(episodes=10), scen, run, progress=False)
+    marker = tmp_path / "pwned"
+    state = torch.load(run / "checkpoint.pt", weights_only=True)
+    torch.save({**state, "world": _Payload(marker)}, run / "checkpoint.pt")
+    with pytest.raises(ResumeError, match=r"is refused: it holds objects other than tensors"):
+        train(tiny_cfg(episodes=10), scen, run, resume=True, progress=False)
+    policy = torch.load(run / "policy.pt", weights_only=True)
+    torch.save({**policy, "episode": _Payload(marker)}, run / "policy.pt")
+    with pytest.raises(DataError, match=r"policy file '.*policy\.pt' is refused"):
+        evaluate(str(run), scen, episodes=2, seed=0)
+    assert not marker.exists()
+
+
+def test_a_run_without_a_checkpoint_restarts_cleanly(tmp_path, capsys):
+    """Killed before its first checkpoint: neither --resume nor a fresh start is stuck."""
+    scen = load_scenario("tiny")
+    run = tmp_path / "run"
+    train(tiny_cfg(episodes=10), scen, run, progress=False)
     (run / "checkpoint.pt").unlink()
-    with pytest.raises(ResumeError, match=r"no checkpoint \(checkpoint\.pt\) in it"):
-        train(tiny_cfg(episodes=10), scen, run, resume=True, progress=False)
+    (run / "policy.pt").unlink()
+    for resume in (False, True):
+        trainer = train(tiny_cfg(episodes=10), scen, run, resume=resume, progress=False)
+        assert trainer.episode == 10
+        assert "no checkpoint was saved there, so the run starts again" in capsys.readouterr().err
+        rows = (run / "metrics.csv").read_text().splitlines()
+        assert len(rows) == 11  # a header and episodes 1..10 once, nothing from before
+        (run / "checkpoint.pt").unlink()
+    fresh = tmp_path / "fresh"
+    assert train(tiny_cfg(episodes=5), scen, fresh, resume=True, progress=False).episode == 5
 
 
 def test_bad_training_values():
@@ -219,13 +268,13 @@ def test_trained_policy_loads_in_a_fresh_process_and_acts_the_same(tmp_path):
     obs = np.random.default_rng(0).random((3, 4, 8)).astype(np.float32)
     np.save(tmp_path / "obs.npy", obs)
     code = (
-        "import numpy as np, sys; from matsmi.policies.learned import load_policy;"
+        "import numpy as np, sys; from matsmi.rl.policy import load_policy;"
         "from matsmi.config import load_scenario;"
         f"p = load_policy({str(run)!r}, load_scenario('tiny'));"
         f"np.save({str(tmp_path / 'a.npy')!r}, p.act(np.load({str(tmp_path / 'obs.npy')!r})))"
     )
     subprocess.run([sys.executable, "-c", code], check=True, timeout=120)
-    from matsmi.policies.learned import load_policy
+    from matsmi.rl.policy import load_policy
 
     here = load_policy(str(run), load_scenario("tiny")).act(obs)
     np.testing.assert_array_equal(np.load(tmp_path / "a.npy"), here)

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import io
 import pickle
+import re
 from pathlib import Path
 from typing import Any
 
@@ -46,10 +47,13 @@ def load(path: Path, what: str) -> Any:
     try:
         return torch.load(Path(path), weights_only=True, map_location="cpu")
     except pickle.UnpicklingError as exc:
+        found = re.search(r"unsupported (?:global:? )?GLOBAL ([\w.]+)", str(exc), re.IGNORECASE)
+        if found is None:  # not a weights-only refusal: a garbled or truncated file
+            raise DataError(f"{what} {str(path)!r} cannot be read (not a torch file)") from None
         raise DataError(
             f"{what} {str(path)!r} is refused: it holds objects other than tensors, numbers, "
-            f"strings and plain containers, and matsmi never loads code from a file "
-            f"({str(exc).splitlines()[-1].strip()[:200]})"
+            f"strings and plain containers ({found.group(1)}), and matsmi never loads code "
+            "from a file"
         ) from None
     except Exception as exc:  # torch raises many kinds on a truncated or garbled file
         raise DataError(

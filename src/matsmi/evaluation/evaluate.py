@@ -18,6 +18,7 @@ import numpy as np
 
 from matsmi import __version__
 from matsmi.config import ScenarioConfig
+from matsmi.errors import ConfigError
 from matsmi.evaluation.rollout import EpisodeRecords, run_episodes
 from matsmi.evaluation.stats import (
     detection_curve,
@@ -45,32 +46,61 @@ class Evaluation:
         return {**self.summary, "detection_curve": self.curve.round(6).tolist()}
 
 
-def build_policy(spec: str, config: ScenarioConfig, world: World, seed: int) -> Policy:
-    """A planner by name, ``oracle`` (privileged: reads the world), or a trained run directory."""
-    from matsmi.policies.registry import make_policy
+def policy_kind(spec: str) -> str:
+    """What ``spec`` names: ``oracle``, ``planner``, ``pretrained`` or ``run`` (a directory).
+
+    Reserved names always win over files: with a directory ``./spiral`` present, ``spiral`` is
+    still the planner; write ``./spiral`` to mean the directory. A spec that names none of
+    these is refused with every accepted name, or with "does not exist" when it is a path.
+    """
+    from matsmi.policies.registry import planner_names
+    from matsmi.rl.policy import PRETRAINED
 
     if spec == ORACLE:
+        return "oracle"
+    if spec in planner_names():
+        return "planner"
+    if spec in PRETRAINED:
+        return "pretrained"
+    path = Path(spec)
+    if path.is_dir():
+        return "run"
+    accepted = (
+        f"planners {', '.join(planner_names())}; {ORACLE} (privileged); "
+        f"{', '.join(PRETRAINED)}; all; or the path of a trained run directory"
+    )
+    if path.exists():
+        raise ConfigError(f"policy {spec!r} is a file, not a run directory; accepted: {accepted}")
+    if len(path.parts) > 1 or spec.startswith(".") or path.suffix:
+        raise ConfigError(f"policy path {spec!r} does not exist; accepted: {accepted}")
+    raise ConfigError(f"unknown policy {spec!r}; accepted: {accepted}")
+
+
+def build_policy(spec: str, config: ScenarioConfig, world: World, seed: int) -> Policy:
+    """A planner by name, ``oracle`` (privileged: reads the world), or a trained run directory."""
+    kind = policy_kind(spec)
+    if kind == "oracle":
         from matsmi.policies.oracle import Oracle
 
         return Oracle(world)
-    if is_learned(spec):
-        from matsmi.policies.learned import load_policy
+    if kind in ("pretrained", "run"):
+        from matsmi.rl.policy import load_policy
 
         return load_policy(spec, config)
+    from matsmi.policies.registry import make_policy
+
     return make_policy(spec, config, world.num_envs, seed)
 
 
 def is_learned(spec: str) -> bool:
     """A trained run directory or a shipped pretrained policy name."""
-    from matsmi.policies.learned import PRETRAINED
-
-    return spec in PRETRAINED or Path(spec).is_dir()
+    return policy_kind(spec) in ("pretrained", "run")
 
 
 def scenario_for(spec: str, config: ScenarioConfig) -> ScenarioConfig:
     """The scenario a policy must be evaluated in: a learned one needs its own observation."""
     if is_learned(spec):
-        from matsmi.policies.learned import policy_scenario
+        from matsmi.rl.policy import policy_scenario
 
         return policy_scenario(spec, config)
     return config
@@ -101,7 +131,7 @@ def evaluate(
             "matsmi_version": __version__,
         }
     )
-    if Path(spec).is_dir():
+    if policy_kind(spec) == "run":
         summary["run_dir"] = str(spec)
     return Evaluation(
         summary["policy"], records, summary, detection_curve(records, config.env.max_steps)

@@ -13,8 +13,12 @@ Run directory:
 | ``metrics.csv`` | one row per episode: success, search time, return, reward terms, noise |
 | ``evals.csv`` | periodic evaluations of the noise-free policy on a fixed episode set |
 | ``tb/`` | TensorBoard events (``charts/``, ``losses/``, ``eval/``) |
-| ``checkpoint.pt`` | everything needed to continue: networks, optimisers, replay buffer, world state, RNG states, episode counter; written to a temporary file, then renamed |
+| ``checkpoint.pt`` | everything needed to continue: networks, optimisers, replay buffer, world state (plain arrays, ``World.state_dict``), RNG states, episode counter; written to a temporary file, then renamed |
 | ``policy.pt`` | the actors alone, for evaluation |
+
+Both files hold tensors, numbers, strings and plain containers only and are read with
+``torch.load(weights_only=True)`` (:mod:`matsmi.tensorfile`): a file holding anything else is
+refused, never executed.
 
 Resume restores the checkpoint and cuts ``metrics.csv`` and ``evals.csv`` back to the
 checkpoint's episode, so an episode finished after the checkpoint is neither lost nor counted
@@ -25,7 +29,7 @@ from __future__ import annotations
 
 import csv
 import io
-import pickle
+import sys
 import time
 from collections import deque
 from collections.abc import Callable
@@ -36,12 +40,21 @@ import numpy as np
 import torch
 import yaml
 
-from matsmi import __version__
-from matsmi.config import ScenarioConfig, TrainConfig, load_scenario, make_train_config
-from matsmi.errors import ConfigError
+from matsmi import __version__, tensorfile
+from matsmi.config import (
+    RUN_CONFIG,
+    ScenarioConfig,
+    TrainConfig,
+    check_run_config,
+    load_scenario,
+    make_train_config,
+    read_run_config,
+)
+from matsmi.errors import ConfigError, DataError
 from matsmi.evaluation.rollout import run_episodes
-from matsmi.files import atomic_write_bytes
+from matsmi.files import atomic_write_bytes, atomic_write_text
 from matsmi.rl.maddpg import MADDPG
+from matsmi.rl.policy import ActorPolicy
 from matsmi.rl.replay import ReplayBuffer
 from matsmi.sim.rewards import TERMS
 from matsmi.sim.world import World
@@ -59,6 +72,7 @@ METRICS_COLUMNS = (
     "env_steps",
 )
 EVAL_COLUMNS = ("episode", "assr", "ast", "ast_success_only", "left_area")
+CHECKPOINT_KEYS = frozenset({"learner", "buffer", "world", "obs", "episode", "env_steps"})
 
 
 class ResumeError(ConfigError):
@@ -98,14 +112,46 @@ def _differences(saved: dict, current: dict, prefix: str = "") -> list[str]:
     return out
 
 
-def _cut_csv(path: Path, episodes: int) -> None:
-    """Keep the header and the rows of episodes 1..episodes."""
+def _whole_row(line: str, width: int, episodes: int) -> list[str] | None:
+    """A metrics row of ``width`` numbers for an episode in 1..episodes, else None."""
+    try:
+        (row,) = csv.reader([line])
+        values = [float(v) for v in row]
+    except (csv.Error, ValueError):
+        return None
+    if len(values) != width or not values[0].is_integer() or not 1 <= values[0] <= episodes:
+        return None
+    return row
+
+
+def _cut_csv(path: Path, episodes: int, columns: tuple[str, ...]) -> None:
+    """Rewrite ``path`` (atomically) as the header and the whole rows of episodes
+    1..episodes: later rows, and a torn or garbled one (a kill mid-write, a damaged file), are
+    cut, not kept."""
     if not path.exists():
         return
-    rows = list(csv.reader(path.open()))
-    kept = [rows[0]] + [r for r in rows[1:] if r and int(r[0]) <= episodes]
-    with path.open("w", newline="") as fh:
-        csv.writer(fh).writerows(kept)
+    text = path.read_bytes().decode("utf-8", errors="replace")
+    lines = text.splitlines()
+    if lines and not text.endswith("\n"):
+        lines.pop()  # written up to the kill: its last number may be cut short
+    kept = [row for line in lines if (row := _whole_row(line, len(columns), episodes))]
+    out = io.StringIO()
+    csv.writer(out).writerows([list(columns), *kept])  # the \r\n rows that _append_row writes
+    atomic_write_bytes(path, out.getvalue().encode())
+
+
+def _check_run_dir(run_dir: Path) -> None:
+    """Refuse a directory that holds a ``config.yaml`` or ``metrics.csv`` of something other
+    than a matsmi run: matsmi replaces only files it wrote."""
+    if not (run_dir / RUN_CONFIG).exists() and not (run_dir / "metrics.csv").exists():
+        return
+    try:
+        read_run_config(run_dir)
+    except ConfigError as exc:
+        raise ConfigError(
+            f"run directory {str(run_dir)!r} holds files that are not a matsmi run's ({exc}); "
+            "matsmi does not overwrite them: choose another --run-dir"
+        ) from None
 
 
 class Trainer:
@@ -141,7 +187,7 @@ class Trainer:
             "sample_gen": self.sample_gen.get_state(),
             "torch_rng": torch.get_rng_state(),
             "noise_rng": self.noise_rng.bit_generator.state,
-            "world": pickle.dumps(self.world),
+            "world": self.world.state_dict(),
             "obs": self.obs,
             "running_return": self.running_return,
             "running_terms": self.running_terms,
@@ -158,10 +204,10 @@ class Trainer:
         self.sample_gen.set_state(state["sample_gen"])
         torch.set_rng_state(state["torch_rng"])
         self.noise_rng.bit_generator.state = state["noise_rng"]
-        self.world = pickle.loads(state["world"])
-        self.obs = state["obs"]
-        self.running_return = state["running_return"]
-        self.running_terms = state["running_terms"]
+        self.world.load_state_dict(state["world"])
+        self.obs = np.asarray(state["obs"], dtype=np.float32)
+        self.running_return = np.asarray(state["running_return"], dtype=np.float64)
+        self.running_terms = np.asarray(state["running_terms"], dtype=np.float64)
         self.episode = state["episode"]
         self.env_steps = state["env_steps"]
         self.update_credit = state["update_credit"]
@@ -169,23 +215,18 @@ class Trainer:
         self.recent = deque(state["recent"], maxlen=100)
 
     def save_checkpoint(self) -> None:
-        buffer = io.BytesIO()
-        torch.save(self.state_dict(), buffer)
-        data = buffer.getvalue()
-        atomic_write_bytes(self.run_dir / CHECKPOINT, data)
+        tensorfile.save(self.state_dict(), self.run_dir / CHECKPOINT)
         self.save_policy()
 
     def save_policy(self) -> None:
-        buffer = io.BytesIO()
-        torch.save(
+        tensorfile.save(
             {
                 "actors": self.learner.actors.state_dict(),
                 "config": run_config(self.cfg, self.scenario),
                 "episode": self.episode,
             },
-            buffer,
+            self.run_dir / POLICY,
         )
-        atomic_write_bytes(self.run_dir / POLICY, buffer.getvalue())
 
     # ----------------------------------------------------------------- loop
     def _act(self, sigma: float) -> np.ndarray:
@@ -242,7 +283,8 @@ class Trainer:
         """The noise-free policy on the fixed evaluation set (eval_seed, eval_episodes)."""
         cfg = self.cfg
         world = World(self.scenario, num_envs=cfg.eval_episodes, seed=cfg.eval_seed)
-        records = run_episodes(world, LearnerPolicy(self.learner), cfg.eval_episodes, cfg.eval_seed)
+        policy = ActorPolicy(self.learner.actors, name=cfg.algo)
+        records = run_episodes(world, policy, cfg.eval_episodes, cfg.eval_seed)
         success = records.search_time[records.found]
         return {
             "episode": self.episode,
@@ -259,20 +301,6 @@ class Trainer:
         return float(arr[:, 0].mean()), float(arr[:, 1].mean())
 
 
-class LearnerPolicy:
-    """The noise-free actors of a learner behind the Policy interface."""
-
-    def __init__(self, learner: MADDPG, name: str = "learned") -> None:
-        self.learner = learner
-        self.name = name
-
-    def reset(self, mask: np.ndarray) -> None:
-        """Actors are memoryless: nothing to reset."""
-
-    def act(self, observations: np.ndarray) -> np.ndarray:
-        return self.learner.act(torch.as_tensor(observations)).numpy()
-
-
 def _append_row(path: Path, columns: tuple[str, ...], row: dict) -> None:
     new = not path.exists()
     with path.open("a", newline="") as fh:
@@ -287,11 +315,30 @@ def load_checkpoint(run_dir: Path) -> dict:
     if not path.is_file():
         raise ResumeError(f"cannot resume {str(run_dir)!r}: no checkpoint ({CHECKPOINT}) in it")
     try:
-        return torch.load(path, weights_only=False)
-    except Exception as exc:  # torch raises many kinds on a truncated or garbled file
+        state = tensorfile.load(path, "checkpoint")
+    except DataError as exc:
+        raise ResumeError(f"cannot resume {str(run_dir)!r}: {exc}") from None
+    if not isinstance(state, dict) or not set(state) >= CHECKPOINT_KEYS:
         raise ResumeError(
-            f"cannot resume {str(run_dir)!r}: checkpoint {CHECKPOINT} is corrupt ({type(exc).__name__}: {exc})"
-        ) from exc
+            f"cannot resume {str(run_dir)!r}: {CHECKPOINT} is not a matsmi checkpoint "
+            f"(it lacks {', '.join(sorted(CHECKPOINT_KEYS - set(state or {})))})"
+        )
+    return state
+
+
+def has_checkpoint(run_dir: Path) -> bool:
+    """Whether a run directory holds a checkpoint to resume from."""
+    return (Path(run_dir) / CHECKPOINT).is_file()
+
+
+def _clear_unsaved_run(run_dir: Path) -> None:
+    """Remove what a run killed (or stopped) before its first checkpoint left behind: the
+    files of that run alone, so it can start again from episode 0."""
+    import shutil
+
+    for name in ("metrics.csv", "evals.csv", POLICY, CHECKPOINT + ".tmp", POLICY + ".tmp"):
+        (run_dir / name).unlink(missing_ok=True)
+    shutil.rmtree(run_dir / "tb", ignore_errors=True)
 
 
 def train(
@@ -313,27 +360,38 @@ def train(
     trainer = Trainer(train_cfg, scenario, run_dir)
     config = run_config(train_cfg, trainer.scenario)
     config_path = run_dir / "config.yaml"
-    if resume:
+    if resume and has_checkpoint(run_dir):
         if not config_path.is_file():
             raise ResumeError(
                 f"cannot resume {str(run_dir)!r}: it has no config.yaml (not a matsmi run)"
             )
-        saved = yaml.safe_load(config_path.read_text())
+        try:
+            saved = read_run_config(run_dir)
+        except ConfigError as exc:
+            raise ResumeError(f"cannot resume {str(run_dir)!r}: {exc}") from None
         diffs = _differences({**saved, "matsmi_version": None}, {**config, "matsmi_version": None})
         if diffs:
             raise ResumeError(
                 f"cannot resume {str(run_dir)!r}: its config differs: " + "; ".join(diffs)
             )
         trainer.load_state_dict(load_checkpoint(run_dir))
-        _cut_csv(run_dir / "metrics.csv", trainer.episode)
-        _cut_csv(run_dir / "evals.csv", trainer.episode)
+        _cut_csv(run_dir / "metrics.csv", trainer.episode, METRICS_COLUMNS)
+        _cut_csv(run_dir / "evals.csv", trainer.episode, EVAL_COLUMNS)
     else:
-        if (run_dir / CHECKPOINT).exists() or (run_dir / "metrics.csv").exists():
+        _check_run_dir(run_dir)
+        if has_checkpoint(run_dir):
             raise ConfigError(
                 f"run directory {str(run_dir)!r} already holds a run: pass --resume to continue it, or choose another directory"
             )
+        if (run_dir / "metrics.csv").exists() or (resume and config_path.exists()):
+            # Killed (or stopped) before its first checkpoint: nothing of it can be resumed.
+            _clear_unsaved_run(run_dir)
+            tqdm.write(
+                f"{run_dir}: no checkpoint was saved there, so the run starts again from episode 0",
+                file=sys.stderr,
+            )
         run_dir.mkdir(parents=True, exist_ok=True)
-        config_path.write_text(yaml.safe_dump(config, sort_keys=False))
+        atomic_write_text(config_path, yaml.safe_dump(config, sort_keys=False))
     writer = SummaryWriter(
         log_dir=str(run_dir / "tb"), purge_step=trainer.episode if resume else None
     )
@@ -387,12 +445,22 @@ def train(
 
 def load_run_config(run_dir: Path) -> tuple[TrainConfig, ScenarioConfig]:
     """The training and scenario config a run was made with."""
-    saved = yaml.safe_load((Path(run_dir) / "config.yaml").read_text())
-    return run_configs_from_dict(saved)
+    path = Path(run_dir) / RUN_CONFIG
+    return run_configs_from_dict(read_run_config(run_dir), str(path))
 
 
-def run_configs_from_dict(saved: dict) -> tuple[TrainConfig, ScenarioConfig]:
-    train_cfg = make_train_config(**saved["train"])
+def run_configs_from_dict(
+    saved: Any, where: str = "the run's config"
+) -> tuple[TrainConfig, ScenarioConfig]:
+    """The configs of a run's saved dict (``config.yaml``, or the one inside ``policy.pt``);
+    a dict that is not one, or holds a refused value, is a ConfigError naming ``where``."""
+    check_run_config(saved, where)
     scen = saved["scenario"]
-    flat = {f"{s}.{k}": v for s in ("env", "drift", "map", "reward") for k, v in scen[s].items()}
-    return train_cfg, load_scenario("paper", name=scen["name"], **flat)
+    try:
+        train_cfg = make_train_config(**{str(k): v for k, v in saved["train"].items()})
+        flat = {
+            f"{s}.{k}": v for s in ("env", "drift", "map", "reward") for k, v in scen[s].items()
+        }
+        return train_cfg, load_scenario("paper", name=scen.get("name", "run"), **flat)
+    except ConfigError as exc:
+        raise ConfigError(f"{where}: {exc}") from None

@@ -5,6 +5,10 @@ policies live in ``matsmi/pretrained/{algo}-{speed}mps.pt`` and are named
 ``matsmi-pretrained`` / ``maddpg-pretrained``: the file matching the scenario's target speed is
 used. The evaluation world must give the actors the observation they were trained on, so
 :func:`policy_scenario` puts the run's observation and map settings into the scenario.
+:class:`ActorPolicy` is the one adapter from actors to the Policy interface: training's
+periodic evaluations use it too. Policy files are read with ``torch.load(weights_only=True)``
+(:mod:`matsmi.tensorfile`): one that holds anything but tensors, numbers, strings and plain
+containers is refused, as is one whose structure or weights are not a matsmi policy's.
 """
 
 from __future__ import annotations
@@ -15,8 +19,10 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from matsmi import tensorfile
 from matsmi.config import ScenarioConfig
 from matsmi.errors import ConfigError, DataError
+from matsmi.rl.networks import Actors
 
 PRETRAINED = ("matsmi-pretrained", "maddpg-pretrained")
 
@@ -59,18 +65,35 @@ def policy_file(spec: str, target_speed: float | None) -> Path:
 
 
 def _load(path: Path) -> dict:
-    try:
-        return torch.load(path, weights_only=False)
-    except Exception as exc:
+    """A policy file's contents, checked for the structure :func:`load_policy` needs."""
+    state = tensorfile.load(path, "policy file")
+    ok = (
+        isinstance(state, dict)
+        and isinstance(state.get("actors"), dict)
+        and isinstance(state.get("config"), dict)
+        and isinstance(state["config"].get("scenario"), dict)
+        and isinstance(state["actors"].get("net.weights.0"), torch.Tensor)
+        and all(isinstance(v, torch.Tensor) for v in state["actors"].values())
+    )
+    if not ok:
         raise DataError(
-            f"policy file {str(path)!r} cannot be read ({type(exc).__name__}: {exc})"
-        ) from exc
+            f"policy file {str(path)!r} is not a matsmi policy: it needs 'actors' (tensors) "
+            "and 'config' (the run's scenario and training config)"
+        )
+    bad = [k for k, v in state["actors"].items() if not torch.isfinite(v).all()]
+    if bad:
+        raise DataError(f"policy file {str(path)!r} has non-finite weights in {', '.join(bad)}")
+    return state
 
 
 def policy_scenario(spec: str, config: ScenarioConfig) -> ScenarioConfig:
     """``config`` with the observation and map settings the trained actors expect."""
     saved = _load(policy_file(spec, config.drift.target_speed))["config"]["scenario"]
-    env, cmap = saved["env"], saved["map"]
+    try:
+        env, cmap = saved["env"], saved["map"]
+        _ = env["num_agents"], env["observation"], env["observe_step_fraction"]
+    except (KeyError, TypeError) as exc:
+        raise DataError(f"policy {spec!r} has no usable scenario in its config ({exc})") from None
     if env["num_agents"] != config.env.num_agents:
         raise ConfigError(
             f"policy {spec!r} was trained for num_agents={env['num_agents']}, "
@@ -83,10 +106,10 @@ def policy_scenario(spec: str, config: ScenarioConfig) -> ScenarioConfig:
     )
 
 
-class LearnedPolicy:
+class ActorPolicy:
     """Noise-free trained actors: act(obs [B, N, D]) -> [B, N, 2]."""
 
-    def __init__(self, actors, name: str) -> None:
+    def __init__(self, actors: Actors, name: str) -> None:
         self.actors = actors
         self.name = name
 
@@ -99,16 +122,20 @@ class LearnedPolicy:
         return action.transpose(0, 1).numpy()
 
 
-def load_policy(spec: str, config: ScenarioConfig) -> LearnedPolicy:
+def load_policy(spec: str, config: ScenarioConfig) -> ActorPolicy:
     """Load the actors of a run directory or a pretrained name."""
-    from matsmi.rl.networks import Actors
     from matsmi.rl.train import run_configs_from_dict
 
-    state = _load(policy_file(spec, config.drift.target_speed))
+    path = policy_file(spec, config.drift.target_speed)
+    state = _load(path)
     train_cfg, scenario = run_configs_from_dict(state["config"])
-    obs_dim = state["actors"]["net.weights.0"].shape[1]
+    obs_dim = state["actors"]["net.weights.0"].shape[-2]
     actors = Actors(scenario.env.num_agents, obs_dim, train_cfg.hidden)
-    actors.load_state_dict(state["actors"])
+    try:
+        actors.load_state_dict(state["actors"])
+    except RuntimeError as exc:  # missing, unexpected or mis-shaped weights
+        first = str(exc).splitlines()[0]
+        raise DataError(f"policy file {str(path)!r} does not fit its own config: {first}") from None
     actors.eval()
     name = spec if spec in PRETRAINED else f"{train_cfg.algo} ({Path(spec).name})"
-    return LearnedPolicy(actors, name)
+    return ActorPolicy(actors, name)
