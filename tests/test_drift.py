@@ -10,8 +10,9 @@ from scipy import stats
 
 from matsmi import make_world
 from matsmi.errors import DataError
+from matsmi.ocean.library import load_library
+from matsmi.ocean.tracks import TrackSet
 from matsmi.sim.drift import cut_windows, default_library_path
-from matsmi.sim.ocean_data import TrackSet, load_library
 
 
 def _mean_speed(disp_m: np.ndarray, step_s: float) -> np.ndarray:

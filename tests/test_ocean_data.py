@@ -1,4 +1,4 @@
-"""Tests for matsmi.sim.ocean_data: drifter tracks, the drift library and current fields.
+"""Tests for matsmi.ocean: drifter tracks, the drift library and current fields.
 
 Real files (copies in ``tests/data/``, sources in ``tests/data/SOURCES.md``): the Barents
 drifters, one MARACOOS HF-radar map and a ROMS Nordic-4km subset. ``tracks_xy_small.csv`` is a hand-made fixture (two straight
@@ -18,7 +18,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from matsmi.errors import DataError
-from matsmi.sim.ocean_data import (
+from matsmi.ocean import (
     EARTH_RADIUS_M,
     CurrentField,
     TrackSet,
@@ -680,3 +680,22 @@ def test_half_a_velocity_pair_is_named_in_the_refusal(tmp_path):
     half.to_netcdf(tmp_path / "half_only.nc")
     with pytest.raises(DataError, match=r"Only one half .*'u' \(eastward_sea_water_velocity\)"):
         read_current_field(tmp_path / "half_only.nc")
+
+
+def test_coordinates_are_found_by_cf_units_alone(tmp_path):
+    # No standard_name on lon/lat: cf_xarray recognises degrees_east / degrees_north.
+    ds = xr.Dataset(
+        {
+            "u": (("y", "x"), np.full((3, 4), 0.2), {"units": "m s-1"}),
+            "v": (("y", "x"), np.full((3, 4), -0.1), {"units": "m s-1"}),
+        },
+        coords={
+            "x": ("x", 10.0 + 0.05 * np.arange(4), {"units": "degrees_east"}),
+            "y": ("y", 60.0 + 0.02 * np.arange(3), {"units": "degrees_north"}),
+        },
+    )
+    ds.to_netcdf(tmp_path / "units.nc")
+    field = read_current_field(tmp_path / "units.nc", u_var="u", v_var="v")
+    assert field.provenance["components"]["u"]["coordinates"] == ["x", "y"]
+    assert field.provenance["reference_lonlat_deg"] == pytest.approx([10.075, 60.02])
+    np.testing.assert_allclose(field.u_mps, 0.2)

@@ -17,7 +17,7 @@ translation. Three models, all batched over environments:
   that the field's mean speed over its measured cells equals ``target_speed``, plus a leeway term
   ``leeway_frac * wind_mps`` and a random walk of diffusivity ``diffusivity_m2ps``. The centre of
   D sits at ``field_center_m`` in the field's local frame. Gaps in the field are filled with the
-  nearest measured value when the file is read (see :mod:`matsmi.sim.ocean_data`).
+  nearest measured value when the file is read (see :mod:`matsmi.ocean.regrid`).
 - ``synthetic``: residual drift at ``target_speed`` in a random direction + an M2 tidal ellipse
   (12.42 h, random orientation and phase) + Ornstein-Uhlenbeck velocity noise.
 
@@ -31,19 +31,17 @@ import math
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from matsmi.config import ScenarioConfig
 from matsmi.errors import DataError
 from matsmi.sim import rng
-from matsmi.sim.ocean_data import (
-    TrackSet,
-    load_library,
-    read_current_field,
-    read_tracks,
-)
 from matsmi.sim.statedict import load_arrays, save_arrays
+
+if TYPE_CHECKING:
+    from matsmi.ocean.tracks import TrackSet
 
 M2_PERIOD_S = 12.42 * 3600.0
 DEFAULT_LIBRARY = "barents_drifters_2022.npz"
@@ -78,6 +76,48 @@ def _extend(path_m: np.ndarray, length: int, velocity_m_per_step: np.ndarray) ->
     return np.concatenate([path_m, extra], axis=0)
 
 
+MAX_WINDOW_BYTES = 2**31
+"""Largest set of drift windows a world builds (float64 while cut): a track spanning far more
+than any drifter record would otherwise exhaust memory before the first episode."""
+
+
+def _check_window_bytes(tracks: TrackSet, step_s: float, length: int, stride: int, out_len: int):
+    """Refuse tracks whose windows could not fit in memory, naming the largest and its size.
+
+    A track of span S seconds resamples to S / step_s + 1 steps and yields one window of
+    ``out_len`` steps every ``stride`` steps (one, extended, when it is shorter than a window).
+    """
+    sizes = []
+    for tid, time_s in zip(tracks.track_ids, tracks.time_s, strict=True):
+        span_s = float(time_s[-1] - time_s[0])
+        steps = math.floor(span_s / step_s) + 1.0
+        count = 1.0 if steps < length else math.floor((steps - length) / stride) + 1.0
+        sizes.append((16.0 * (steps + count * out_len), tid, span_s, steps, count))
+    total = sum(size[0] for size in sizes)
+    if total > MAX_WINDOW_BYTES:
+        size, tid, span_s, steps, count = max(sizes)
+        source = tracks.provenance.get("source", "tracks")
+        raise DataError(
+            f"{source}: track {tid!r} spans {span_s:.3g} s: at step_s={step_s:g} s that is "
+            f"{steps:.3g} steps and {count:.3g} windows of {out_len} steps, {size:.3g} bytes of "
+            f"drift windows ({total:.3g} for all tracks); a world builds at most "
+            f"{MAX_WINDOW_BYTES:,}: use shorter tracks, a larger step_s or window_stride_s"
+        )
+
+
+def _check_float32(windows: list, owners: list, tracks: TrackSet) -> None:
+    """Windows are stored as float32: refuse displacements it cannot hold (they would be inf)."""
+    limit = float(np.finfo(np.float32).max)
+    for window, k in zip(windows, owners, strict=True):
+        size = float(np.abs(window).max())
+        if size > limit:
+            raise DataError(
+                f"{tracks.provenance.get('source', 'tracks')}: track {tracks.track_ids[k]!r}: a "
+                f"drift window reaches {size:.3g} m, beyond float32 ({limit:.3g}); positions "
+                "must be metres in a local frame"
+            )
+
+
 def cut_windows(
     tracks: TrackSet,
     *,
@@ -96,6 +136,7 @@ def cut_windows(
     scaled_steps = num_steps if scaled_steps is None else scaled_steps
     length = scaled_steps + 1
     stride = max(1, round(stride_s / step_s))
+    _check_window_bytes(tracks, step_s, length, stride, max(num_steps, scaled_steps) + 1)
     windows, owners, starts, speeds = [], [], [], []
     for k, (time_s, xy_m) in enumerate(zip(tracks.time_s, tracks.xy_m, strict=True)):
         path = _resample(np.asarray(time_s, float), np.asarray(xy_m, float), step_s)
@@ -127,6 +168,7 @@ def cut_windows(
             f"track is shorter than one step of {step_s:g} s or slower than "
             f"min_window_speed_mps={min_speed_mps:g} m/s"
         )
+    _check_float32(windows, owners, tracks)
     return Windows(
         disp_m=np.stack(windows).astype(np.float32),
         track_index=np.asarray(owners),
@@ -160,6 +202,9 @@ class LibraryDrift(_Stateful):
     STATE = ("window", "cos", "sin", "origin_m")
 
     def __init__(self, config: ScenarioConfig, num_envs: int, seed: int) -> None:
+        from matsmi.ocean.library import load_library
+        from matsmi.ocean.tracks import read_tracks
+
         d, e = config.drift, config.env
         if d.tracks is not None:
             tracks = read_tracks(d.tracks)
@@ -253,6 +298,8 @@ class FieldDrift(_Stateful):
     uniform_current = False
 
     def __init__(self, config: ScenarioConfig, num_envs: int, seed: int) -> None:
+        from matsmi.ocean.fields import read_current_field
+
         d, e = config.drift, config.env
         assert d.field_path is not None  # guaranteed by DriftConfig
         self.field = read_current_field(
