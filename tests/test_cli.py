@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from cli_helpers import run
 
-from matsmi.sim.ocean_data import load_library
+from matsmi.ocean.library import load_library
 
 
 def test_help_lists_every_command():

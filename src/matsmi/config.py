@@ -7,6 +7,12 @@ name is unique across the sections, so an override can name a field alone
 command line). Every value is checked when the dataclass is built: a bad value raises
 :class:`~matsmi.errors.ConfigError` naming the field, the value and what is allowed.
 
+The field checks (:func:`check_positive`, :func:`check_int`, :func:`check_pair`, ...) are the
+one set the scenario, training and grid configs use; booleans are never numbers, and a string
+is never a sequence of numbers. Sizes past the ``MAX_*`` limits below are refused with the
+memory they would need. YAML files and ``--set`` values are read by :func:`matsmi.files.parse_yaml`
+(duplicate keys refused, ``1e9`` a number).
+
 Defaults follow the paper (Sensors 2022, 22, 8562, §4.1) and ``DESIGN.md`` §1-§3.
 """
 
@@ -19,59 +25,144 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, get_type_hints
 
-import yaml
-
 from matsmi.errors import ConfigError
+from matsmi.files import parse_yaml, read_yaml
 
 SONAR_MODELS = ("disk", "sector_scan")
 DRIFT_MODELS = ("library", "field", "synthetic")
 OBSERVATIONS = ("coords", "matsmi")
 FEATURE_MODES = ("rays", "sectors")
+REWARDS = ("paper", "belief")
 
 
-def _require(ok: bool, name: str, value: Any, allowed: str) -> None:
+# Sizes matsmi refuses before allocating anything (each message gives the size it would need).
+MAX_MAP_CELLS = 2**24
+"""Cells of one environment's exploration map (4096 x 4096; the paper's map has 20 x 20)."""
+MAP_BYTES_PER_CELL = 9
+"""Bytes the exploration map holds per cell and environment (int32 visit, int32 count, bool)."""
+MAX_EPISODE_STEPS = 100_000
+"""Longest ``max_steps`` and ``window_steps`` (139 days of 2-minute steps): every drift window
+holds one position per step."""
+MAX_EPISODES = 10_000_000
+"""Most episodes of one evaluation, training run or grid setting."""
+MAX_NUM_ENVS = 100_000
+"""Most environments stepped together."""
+
+
+def _bytes(n: float) -> str:
+    """A byte count in words: ``14.4 GB``."""
+    for unit, size in (("PB", 1e15), ("TB", 1e12), ("GB", 1e9), ("MB", 1e6), ("kB", 1e3)):
+        if n >= size:
+            return f"{n / size:.3g} {unit}"
+    return f"{n:.0f} bytes"
+
+
+# One set of field checks for every configuration matsmi reads (scenario, training, grid):
+# each raises ConfigError "<name>=<value> is not allowed: <what is allowed>".
+
+
+def require(ok: bool, name: str, value: Any, allowed: str) -> None:
     if not ok:
         raise ConfigError(f"{name}={value!r} is not allowed: {allowed}")
 
 
-def _positive(name: str, value: float) -> None:
-    _require(
-        isinstance(value, (int, float)) and math.isfinite(value) and value > 0,
+def is_number(value: Any) -> bool:
+    """A finite real number; booleans are not numbers here (YAML's ``true`` is not 1)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return False
+    try:
+        return math.isfinite(value)
+    except OverflowError:  # an int too large for a float
+        return False
+
+
+def is_int(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def check_positive(name: str, value: Any) -> None:
+    require(is_number(value) and value > 0, name, value, "must be a finite number > 0")
+
+
+def check_non_negative(name: str, value: Any) -> None:
+    require(is_number(value) and value >= 0, name, value, "must be a finite number >= 0")
+
+
+def check_finite(name: str, value: Any) -> None:
+    require(is_number(value), name, value, "must be a finite number")
+
+
+def check_int(name: str, value: Any, least: int = 1, most: int | None = None) -> None:
+    """An integer in [least, most]; ``most`` is one of the size limits above."""
+    if most is None:
+        require(is_int(value) and value >= least, name, value, f"must be an integer >= {least}")
+    else:
+        require(
+            is_int(value) and least <= value <= most,
+            name,
+            value,
+            f"must be an integer from {least} to {most}",
+        )
+
+
+def check_choice(name: str, value: Any, choices: tuple[str, ...]) -> None:
+    require(
+        isinstance(value, str) and value in choices,
         name,
         value,
-        "must be a finite number > 0",
+        f"must be one of {', '.join(choices)}",
     )
 
 
-def _non_negative(name: str, value: float) -> None:
-    _require(
-        isinstance(value, (int, float)) and math.isfinite(value) and value >= 0,
+def check_bool(name: str, value: Any) -> None:
+    require(isinstance(value, bool), name, value, "true/false")
+
+
+def check_pair(name: str, value: Any) -> tuple[float, float]:
+    """Two finite numbers (a list or tuple, never a string: ``'12'`` is not (1, 2))."""
+    require(
+        isinstance(value, (list, tuple)) and len(value) == 2 and all(map(is_number, value)),
         name,
         value,
-        "must be a finite number >= 0",
+        "must be two finite numbers, like [0.0, 0.0]",
+    )
+    return (float(value[0]), float(value[1]))
+
+
+def check_path(name: str, value: Any) -> None:
+    require(
+        value is None or (isinstance(value, str) and value != ""),
+        name,
+        value,
+        "must be a file path or null",
     )
 
 
-def _positive_int(name: str, value: int) -> None:
-    _require(
-        isinstance(value, int) and not isinstance(value, bool) and value >= 1,
+def check_steps(name: str, value: Any) -> None:
+    """A number of steps an episode or drift window may hold (see MAX_EPISODE_STEPS)."""
+    check_int(name, value)
+    require(
+        value <= MAX_EPISODE_STEPS,
         name,
         value,
-        "must be an integer >= 1",
+        f"at most {MAX_EPISODE_STEPS} steps: every drift window would hold {value + 1} "
+        f"positions, {_bytes((value + 1) * 8.0)} per window",
     )
 
 
-def _choice(name: str, value: str, choices: tuple[str, ...]) -> None:
-    _require(value in choices, name, value, f"must be one of {', '.join(choices)}")
-
-
-def _finite(name: str, value: float) -> None:
-    _require(
-        isinstance(value, (int, float)) and math.isfinite(value),
+def check_episodes(name: str, value: Any) -> None:
+    """A number of episodes (see MAX_EPISODES); each evaluated episode keeps a 34-byte record."""
+    check_int(name, value)
+    require(
+        value <= MAX_EPISODES,
         name,
         value,
-        "must be a finite number",
+        f"at most {MAX_EPISODES} episodes (their records alone would need {_bytes(34.0 * value)})",
     )
+
+
+def check_num_envs(name: str, value: Any) -> None:
+    check_int(name, value, 1, MAX_NUM_ENVS)
 
 
 @dataclass(frozen=True)
@@ -110,47 +201,55 @@ class EnvConfig:
     """Let the current carry the AUVs too (default: AUVs are commanded over ground)."""
 
     def __post_init__(self) -> None:
-        _positive("area_m", self.area_m)
-        _positive_int("num_agents", self.num_agents)
-        _positive("step_s", self.step_s)
-        _positive("max_speed_mps", self.max_speed_mps)
-        _non_negative("min_separation_m", self.min_separation_m)
-        _choice("sonar", self.sonar, SONAR_MODELS)
-        _positive("sonar_range_m", self.sonar_range_m)
-        _require(
-            isinstance(self.beam_width_deg, (int, float)) and 0 < self.beam_width_deg <= 360,
+        check_positive("area_m", self.area_m)
+        check_int("num_agents", self.num_agents)
+        check_positive("step_s", self.step_s)
+        check_positive("max_speed_mps", self.max_speed_mps)
+        check_non_negative("min_separation_m", self.min_separation_m)
+        check_choice("sonar", self.sonar, SONAR_MODELS)
+        check_positive("sonar_range_m", self.sonar_range_m)
+        require(
+            is_number(self.beam_width_deg) and 0 < self.beam_width_deg <= 360,
             "beam_width_deg",
             self.beam_width_deg,
             "must be in (0, 360]",
         )
-        _positive("sound_speed_mps", self.sound_speed_mps)
-        _non_negative("position_noise_m", self.position_noise_m)
-        _positive_int("max_steps", self.max_steps)
-        _choice("observation", self.observation, OBSERVATIONS)
+        check_positive("sound_speed_mps", self.sound_speed_mps)
+        check_non_negative("position_noise_m", self.position_noise_m)
+        check_steps("max_steps", self.max_steps)
+        check_choice("observation", self.observation, OBSERVATIONS)
         for name in ("observe_step_fraction", "auv_in_current"):
-            _require(isinstance(getattr(self, name), bool), name, getattr(self, name), "true/false")
+            check_bool(name, getattr(self, name))
         self._check_starts()
 
     def _check_starts(self) -> None:
         if self.start_positions_m is None:
-            _require(
+            require(
                 self.num_agents <= 4,
                 "num_agents",
                 self.num_agents,
                 "at most 4 with the default corner starts; give start_positions_m for more",
             )
             return
-        starts = tuple(tuple(float(c) for c in p) for p in self.start_positions_m)
+        require(
+            isinstance(self.start_positions_m, (list, tuple)),
+            "start_positions_m",
+            self.start_positions_m,
+            "must be a list of (x, y) positions in metres, like [[0, 0], [100, 0]]",
+        )
+        starts = tuple(
+            check_pair(f"start_positions_m[{k}]", p) for k, p in enumerate(self.start_positions_m)
+        )
         object.__setattr__(self, "start_positions_m", starts)
-        _require(
+        require(
             len(starts) >= self.num_agents,
             "start_positions_m",
             self.start_positions_m,
             f"needs at least num_agents={self.num_agents} positions, got {len(starts)}",
         )
         for k, p in enumerate(starts[: self.num_agents]):
-            _require(
-                len(p) == 2 and all(math.isfinite(c) and 0.0 <= c <= self.area_m for c in p),
+            require(
+                all(0.0 <= c <= self.area_m for c in p),
                 f"start_positions_m[{k}]",
                 p,
                 f"must be (x, y) inside D = [0, {self.area_m:g}]^2 metres",
@@ -158,7 +257,7 @@ class EnvConfig:
         for a in range(self.num_agents):
             for b in range(a + 1, self.num_agents):
                 gap = math.dist(starts[a], starts[b])
-                _require(
+                require(
                     gap >= self.min_separation_m,
                     "start_positions_m",
                     self.start_positions_m,
@@ -221,47 +320,45 @@ class DriftConfig:
     """Synthetic drift: correlation time of the Ornstein-Uhlenbeck noise, seconds."""
 
     def __post_init__(self) -> None:
-        _choice("drift", self.drift, DRIFT_MODELS)
+        check_choice("drift", self.drift, DRIFT_MODELS)
         if self.target_speed is not None:
-            _positive("target_speed", self.target_speed)
+            check_positive("target_speed", self.target_speed)
         for name in ("tracks", "library", "field_path"):
+            check_path(name, getattr(self, name))
+        for name in ("field_u_var", "field_v_var", "field_angle_var"):
             value = getattr(self, name)
-            _require(
+            require(
                 value is None or (isinstance(value, str) and value != ""),
                 name,
                 value,
-                "must be a file path or null",
+                "must be a variable name or null",
             )
-        _require(
+        require(
             self.drift != "field" or self.field_path is not None,
             "field_path",
             self.field_path,
             "drift=field needs field_path (a CF NetCDF current field)",
         )
-        _require(
+        require(
             self.drift != "synthetic" or self.target_speed is not None,
             "target_speed",
             self.target_speed,
             "drift=synthetic needs a target_speed in m/s",
         )
-        _positive_int("window_steps", self.window_steps)
-        _positive("window_stride_s", self.window_stride_s)
-        _positive("min_window_speed_mps", self.min_window_speed_mps)
+        check_steps("window_steps", self.window_steps)
+        check_positive("window_stride_s", self.window_stride_s)
+        check_positive("min_window_speed_mps", self.min_window_speed_mps)
         for name in ("field_center_m", "wind_mps"):
-            value = tuple(float(c) for c in getattr(self, name))
-            object.__setattr__(self, name, value)
-            _require(
-                len(value) == 2 and all(math.isfinite(c) for c in value),
-                name,
-                value,
-                "must be two finite numbers",
-            )
-        _non_negative("leeway_frac", self.leeway_frac)
-        _non_negative("diffusivity_m2ps", self.diffusivity_m2ps)
-        _non_negative("tide_major_frac", self.tide_major_frac)
-        _non_negative("tide_minor_frac", self.tide_minor_frac)
-        _non_negative("ou_sigma_frac", self.ou_sigma_frac)
-        _positive("ou_tau_s", self.ou_tau_s)
+            object.__setattr__(self, name, check_pair(name, getattr(self, name)))
+        for name in (
+            "leeway_frac",
+            "diffusivity_m2ps",
+            "tide_major_frac",
+            "tide_minor_frac",
+            "ou_sigma_frac",
+        ):
+            check_non_negative(name, getattr(self, name))
+        check_positive("ou_tau_s", self.ou_tau_s)
 
 
 @dataclass(frozen=True)
@@ -282,13 +379,13 @@ class MapConfig:
     """Acoustic-modem range: maps merge only between AUVs this close; None = always shared."""
 
     def __post_init__(self) -> None:
-        _positive("cell_m", self.cell_m)
-        _positive_int("map_memory_steps", self.map_memory_steps)
-        _positive_int("visual_cells", self.visual_cells)
-        _choice("features", self.features, FEATURE_MODES)
-        _require(isinstance(self.preallocate, bool), "preallocate", self.preallocate, "true/false")
+        check_positive("cell_m", self.cell_m)
+        check_int("map_memory_steps", self.map_memory_steps, 1, 2**31 - 1)
+        check_int("visual_cells", self.visual_cells, 1, 4096)
+        check_choice("features", self.features, FEATURE_MODES)
+        check_bool("preallocate", self.preallocate)
         if self.comm_range_m is not None:
-            _positive("comm_range_m", self.comm_range_m)
+            check_positive("comm_range_m", self.comm_range_m)
 
 
 @dataclass(frozen=True)
@@ -312,6 +409,12 @@ class RewardConfig:
     paper's reward has no such term; it tells a learner that an exit is a loss)."""
     shared_reward: bool = True
     """Pay every agent the team's total (cooperative search) instead of its own terms."""
+    reward: str = "paper"
+    """``paper``: the terms above; ``belief``: the detection term becomes ``target_reward`` times
+    the mass of a fixed sample of target futures detected this step (ours, issue 11; see
+    :mod:`matsmi.sim.rewards`)."""
+    belief_samples: int = 256
+    """K, the target futures of the belief reward (the world keeps a [B, K] bool mask)."""
 
     def __post_init__(self) -> None:
         for name in (
@@ -323,10 +426,10 @@ class RewardConfig:
             "step_penalty",
             "exit_penalty",
         ):
-            _finite(name, getattr(self, name))
-        _require(
-            isinstance(self.shared_reward, bool), "shared_reward", self.shared_reward, "true/false"
-        )
+            check_finite(name, getattr(self, name))
+        check_bool("shared_reward", self.shared_reward)
+        check_choice("reward", self.reward, REWARDS)
+        check_int("belief_samples", self.belief_samples, 1, 1 << 20)
 
 
 SECTIONS: dict[str, type] = {
@@ -348,11 +451,20 @@ class ScenarioConfig:
     name: str = "paper"
 
     def __post_init__(self) -> None:
-        _require(
+        require(
             self.map.cell_m <= self.env.area_m,
             "cell_m",
             self.map.cell_m,
             f"must not exceed area_m={self.env.area_m:g}",
+        )
+        side = max(1, math.ceil(self.env.area_m / self.map.cell_m - 1e-9))  # cells per side
+        require(
+            side * side <= MAX_MAP_CELLS,
+            "cell_m",
+            self.map.cell_m,
+            f"gives a {side} x {side} exploration map on area_m={self.env.area_m:g}, "
+            f"{_bytes(MAP_BYTES_PER_CELL * float(side) ** 2)} per environment; at most "
+            f"{MAX_MAP_CELLS} cells (cell_m >= {self.env.area_m / math.isqrt(MAX_MAP_CELLS):g})",
         )
 
     def to_dict(self) -> dict[str, Any]:
@@ -388,14 +500,25 @@ def _field_index() -> dict[str, str]:
 FIELD_SECTION = _field_index()
 
 
-def _coerce(section: str, name: str, value: Any) -> Any:
-    """Turn list values into tuples (YAML has no tuples) and check plain types."""
-    hint = get_type_hints(SECTIONS[section])[name]
+def coerce(hint: Any, value: Any) -> Any:
+    """The value a field of type ``hint`` means: lists become tuples (YAML has no tuples), an
+    integer becomes a float where a float is wanted and a whole float (``1e4``) an integer
+    where an integer is wanted. Anything else is left for the field's check to refuse, booleans
+    included: ``true`` is never a number here."""
     if isinstance(value, list):
-        value = tuple(tuple(v) if isinstance(v, list) else v for v in value)
-    if hint in (float, float | None) and isinstance(value, int) and not isinstance(value, bool):
-        value = float(value)
+        return tuple(tuple(v) if isinstance(v, list) else v for v in value)
+    if hint in (float, float | None) and is_int(value):
+        try:
+            return float(value)
+        except OverflowError:
+            return value
+    if hint in (int, int | None) and isinstance(value, float) and value.is_integer():
+        return int(value) if abs(value) < 2**63 else value
     return value
+
+
+def _coerce(section: str, name: str, value: Any) -> Any:
+    return coerce(get_type_hints(SECTIONS[section])[name], value)
 
 
 def _apply(base: ScenarioConfig, overrides: dict[str, Any]) -> ScenarioConfig:
@@ -403,9 +526,15 @@ def _apply(base: ScenarioConfig, overrides: dict[str, Any]) -> ScenarioConfig:
     name = base.name
     for key, value in overrides.items():
         if key == "name":
+            require(
+                isinstance(value, (str, int, float)) and not isinstance(value, bool),
+                "name",
+                value,
+                "must be a short text",
+            )
             name = str(value)
             continue
-        section, _, field_name = key.rpartition(".")
+        section, _, field_name = key.rpartition(".") if isinstance(key, str) else ("", "", key)
         if field_name not in FIELD_SECTION or (section and FIELD_SECTION[field_name] != section):
             raise ConfigError(
                 f"unknown config key {key!r}; known keys: {', '.join(sorted(FIELD_SECTION))}"
@@ -424,6 +553,17 @@ def _apply(base: ScenarioConfig, overrides: dict[str, Any]) -> ScenarioConfig:
 def _flatten(doc: dict[str, Any], where: str) -> dict[str, Any]:
     """YAML document (sections of fields) -> section-qualified overrides."""
     flat: dict[str, Any] = {}
+    given: dict[Any, str] = {}  # field name -> the key that set it
+
+    def put(key: Any, field_name: Any, value: Any) -> None:
+        if field_name in given:
+            raise ConfigError(
+                f"{where}: {field_name!r} is given twice ({given[field_name]} and {key}): "
+                "give each field once"
+            )
+        given[field_name] = str(key)
+        flat[key] = value
+
     for key, value in doc.items():
         if key == "name":
             flat["name"] = value
@@ -431,9 +571,9 @@ def _flatten(doc: dict[str, Any], where: str) -> dict[str, Any]:
             if not isinstance(value, dict):
                 raise ConfigError(f"{where}: section {key!r} must be a mapping of fields")
             for sub, subvalue in value.items():
-                flat[f"{key}.{sub}"] = subvalue
+                put(f"{key}.{sub}", sub, subvalue)
         else:
-            flat[key] = value
+            put(key, key, value)
     return flat
 
 
@@ -457,38 +597,42 @@ def load_scenario(scenario: str | Path = "paper", **overrides: Any) -> ScenarioC
             raise ConfigError(f"scenario file {str(path)!r} does not exist")
         where = str(path)
     else:
-        path = preset_dir() / f"{scenario}.yaml"
-        if not path.is_file():
+        if str(scenario) not in preset_names():
             raise ConfigError(
                 f"unknown scenario preset {str(scenario)!r}; presets: {', '.join(preset_names())}"
                 " (or give a path to a .yaml file)"
             )
+        path = preset_dir() / f"{scenario}.yaml"
         where = f"preset {scenario}"
-    try:
-        doc = yaml.safe_load(path.read_text()) or {}
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"{where}: not valid YAML: {exc}") from exc
+    doc = read_yaml(path, where)
+    if doc is None:
+        doc = {}
     if not isinstance(doc, dict):
         raise ConfigError(f"{where}: must be a mapping of sections")
     flat = _flatten(doc, where)
     flat.setdefault("name", Path(path).stem)
-    config = _apply(ScenarioConfig(), flat)
+    try:
+        config = _apply(ScenarioConfig(), flat)
+    except ConfigError as exc:
+        raise ConfigError(f"{where}: {exc}") from None
     return _apply(config, overrides)
 
 
 def parse_override(text: str) -> tuple[str, Any]:
     """``key=value`` from the command line; the value is read as YAML (``3``, ``null``, ``[1,2]``)."""
     key, sep, raw = text.partition("=")
-    if not sep or not key:
+    if not sep or not key.strip():
         raise ConfigError(f"override {text!r} must look like key=value (for example sonar=disk)")
-    try:
-        value = yaml.safe_load(raw)
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"override {text!r}: value is not valid YAML: {exc}") from exc
-    return key.strip(), value
+    return key.strip(), parse_yaml(raw, f"override {text!r}: value")
 
 
 ALGOS = ("matsmi", "maddpg")
+"""The paper's learners (MADDPG with and without the map features)."""
+PPO_ALGOS = ("mappo", "ippo")
+"""Multi-agent PPO with a centralised or independent critics (issue 11)."""
+TRAIN_ALGOS = ALGOS + PPO_ALGOS
+"""Every algorithm ``matsmi train`` takes."""
+DEVICES = ("cpu", "cuda")
 ACTOR_OTHER_ACTIONS = ("buffer", "current")
 
 
@@ -501,7 +645,9 @@ class TrainConfig:
     """
 
     algo: str = "matsmi"
-    """``matsmi`` (actors and critics also see the 8 map features) or ``maddpg`` (coordinates)."""
+    """``matsmi`` (actors and critics also see the 8 map features) or ``maddpg`` (coordinates),
+    MADDPG learners; ``mappo`` / ``ippo``: PPO with a centralised / independent critics
+    (:mod:`matsmi.rl.ppo`; both observe the map features)."""
     episodes: int = 10_000
     """Training episodes (paper §4.2: 10 000)."""
     seed: int = 0
@@ -549,56 +695,92 @@ class TrainConfig:
     """Seed of the fixed evaluation set (distinct from training seeds)."""
     checkpoint_every: int = 250
     """Episodes between checkpoints (written atomically)."""
+    ppo_gamma: float = 0.99
+    """Discount of MAPPO / IPPO (ours: sees ~100 steps, one pass over D; ``gamma`` is MADDPG's)."""
+    ppo_lr: float = 3e-4
+    """Adam learning rate of the PPO actor and critic (PPO: Schulman et al. 2017, MuJoCo)."""
+    rollout_steps: int = 64
+    """World steps of every environment gathered before each PPO update (ours)."""
+    ppo_epochs: int = 4
+    """Passes over each rollout (MAPPO, Yu et al. 2022: 5-15; ours: fewer, larger rollouts)."""
+    minibatches: int = 4
+    """Minibatches each PPO epoch splits the rollout into (MAPPO: 1-4)."""
+    clip_ratio: float = 0.2
+    """PPO probability-ratio clip epsilon (PPO and MAPPO: 0.2)."""
+    gae_lambda: float = 0.95
+    """GAE lambda (Schulman et al. 2016; MAPPO: 0.95)."""
+    entropy_coef: float = 0.0
+    """Weight of the Gaussian policy's entropy bonus in the PPO loss (CleanRL continuous: 0)."""
+    value_coef: float = 0.5
+    """Weight of the value loss in the PPO loss (CleanRL: 0.5)."""
+    init_action_std: float = 0.5
+    """Initial std of the PPO Gaussian actor (a learned, state-independent log-std; ours)."""
+    device: str = "cpu"
+    """Torch device of the PPO learner, ``cpu`` or ``cuda`` (MADDPG runs on the CPU)."""
 
     def __post_init__(self) -> None:
-        _choice("algo", self.algo, ALGOS)
-        _choice("actor_other_actions", self.actor_other_actions, ACTOR_OTHER_ACTIONS)
-        for name in (
-            "episodes",
-            "num_envs",
-            "hidden",
-            "batch_size",
-            "buffer_size",
-            "noise_decay_episodes",
-            "eval_every",
-            "eval_episodes",
-            "checkpoint_every",
-        ):
-            _positive_int(name, getattr(self, name))
-        _require(
-            isinstance(self.seed, int) and not isinstance(self.seed, bool) and self.seed >= 0,
-            "seed",
-            self.seed,
-            "must be an integer >= 0",
-        )
-        _require(
-            isinstance(self.learning_starts, int) and self.learning_starts >= 0,
-            "learning_starts",
-            self.learning_starts,
-            "must be an integer >= 0",
-        )
+        check_choice("algo", self.algo, TRAIN_ALGOS)
+        check_choice("actor_other_actions", self.actor_other_actions, ACTOR_OTHER_ACTIONS)
+        for name in ("episodes", "noise_decay_episodes", "eval_every", "checkpoint_every"):
+            check_episodes(name, getattr(self, name))
+        check_num_envs("num_envs", self.num_envs)
+        check_num_envs("eval_episodes", self.eval_episodes)  # evaluated side by side
+        check_int("hidden", self.hidden, 1, 4096)
+        check_int("buffer_size", self.buffer_size, 1, 10**8)
+        check_int("batch_size", self.batch_size, 1, self.buffer_size)
+        check_int("seed", self.seed, 0, 2**63 - 1)
+        check_int("eval_seed", self.eval_seed, 0, 2**63 - 1)
+        check_int("learning_starts", self.learning_starts, 0)
         for name in ("actor_lr", "critic_lr", "reward_scale", "max_grad_norm"):
-            _positive(name, getattr(self, name))
-        _non_negative("updates_per_step", self.updates_per_step)
-        _non_negative("noise_start", self.noise_start)
-        _non_negative("noise_end", self.noise_end)
-        _non_negative("actor_reg", self.actor_reg)
-        _require(
-            isinstance(self.gamma, (int, float)) and 0 <= self.gamma < 1,
+            check_positive(name, getattr(self, name))
+        for name in ("updates_per_step", "noise_start", "noise_end", "actor_reg"):
+            check_non_negative(name, getattr(self, name))
+        require(
+            is_number(self.gamma) and 0 <= self.gamma < 1,
             "gamma",
             self.gamma,
             "must be in [0, 1)",
         )
-        _require(
-            isinstance(self.tau, (int, float)) and 0 <= self.tau <= 1,
+        require(
+            is_number(self.tau) and 0 <= self.tau <= 1,
             "tau",
             self.tau,
             "must be in [0, 1]",
         )
+        self._check_ppo()
+
+    def _check_ppo(self) -> None:
+        """The MAPPO / IPPO fields (their defaults are valid for MADDPG runs too)."""
+        check_choice("device", self.device, DEVICES)
+        require(
+            self.device == "cpu" or self.algo in PPO_ALGOS,
+            "device",
+            self.device,
+            f"only {' and '.join(PPO_ALGOS)} run on cuda; algo={self.algo} runs on cpu",
+        )
+        require(
+            is_number(self.ppo_gamma) and 0 <= self.ppo_gamma < 1,
+            "ppo_gamma",
+            self.ppo_gamma,
+            "must be in [0, 1)",
+        )
+        require(
+            is_number(self.gae_lambda) and 0 <= self.gae_lambda <= 1,
+            "gae_lambda",
+            self.gae_lambda,
+            "must be in [0, 1]",
+        )
+        check_int("rollout_steps", self.rollout_steps, 1, MAX_EPISODE_STEPS)
+        check_int("ppo_epochs", self.ppo_epochs, 1, 1000)
+        check_int("minibatches", self.minibatches, 1, self.rollout_steps * self.num_envs)
+        for name in ("ppo_lr", "clip_ratio", "init_action_std"):
+            check_positive(name, getattr(self, name))
+        for name in ("entropy_coef", "value_coef"):
+            check_non_negative(name, getattr(self, name))
 
     def observation(self) -> str:
-        """The world observation this algorithm needs."""
-        return "matsmi" if self.algo == "matsmi" else "coords"
+        """The world observation this algorithm needs (MAPPO / IPPO: the paper's map features)."""
+        return "coords" if self.algo == "maddpg" else "matsmi"
 
 
 def make_train_config(**values: Any) -> TrainConfig:
@@ -609,9 +791,40 @@ def make_train_config(**values: Any) -> TrainConfig:
         raise ConfigError(
             f"unknown training key {unknown[0]!r}; known keys: {', '.join(sorted(known))}"
         )
-    floats = {f.name for f in fields(TrainConfig) if f.type in ("float", float)}
-    coerced = {
-        k: float(v) if k in floats and isinstance(v, int) and not isinstance(v, bool) else v
-        for k, v in values.items()
-    }
-    return TrainConfig(**coerced)
+    hints = get_type_hints(TrainConfig)
+    return TrainConfig(**{k: coerce(hints[k], v) for k, v in values.items()})
+
+
+RUN_CONFIG = "config.yaml"
+"""A training run's resolved config (matsmi version, training and scenario values)."""
+
+
+def check_run_config(doc: Any, where: str) -> dict[str, Any]:
+    """``doc`` if it has the shape of a run's config (``matsmi_version``, a ``train`` mapping,
+    a ``scenario`` mapping of the four sections), else a ConfigError saying what is missing.
+
+    Shape only: the values are checked when the configs are built from it.
+    """
+    problem = None
+    if not isinstance(doc, dict):
+        problem = "it is not a mapping"
+    elif not {"matsmi_version", "train", "scenario"} <= set(doc):
+        problem = "it lacks matsmi_version, train or scenario"
+    elif not isinstance(doc["train"], dict) or not isinstance(doc["scenario"], dict):
+        problem = "train and scenario must be mappings"
+    else:
+        scen = doc["scenario"]
+        bad = [s for s in SECTIONS if not isinstance(scen.get(s), dict)]
+        if bad:
+            problem = f"scenario has no {bad[0]} mapping"
+    if problem is not None:
+        raise ConfigError(f"{where} is not a matsmi run's config: {problem}")
+    return doc
+
+
+def read_run_config(run_dir: Path) -> dict[str, Any]:
+    """The checked ``config.yaml`` of a run directory (see :func:`check_run_config`)."""
+    path = Path(run_dir) / RUN_CONFIG
+    if not path.is_file():
+        raise ConfigError(f"{str(run_dir)!r} is not a matsmi run: it has no {RUN_CONFIG}")
+    return check_run_config(read_yaml(path), str(path))

@@ -13,6 +13,8 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from matsmi.errors import ConfigError
+
 
 def _figure(width_in: float = 7.0, height_in: float = 4.5) -> tuple[Figure, FigureCanvasAgg]:
     fig = Figure(figsize=(width_in, height_in), dpi=110)
@@ -86,20 +88,43 @@ def rolling(values: np.ndarray, window: int) -> np.ndarray:
 
 
 def read_run(run_dir: Path) -> tuple[str, dict[str, np.ndarray]]:
-    """(label, columns) of a run's metrics.csv; the label is algo and target speed."""
+    """(label, columns) of a run's metrics.csv; the label is algo and target speed.
+
+    A directory that is not a run, a run with no finished episode yet, or a damaged
+    ``metrics.csv`` is a ConfigError naming it (a torn last row of a killed run is skipped: a
+    resume cuts it too).
+    """
     import csv
 
-    import yaml
+    from matsmi.config import read_run_config
 
-    config = yaml.safe_load((Path(run_dir) / "config.yaml").read_text())
-    speed = config["scenario"]["drift"]["target_speed"]
-    label = f"{config['train']['algo'].upper()} {speed if speed is not None else 'native'} m/s"
-    with (Path(run_dir) / "metrics.csv").open() as fh:
-        rows = list(csv.DictReader(fh))
-    columns = {
-        k: np.array([float(r[k]) for r in rows])
-        for k in ("episode", "success", "search_time", "return")
-    }
+    run_dir = Path(run_dir)
+    if not run_dir.is_dir():
+        raise ConfigError(f"run directory {str(run_dir)!r} does not exist")
+    config = read_run_config(run_dir)
+    speed = config["scenario"]["drift"].get("target_speed")
+    algo = str(config["train"].get("algo")).upper()
+    label = f"{algo} {speed if speed is not None else 'native'} m/s"
+    path = run_dir / "metrics.csv"
+    if not path.is_file():
+        raise ConfigError(f"run {str(run_dir)!r} has no finished episode yet (no metrics.csv)")
+    text = path.read_bytes().decode("utf-8", errors="replace")
+    lines = text.splitlines()
+    if lines and not text.endswith("\n"):
+        lines.pop()  # a row written up to a kill
+    keys = ("episode", "success", "search_time", "return")
+    try:
+        rows = list(csv.DictReader(lines))
+        columns = {k: np.array([float(r[k]) for r in rows], dtype=np.float64) for k in keys}
+    except (csv.Error, KeyError, TypeError, ValueError) as exc:
+        raise ConfigError(
+            f"{str(path)!r} is damaged ({type(exc).__name__}: {exc}): it needs the columns "
+            f"{', '.join(keys)} with one number per row"
+        ) from None
+    if not rows:
+        raise ConfigError(
+            f"run {str(run_dir)!r} has no finished episode yet (metrics.csv is empty)"
+        )
     return label, columns
 
 
@@ -140,7 +165,12 @@ def _band(ax, curves: np.ndarray, label: str, colour=None) -> None:
 
 
 def plot_learning_curves(run_dirs: Sequence[Path], out: Path, window: int = 100) -> list[Path]:
-    """Figure 3 (ASSR, AST, reward against episodes) and, with both algorithms, Figure 4."""
+    """Figure 3 (ASSR, AST, reward against episodes) and, with both algorithms, Figure 4.
+
+    Every run is read and ``out`` checked before anything is drawn."""
+    from matsmi.files import check_output_dir
+
+    check_output_dir(out)
     groups = _group(run_dirs, window)
     out.mkdir(parents=True, exist_ok=True)
     fig, canvas = _figure(12.0, 3.6)

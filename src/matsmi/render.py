@@ -141,10 +141,12 @@ def render_policy_episode(
     ``config`` must already be the policy's own scenario (``scenario_for``). Returns the
     policy's name and the episode's outcome in words.
     """
+    from matsmi.config import check_int
     from matsmi.evaluation.evaluate import build_policy
     from matsmi.evaluation.rollout import record_episode
     from matsmi.sim.world import World
 
+    check_int("episode", episode, 0, 2**63 - 1)
     out = Path(out)
     world = World(config, num_envs=1, seed=seed)
     actor = build_policy(spec, config, world, seed)

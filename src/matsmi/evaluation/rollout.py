@@ -83,19 +83,17 @@ def run_episodes(
 def record_episode(world: World, policy: Policy, seed: int, episode: int = 0):
     """Positions of one episode in a one-environment world: (auv [T+1, N, 2], target [T+1, 2], info).
 
-    Runs episodes 0..``episode`` of ``seed`` and keeps the last; ``info`` is the final step's.
+    Starts episode id ``episode`` of ``seed`` directly (its target, drift and noise are
+    functions of seed and id alone), so any id costs one episode; ``info`` is the final step's.
     """
     if world.num_envs != 1:
         raise ValueError("record_episode needs a world with num_envs=1")
-    obs = world.reset(seed)
+    obs = world.reset(seed, episode_ids=np.array([episode], dtype=np.int64))
     policy.reset(np.ones(1, dtype=bool))
-    for _ in range(episode + 1):
-        auv, target = [world.pos_m[0].copy()], [world.target_m[0].copy()]
-        while True:
-            obs, _, terminated, truncated, info = world.step(policy.act(obs))
-            auv.append(world.final_pos_m[0].copy())
-            target.append(world.final_target_m[0].copy())
-            if terminated[0] or truncated[0]:
-                policy.reset(np.ones(1, dtype=bool))
-                break
-    return np.stack(auv), np.stack(target), info
+    auv, target = [world.pos_m[0].copy()], [world.target_m[0].copy()]
+    while True:
+        obs, _, terminated, truncated, info = world.step(policy.act(obs))
+        auv.append(world.final_pos_m[0].copy())
+        target.append(world.final_target_m[0].copy())
+        if terminated[0] or truncated[0]:
+            return np.stack(auv), np.stack(target), info

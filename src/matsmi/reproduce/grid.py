@@ -13,10 +13,17 @@ from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
-import yaml
-
-from matsmi.config import ALGOS, preset_dir
+from matsmi.config import (
+    ALGOS,
+    check_episodes,
+    check_int,
+    coerce,
+    is_number,
+    preset_dir,
+    require,
+)
 from matsmi.errors import ConfigError
+from matsmi.files import read_yaml
 
 
 @dataclass(frozen=True)
@@ -64,9 +71,10 @@ def _as_tuple(key: str, value: Any, kind: type, where: str) -> tuple:
         raise ConfigError(f"{where}: {key} is empty: list at least one")
     out = []
     for item in items:
-        if kind is float and isinstance(item, int) and not isinstance(item, bool):
-            item = float(item)
-        if not isinstance(item, kind) or isinstance(item, bool):
+        item = coerce(kind, item)
+        ok = is_number(item) if kind is float else isinstance(item, kind)
+        ok = ok and not isinstance(item, bool)
+        if not ok:
             raise ConfigError(
                 f"{where}: {key} holds {item!r}: each entry must be a {kind.__name__}"
             )
@@ -80,20 +88,22 @@ def load_grid(preset: str | Path) -> GridConfig:
 
     path = Path(preset)
     if not path.suffix:
-        path = preset_dir() / "grids" / f"{preset}.yaml"
-        if not path.is_file():
+        if str(preset) not in grid_names():
             raise ConfigError(
                 f"unknown grid preset {str(preset)!r}; presets: {', '.join(grid_names())} "
                 "(or give a YAML file)"
             )
+        path = preset_dir() / "grids" / f"{preset}.yaml"
     elif not path.is_file():
         raise ConfigError(f"grid file {str(path)!r} does not exist")
     where = f"grid {str(preset)!r}"
-    doc = yaml.safe_load(path.read_text()) or {}
+    doc = read_yaml(path, where)
+    if doc is None:
+        doc = {}
     if not isinstance(doc, dict):
         raise ConfigError(f"{where}: the file must hold a mapping of grid keys")
     known = {f.name for f in fields(GridConfig)}
-    unknown = sorted(set(doc) - known)
+    unknown = sorted(str(k) for k in set(doc) - known)
     if unknown:
         raise ConfigError(
             f"{where}: unknown key {unknown[0]!r}; known keys: {', '.join(sorted(known))}"
@@ -102,22 +112,29 @@ def load_grid(preset: str | Path) -> GridConfig:
     for key, kind in (("algos", str), ("target_speeds", float), ("seeds", int), ("planners", str)):
         if key in doc:
             values[key] = _as_tuple(key, doc[key], kind, where)
-    for key in ("train_episodes", "eval_episodes", "eval_seed", "render_episode"):
-        if key in doc:
-            value = doc[key]
-            least = 1 if key.endswith("episodes") else 0
-            if not isinstance(value, int) or isinstance(value, bool) or value < least:
-                raise ConfigError(
-                    f"{where}: {key}={value!r} is not allowed: must be an integer >= {least}"
+    try:
+        for key in ("train_episodes", "eval_episodes"):
+            if key in doc:
+                values[key] = coerce(int, doc[key])
+                check_episodes(key, values[key])
+        for key in ("eval_seed", "render_episode"):
+            if key in doc:
+                values[key] = coerce(int, doc[key])
+                check_int(key, values[key], 0)
+        for key in ("name", "scenario"):
+            if key in doc:
+                value = doc[key]
+                require(
+                    isinstance(value, str) and value != "", key, value, "must be a non-empty text"
                 )
-            values[key] = value
+                values[key] = value
+    except ConfigError as exc:
+        raise ConfigError(f"{where}: {exc}") from None
     for key in ("scenario_set", "train_set"):
         if key in doc:
-            if not isinstance(doc[key], dict):
+            if not isinstance(doc[key], dict) or not all(isinstance(k, str) for k in doc[key]):
                 raise ConfigError(f"{where}: {key} must be a mapping of key: value overrides")
             values[key] = dict(doc[key])
-    if "scenario" in doc:
-        values["scenario"] = str(doc["scenario"])
     grid = GridConfig(**values)
     for algo in grid.algos:
         if algo not in ALGOS:

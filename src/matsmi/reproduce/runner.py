@@ -2,18 +2,21 @@
 
 Local (the default) uses a ``ProcessPoolExecutor`` with ``spawn``ed workers (no Ray import);
 ``ray_address`` (``local``, ``auto`` or a cluster address, as ``ray.init`` takes it) runs each
-trial as a Ray task with one CPU. On a cluster of several machines, ``out`` must be on a
-filesystem every node sees: trials write their run directories and results there.
+trial as a Ray task with one CPU; a cluster address nothing answers on is refused within
+seconds (:func:`check_ray_address`), before anything is written. On a cluster of several
+machines, ``out`` must be on a filesystem every node sees: trials write their run directories
+and results there.
 
-A trial is finished when its ``result.json`` exists; a rerun submits only the others, and a
-learned trial that was killed resumes from its checkpoint. A failing trial is reported with
-its error and the others go on.
+A trial is finished when its ``result.json`` exists (a damaged one is refused by name before
+any trial runs); a rerun submits only the others, and a learned trial that was killed resumes
+from its checkpoint. A failing trial is reported with its error and the others go on.
 """
 
 from __future__ import annotations
 
 import json
 import os
+import socket
 import time
 from collections.abc import Callable, Iterator
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
@@ -26,6 +29,7 @@ import yaml
 
 from matsmi import __version__
 from matsmi.errors import ConfigError
+from matsmi.files import atomic_write_text, check_output_dir, read_yaml
 from matsmi.reproduce.grid import GridConfig
 from matsmi.reproduce.trials import RESULT, run_trial, trial_dir, trial_specs
 
@@ -53,22 +57,54 @@ class GridReport:
 
 
 def _check_grid_file(grid: GridConfig, out: Path) -> None:
-    """Write ``grid.yaml``, or refuse a directory that holds a different grid."""
+    """Write ``grid.yaml``, or refuse a directory that holds a different grid (or a
+    ``grid.yaml`` that is not one matsmi wrote: it is never overwritten)."""
     path = out / GRID_FILE
     resolved = grid.to_dict()
-    if path.is_file():
-        saved = yaml.safe_load(path.read_text()).get("grid", {})
+    if path.exists():
+        doc = read_yaml(path)
+        if not isinstance(doc, dict) or not isinstance(doc.get("grid"), dict):
+            raise ConfigError(
+                f"{str(path)!r} is not a matsmi grid file (no grid mapping in it): "
+                "choose another --out or remove it"
+            )
+        saved = doc["grid"]
         diffs = [k for k in sorted(set(saved) | set(resolved)) if saved.get(k) != resolved.get(k)]
         if diffs:
             raise ConfigError(
-                f"{str(out)!r} holds another grid (differs in {', '.join(diffs)}): "
+                f"{str(out)!r} holds another grid (differs in {', '.join(map(str, diffs))}): "
                 "choose another --out or remove it"
             )
         return
-    out.mkdir(parents=True, exist_ok=True)
-    path.write_text(
-        yaml.safe_dump({"grid": resolved, "matsmi_version": __version__}, sort_keys=False)
+    atomic_write_text(
+        path, yaml.safe_dump({"grid": resolved, "matsmi_version": __version__}, sort_keys=False)
     )
+
+
+RESULT_KEYS = ("id", "kind", "policy", "target_speed", "seed", "summary", "found")
+
+
+def read_result(path: Path) -> dict[str, Any]:
+    """A trial's ``result.json``, its shape checked: a damaged one is refused by name (remove
+    it and rerun to run that trial again), never half-read into the tables."""
+    try:
+        result = json.loads(Path(path).read_bytes())
+    except (OSError, ValueError, RecursionError) as exc:
+        raise ConfigError(
+            f"trial result {str(path)!r} cannot be read ({exc}): remove it and rerun "
+            "to run that trial again"
+        ) from None
+    missing = (
+        [k for k in RESULT_KEYS if k not in result] if isinstance(result, dict) else ["all keys"]
+    )
+    if not missing and not isinstance(result["summary"], dict):
+        missing = ["summary (a mapping)"]
+    if missing:
+        raise ConfigError(
+            f"trial result {str(path)!r} is not a matsmi result (it lacks {', '.join(missing)}): "
+            "remove it and rerun to run that trial again"
+        )
+    return result
 
 
 def _local(specs: list[dict], out: Path, workers: int) -> Iterator[tuple[dict, Any, int]]:
@@ -94,20 +130,68 @@ def require_ray():
     return ray
 
 
-def _ray(
-    specs: list[dict], out: Path, address: str, workers: int | None
-) -> Iterator[tuple[dict, Any, int]]:
-    """The same on Ray: one task with one CPU per trial."""
+RAY_PROBE_TIMEOUT_S = 5.0
+"""How long a cluster address may take to accept a TCP connection before it is called
+unreachable (Ray itself retries an unreachable address for a minute or more)."""
+
+
+def check_ray_address(address: str) -> None:
+    """Refuse, within seconds, a cluster address nothing listens on: a TCP connection to the
+    head's GCS port (``host:port``, or the ``ray://host:port`` client address) must open
+    within :data:`RAY_PROBE_TIMEOUT_S`. ``local`` and ``auto`` are left to Ray."""
+    if address in ("local", "auto"):
+        return
+    hostport = address.removeprefix("ray://")
+    host, _, port = hostport.rpartition(":")
+    host = host.strip("[]")  # [::1]:6379
+    if not host or not port.isdigit() or not 0 < int(port) < 65536:
+        raise ConfigError(
+            f"--ray-address {address!r} is not allowed: 'local', 'auto' or a cluster "
+            "address host:port (or ray://host:port)"
+        )
+    try:
+        socket.create_connection((host, int(port)), timeout=RAY_PROBE_TIMEOUT_S).close()
+    except OSError as exc:
+        reason = (
+            f"no answer within {RAY_PROBE_TIMEOUT_S:g} s"
+            if isinstance(exc, TimeoutError)
+            else (exc.strerror or str(exc)).lower()
+        )
+        raise ConfigError(
+            f"cannot reach the Ray cluster at {address!r} ({reason}): is its head node "
+            "running (ray start --head) and the port open?"
+        ) from None
+
+
+def connect_ray(address: str, workers: int | None):
+    """Start or join Ray (a no-op when it is already initialised); a cluster that cannot be
+    reached or joined is a ConfigError naming the address."""
     ray = require_ray()
-    if not ray.is_initialized():
+    if ray.is_initialized():
+        return ray
+    check_ray_address(address)
+    try:
         if address == "local":
             ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False)
         else:
             ray.init(address=address, log_to_driver=False)
+    except Exception as exc:  # ConnectionError, an authentication error, a version mismatch
+        raise ConfigError(
+            f"cannot join the Ray cluster at {address!r}: {type(exc).__name__}: {exc}"
+        ) from None
+    return ray
+
+
+def _ray(specs: list[dict], out: Path, ray) -> Iterator[tuple[dict, Any, int]]:
+    """The same on Ray (``ray`` connected by :func:`connect_ray`): one task with one CPU per
+    trial."""
     task = ray.remote(num_cpus=1)(run_trial)
     pending = {task.remote(s, str(trial_dir(out, s["id"]))): s for s in specs}
     while pending:
-        ready, _ = ray.wait(list(pending), num_returns=1)
+        # A bounded wait returns to Python every second, so SIGTERM and Ctrl-C act at once.
+        ready, _ = ray.wait(list(pending), num_returns=1, timeout=1.0)
+        if not ready:
+            continue
         spec = pending.pop(ready[0])
         try:
             outcome = ray.get(ready[0])
@@ -129,18 +213,21 @@ def run_grid(
     """Run every unfinished trial of ``grid`` into ``out/trials``; ``on_update(report,
     outstanding)`` once at the start and after each trial ends."""
     out = Path(out)
-    if ray_address is not None:
-        require_ray()
+    check_output_dir(out)
+    ray = connect_ray(ray_address, workers) if ray_address is not None else None
     _check_grid_file(grid, out)
     specs = trial_specs(grid)
-    todo = [s for s in specs if not (trial_dir(out, s["id"]) / RESULT).is_file()]
-    report = GridReport(total=len(specs), skipped=len(specs) - len(todo))
+    done = [s for s in specs if (trial_dir(out, s["id"]) / RESULT).exists()]
+    for spec in done:  # a damaged result is refused now, not after the others have run
+        read_result(trial_dir(out, spec["id"]) / RESULT)
+    todo = [s for s in specs if s not in done]
+    report = GridReport(total=len(specs), skipped=len(done))
     started = time.perf_counter()
     if on_update is not None:
         on_update(report, len(todo))
     if todo:
-        if ray_address is not None:
-            stream = _ray(todo, out, ray_address, workers)
+        if ray is not None:
+            stream = _ray(todo, out, ray)
         else:
             stream = _local(todo, out, workers or os.cpu_count() or 1)
         for spec, outcome, outstanding in stream:
@@ -159,6 +246,6 @@ def load_results(grid: GridConfig, out: Path) -> list[dict[str, Any]]:
     results = []
     for spec in trial_specs(grid):
         path = trial_dir(out, spec["id"]) / RESULT
-        if path.is_file():
-            results.append(json.loads(path.read_text()))
+        if path.exists():
+            results.append(read_result(path))
     return results

@@ -1,9 +1,13 @@
 """Training loop (paper Algorithm 1), batched over environments, resumable from any kill.
 
-Experience comes from ``num_envs`` worlds stepped together; every world step adds
-``num_envs`` team transitions to the replay buffer and earns ``updates_per_step`` learner
-updates. Episodes are numbered 1..N in the order they finish (environments in index order
-within a step); ``metrics.csv`` gets exactly one row per finished episode up to N.
+Experience comes from ``num_envs`` worlds stepped together. The loop, the run directory and
+resume are shared by every algorithm; the algorithm is a pluggable part (:class:`Algorithm`):
+it chooses the actions, sees each step's outcome and updates itself when it wants to.
+MADDPG / MATSMI (:class:`MADDPGAlgorithm`): every world step adds ``num_envs`` team
+transitions to the replay buffer and earns ``updates_per_step`` learner updates. MAPPO / IPPO
+(:class:`PPOAlgorithm`): every ``rollout_steps`` world steps make one PPO update. Episodes are
+numbered 1..N in the order they finish (environments in index order within a step);
+``metrics.csv`` gets exactly one row per finished episode up to N.
 
 Run directory:
 
@@ -13,8 +17,12 @@ Run directory:
 | ``metrics.csv`` | one row per episode: success, search time, return, reward terms, noise |
 | ``evals.csv`` | periodic evaluations of the noise-free policy on a fixed episode set |
 | ``tb/`` | TensorBoard events (``charts/``, ``losses/``, ``eval/``) |
-| ``checkpoint.pt`` | everything needed to continue: networks, optimisers, replay buffer, world state (plain arrays, ``World.state_dict``), RNG states, episode counter; written to a temporary file, then renamed |
+| ``checkpoint.pt`` | everything needed to continue: networks, optimisers, replay buffer or rollout, world state (plain arrays, ``World.state_dict``), RNG states, episode counter; written to a temporary file, then renamed |
 | ``policy.pt`` | the actors alone, for evaluation |
+
+A checkpoint is due every ``checkpoint_every`` episodes and is taken at the algorithm's next
+clean point (:meth:`Algorithm.at_boundary`: any step for MADDPG, right after an update for
+PPO, so a PPO checkpoint holds no half-filled rollout), and always at the end.
 
 Both files hold tensors, numbers, strings and plain containers only and are read with
 ``torch.load(weights_only=True)`` (:mod:`matsmi.tensorfile`): a file holding anything else is
@@ -28,13 +36,14 @@ twice: it is run again, identically, since every random state is restored.
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import sys
 import time
 from collections import deque
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 import torch
@@ -42,6 +51,7 @@ import yaml
 
 from matsmi import __version__, tensorfile
 from matsmi.config import (
+    PPO_ALGOS,
     RUN_CONFIG,
     ScenarioConfig,
     TrainConfig,
@@ -55,6 +65,7 @@ from matsmi.evaluation.rollout import run_episodes
 from matsmi.files import atomic_write_bytes, atomic_write_text
 from matsmi.rl.maddpg import MADDPG
 from matsmi.rl.policy import ActorPolicy
+from matsmi.rl.ppo import PPO
 from matsmi.rl.replay import ReplayBuffer
 from matsmi.sim.rewards import TERMS
 from matsmi.sim.world import World
@@ -72,7 +83,8 @@ METRICS_COLUMNS = (
     "env_steps",
 )
 EVAL_COLUMNS = ("episode", "assr", "ast", "ast_success_only", "left_area")
-CHECKPOINT_KEYS = frozenset({"learner", "buffer", "world", "obs", "episode", "env_steps"})
+CHECKPOINT_KEYS = frozenset({"world", "obs", "episode", "env_steps"})
+"""Keys of every checkpoint; each algorithm adds its own (:attr:`Algorithm.STATE_KEYS`)."""
 
 
 class ResumeError(ConfigError):
@@ -81,8 +93,6 @@ class ResumeError(ConfigError):
 
 def run_config(train: TrainConfig, scenario: ScenarioConfig) -> dict[str, Any]:
     """The full resolved config written to (and checked against) ``config.yaml``."""
-    import dataclasses
-
     return {
         "matsmi_version": __version__,
         "train": dataclasses.asdict(train),
@@ -154,8 +164,160 @@ def _check_run_dir(run_dir: Path) -> None:
         ) from None
 
 
+class Algorithm(Protocol):
+    """What the training loop needs of a learning algorithm.
+
+    Per world step the loop calls :meth:`act` on the observations, steps the world, then
+    :meth:`observe_step` with the outcome, then :meth:`update`. Its ``state_dict`` keys join the
+    checkpoint's top level (so they must not clash with the loop's own keys).
+    """
+
+    STATE_KEYS: frozenset[str]
+    learner: Any
+    updates: int
+
+    def act(self, obs: np.ndarray, episode: int) -> np.ndarray:
+        """Actions [B, N, 2] float64 in [-1, 1] for observations [B, N, D]."""
+
+    def exploration(self) -> float:
+        """The exploration level of the last :meth:`act` (metrics.csv's ``noise_std``)."""
+
+    def observe_step(
+        self,
+        obs: np.ndarray,
+        actions: np.ndarray,
+        rewards: np.ndarray,
+        final_obs: np.ndarray,
+        terminated: np.ndarray,
+        truncated: np.ndarray,
+    ) -> None:
+        """The outcome of the step: rewards [B, N], the step's own next observations
+        (``info["final_obs"]``) [B, N, D], terminated and truncated [B]."""
+
+    def update(self) -> dict[str, float] | None:
+        """Learn if it is time to: the losses of the last update made, or None."""
+
+    def at_boundary(self) -> bool:
+        """Whether a checkpoint now is small and clean (no partial rollout)."""
+
+    def state_dict(self) -> dict: ...
+
+    def load_state_dict(self, state: dict) -> None: ...
+
+    def policy_module(self) -> torch.nn.Module:
+        """The actors' module, ``forward(obs [N, B, D]) -> (action [N, B, 2], _)``."""
+
+
+class MADDPGAlgorithm:
+    """MADDPG / MATSMI (:mod:`matsmi.rl.maddpg`): replay buffer, decaying Gaussian noise."""
+
+    STATE_KEYS = frozenset({"learner", "buffer"})
+
+    def __init__(self, cfg: TrainConfig, num_agents: int, obs_dim: int) -> None:
+        self.cfg = cfg
+        self.learner = MADDPG(cfg, num_agents, obs_dim)
+        self.buffer = ReplayBuffer(cfg.buffer_size, num_agents, obs_dim)
+        self.sample_gen = torch.Generator().manual_seed(cfg.seed)
+        self.noise_rng = np.random.default_rng([cfg.seed, 7])
+        self.update_credit = 0.0
+        self.updates = 0
+        self.sigma = 0.0
+
+    def act(self, obs: np.ndarray, episode: int) -> np.ndarray:
+        self.sigma = noise_std(self.cfg, episode)
+        action = self.learner.act(torch.as_tensor(obs)).numpy().astype(np.float64)
+        if self.sigma > 0:
+            action = action + self.sigma * self.noise_rng.standard_normal(action.shape)
+        return np.clip(action, -1.0, 1.0)
+
+    def exploration(self) -> float:
+        return self.sigma
+
+    def observe_step(self, obs, actions, rewards, final_obs, terminated, truncated) -> None:
+        # a truncation is stored as not terminated: the critic bootstraps through it
+        self.buffer.add(obs, actions, rewards, final_obs, terminated)
+
+    def update(self) -> dict[str, float] | None:
+        cfg, losses = self.cfg, None
+        if self.buffer.size >= max(cfg.learning_starts, cfg.batch_size):
+            self.update_credit += cfg.updates_per_step
+            while self.update_credit >= 1.0:
+                losses = self.learner.update(self.buffer.sample(cfg.batch_size, self.sample_gen))
+                self.update_credit -= 1.0
+                self.updates += 1
+        return losses
+
+    def at_boundary(self) -> bool:
+        return True
+
+    def state_dict(self) -> dict:
+        return {
+            "learner": self.learner.state_dict(),
+            "buffer": self.buffer.state_dict(),
+            "sample_gen": self.sample_gen.get_state(),
+            "noise_rng": self.noise_rng.bit_generator.state,
+            "update_credit": self.update_credit,
+            "updates": self.updates,
+        }
+
+    def load_state_dict(self, state: dict) -> None:
+        self.learner.load_state_dict(state["learner"])
+        self.buffer.load_state_dict(state["buffer"])
+        self.sample_gen.set_state(state["sample_gen"])
+        self.noise_rng.bit_generator.state = state["noise_rng"]
+        self.update_credit = state["update_credit"]
+        self.updates = state["updates"]
+
+    def policy_module(self) -> torch.nn.Module:
+        return self.learner.actors
+
+
+class PPOAlgorithm:
+    """MAPPO / IPPO (:mod:`matsmi.rl.ppo`): one update per full rollout."""
+
+    STATE_KEYS = frozenset({"learner"})
+
+    def __init__(self, cfg: TrainConfig, num_agents: int, obs_dim: int) -> None:
+        self.learner = PPO(cfg, num_agents, obs_dim, cfg.num_envs)
+        self.updates = 0
+
+    def act(self, obs: np.ndarray, episode: int) -> np.ndarray:
+        return self.learner.act(obs)
+
+    def exploration(self) -> float:
+        return self.learner.action_std()
+
+    def observe_step(self, obs, actions, rewards, final_obs, terminated, truncated) -> None:
+        self.learner.observe(rewards, final_obs, terminated, terminated | truncated)
+
+    def update(self) -> dict[str, float] | None:
+        if not self.learner.rollout_full:
+            return None
+        self.updates += 1
+        return self.learner.update()
+
+    def at_boundary(self) -> bool:
+        return self.learner.rollout.t == 0
+
+    def state_dict(self) -> dict:
+        return {"learner": self.learner.state_dict(), "updates": self.updates}
+
+    def load_state_dict(self, state: dict) -> None:
+        self.learner.load_state_dict(state["learner"])
+        self.updates = state["updates"]
+
+    def policy_module(self) -> torch.nn.Module:
+        return self.learner.actor
+
+
+def make_algorithm(cfg: TrainConfig, num_agents: int, obs_dim: int) -> Algorithm:
+    """The algorithm ``cfg.algo`` names."""
+    kind = PPOAlgorithm if cfg.algo in PPO_ALGOS else MADDPGAlgorithm
+    return kind(cfg, num_agents, obs_dim)
+
+
 class Trainer:
-    """Owns one run: its world, learner, buffer, RNGs and files."""
+    """Owns one run: its world, algorithm, RNGs and files."""
 
     def __init__(self, train: TrainConfig, scenario: ScenarioConfig, run_dir: Path) -> None:
         self.cfg = train
@@ -163,65 +325,63 @@ class Trainer:
         self.run_dir = Path(run_dir)
         torch.manual_seed(train.seed)
         self.world = World(self.scenario, num_envs=train.num_envs, seed=train.seed)
-        n, d = self.world.num_agents, self.world.obs_dim
-        self.learner = MADDPG(train, n, d)
-        self.buffer = ReplayBuffer(train.buffer_size, n, d)
-        self.sample_gen = torch.Generator().manual_seed(train.seed)
-        self.noise_rng = np.random.default_rng([train.seed, 7])
+        self.algo = make_algorithm(train, self.world.num_agents, self.world.obs_dim)
+        self.learner = self.algo.learner
         self.obs = self.world.reset(train.seed)
         b = train.num_envs
         self.running_return = np.zeros(b)
         self.running_terms = np.zeros((b, len(TERMS)))
         self.episode = 0
         self.env_steps = 0
-        self.update_credit = 0.0
-        self.updates = 0
+        self.saved_episode = 0  # the episode count at the last checkpoint
         self.recent = deque(maxlen=100)  # (success, search_time) of the last 100 episodes
         self.last_losses: dict[str, float] = {}
+
+    @property
+    def updates(self) -> int:
+        return self.algo.updates
+
+    @property
+    def buffer(self) -> ReplayBuffer:
+        """The replay buffer (MADDPG / MATSMI runs)."""
+        return self.algo.buffer
 
     # ---------------------------------------------------------------- state
     def state_dict(self) -> dict:
         return {
-            "learner": self.learner.state_dict(),
-            "buffer": self.buffer.state_dict(),
-            "sample_gen": self.sample_gen.get_state(),
+            **self.algo.state_dict(),
             "torch_rng": torch.get_rng_state(),
-            "noise_rng": self.noise_rng.bit_generator.state,
             "world": self.world.state_dict(),
             "obs": self.obs,
             "running_return": self.running_return,
             "running_terms": self.running_terms,
             "episode": self.episode,
             "env_steps": self.env_steps,
-            "update_credit": self.update_credit,
-            "updates": self.updates,
             "recent": list(self.recent),
         }
 
     def load_state_dict(self, state: dict) -> None:
-        self.learner.load_state_dict(state["learner"])
-        self.buffer.load_state_dict(state["buffer"])
-        self.sample_gen.set_state(state["sample_gen"])
+        self.algo.load_state_dict(state)
         torch.set_rng_state(state["torch_rng"])
-        self.noise_rng.bit_generator.state = state["noise_rng"]
         self.world.load_state_dict(state["world"])
         self.obs = np.asarray(state["obs"], dtype=np.float32)
         self.running_return = np.asarray(state["running_return"], dtype=np.float64)
         self.running_terms = np.asarray(state["running_terms"], dtype=np.float64)
         self.episode = state["episode"]
+        self.saved_episode = self.episode
         self.env_steps = state["env_steps"]
-        self.update_credit = state["update_credit"]
-        self.updates = state["updates"]
         self.recent = deque(state["recent"], maxlen=100)
 
     def save_checkpoint(self) -> None:
         tensorfile.save(self.state_dict(), self.run_dir / CHECKPOINT)
         self.save_policy()
+        self.saved_episode = self.episode
 
     def save_policy(self) -> None:
+        actors = self.algo.policy_module().state_dict()
         tensorfile.save(
             {
-                "actors": self.learner.actors.state_dict(),
+                "actors": {k: v.detach().cpu() for k, v in actors.items()},
                 "config": run_config(self.cfg, self.scenario),
                 "episode": self.episode,
             },
@@ -229,19 +389,13 @@ class Trainer:
         )
 
     # ----------------------------------------------------------------- loop
-    def _act(self, sigma: float) -> np.ndarray:
-        action = self.learner.act(torch.as_tensor(self.obs)).numpy().astype(np.float64)
-        if sigma > 0:
-            action = action + sigma * self.noise_rng.standard_normal(action.shape)
-        return np.clip(action, -1.0, 1.0)
-
     def step(self, on_episode: Callable[[dict], None]) -> None:
         """One world step of every environment, its transitions, and the learner updates."""
         cfg = self.cfg
-        sigma = noise_std(cfg, self.episode)
-        actions = self._act(sigma)
+        actions = self.algo.act(self.obs, self.episode)
+        sigma = self.algo.exploration()
         next_obs, rewards, terminated, truncated, info = self.world.step(actions)
-        self.buffer.add(self.obs, actions, rewards, info["final_obs"], terminated)
+        self.algo.observe_step(self.obs, actions, rewards, info["final_obs"], terminated, truncated)
         self.env_steps += cfg.num_envs
         self.running_return += rewards.mean(axis=1)
         self.running_terms += np.stack([info["reward_terms"][t].mean(axis=1) for t in TERMS], 1)
@@ -270,20 +424,15 @@ class Trainer:
         self.running_return[done] = 0.0
         self.running_terms[done] = 0.0
         self.obs = next_obs
-        if self.buffer.size >= max(cfg.learning_starts, cfg.batch_size):
-            self.update_credit += cfg.updates_per_step
-            while self.update_credit >= 1.0:
-                self.last_losses = self.learner.update(
-                    self.buffer.sample(cfg.batch_size, self.sample_gen)
-                )
-                self.update_credit -= 1.0
-                self.updates += 1
+        losses = self.algo.update()
+        if losses is not None:
+            self.last_losses = losses
 
     def evaluate(self) -> dict[str, float]:
         """The noise-free policy on the fixed evaluation set (eval_seed, eval_episodes)."""
         cfg = self.cfg
         world = World(self.scenario, num_envs=cfg.eval_episodes, seed=cfg.eval_seed)
-        policy = ActorPolicy(self.learner.actors, name=cfg.algo)
+        policy = ActorPolicy(self.algo.policy_module(), name=cfg.algo)
         records = run_episodes(world, policy, cfg.eval_episodes, cfg.eval_seed)
         success = records.search_time[records.found]
         return {
@@ -310,7 +459,8 @@ def _append_row(path: Path, columns: tuple[str, ...], row: dict) -> None:
         writer.writerow(row)
 
 
-def load_checkpoint(run_dir: Path) -> dict:
+def load_checkpoint(run_dir: Path, keys: frozenset[str] = frozenset()) -> dict:
+    """The checkpoint of ``run_dir``, which must hold the loop's keys and ``keys``."""
     path = run_dir / CHECKPOINT
     if not path.is_file():
         raise ResumeError(f"cannot resume {str(run_dir)!r}: no checkpoint ({CHECKPOINT}) in it")
@@ -318,10 +468,11 @@ def load_checkpoint(run_dir: Path) -> dict:
         state = tensorfile.load(path, "checkpoint")
     except DataError as exc:
         raise ResumeError(f"cannot resume {str(run_dir)!r}: {exc}") from None
-    if not isinstance(state, dict) or not set(state) >= CHECKPOINT_KEYS:
+    needed = CHECKPOINT_KEYS | keys
+    if not isinstance(state, dict) or not set(state) >= needed:
         raise ResumeError(
             f"cannot resume {str(run_dir)!r}: {CHECKPOINT} is not a matsmi checkpoint "
-            f"(it lacks {', '.join(sorted(CHECKPOINT_KEYS - set(state or {})))})"
+            f"(it lacks {', '.join(sorted(needed - set(state or {})))})"
         )
     return state
 
@@ -369,12 +520,17 @@ def train(
             saved = read_run_config(run_dir)
         except ConfigError as exc:
             raise ResumeError(f"cannot resume {str(run_dir)!r}: {exc}") from None
-        diffs = _differences({**saved, "matsmi_version": None}, {**config, "matsmi_version": None})
+        # a run made before a training key existed ran with that key's default
+        saved_train = {**dataclasses.asdict(TrainConfig()), **saved["train"]}
+        diffs = _differences(
+            {**saved, "train": saved_train, "matsmi_version": None},
+            {**config, "matsmi_version": None},
+        )
         if diffs:
             raise ResumeError(
                 f"cannot resume {str(run_dir)!r}: its config differs: " + "; ".join(diffs)
             )
-        trainer.load_state_dict(load_checkpoint(run_dir))
+        trainer.load_state_dict(load_checkpoint(run_dir, trainer.algo.STATE_KEYS))
         _cut_csv(run_dir / "metrics.csv", trainer.episode, METRICS_COLUMNS)
         _cut_csv(run_dir / "evals.csv", trainer.episode, EVAL_COLUMNS)
     else:
@@ -419,24 +575,25 @@ def train(
             before = trainer.episode
             trainer.step(on_episode)
             after = trainer.episode
-            if after == before:
-                continue
-            sps = (trainer.env_steps - steps_at_start) / max(time.perf_counter() - started, 1e-9)
-            assr, ast = trainer.rolling()
-            bar.set_postfix(assr=f"{assr:.2f}", ast=f"{ast:.0f}", sps=f"{sps:,.0f}", refresh=False)
-            if trainer.last_losses:
-                for key, value in trainer.last_losses.items():
-                    writer.add_scalar(f"losses/{key}", value, after)
-            writer.add_scalar("charts/env_steps_per_s", sps, after)
-            if after // cfg.eval_every > before // cfg.eval_every or after == cfg.episodes:
-                result = trainer.evaluate()
-                _append_row(run_dir / "evals.csv", EVAL_COLUMNS, result)
-                for key in ("assr", "ast", "ast_success_only", "left_area"):
-                    writer.add_scalar(f"eval/{key}", result[key], after)
-            if (
-                after // cfg.checkpoint_every > before // cfg.checkpoint_every
-                or after == cfg.episodes
-            ):
+            if after != before:
+                sps = (trainer.env_steps - steps_at_start) / max(
+                    time.perf_counter() - started, 1e-9
+                )
+                assr, ast = trainer.rolling()
+                bar.set_postfix(
+                    assr=f"{assr:.2f}", ast=f"{ast:.0f}", sps=f"{sps:,.0f}", refresh=False
+                )
+                if trainer.last_losses:
+                    for key, value in trainer.last_losses.items():
+                        writer.add_scalar(f"losses/{key}", value, after)
+                writer.add_scalar("charts/env_steps_per_s", sps, after)
+                if after // cfg.eval_every > before // cfg.eval_every or after == cfg.episodes:
+                    result = trainer.evaluate()
+                    _append_row(run_dir / "evals.csv", EVAL_COLUMNS, result)
+                    for key in ("assr", "ast", "ast_success_only", "left_area"):
+                        writer.add_scalar(f"eval/{key}", result[key], after)
+            due = after // cfg.checkpoint_every > trainer.saved_episode // cfg.checkpoint_every
+            if (due and trainer.algo.at_boundary()) or (after != before and after == cfg.episodes):
                 writer.flush()
                 trainer.save_checkpoint()
     writer.close()
