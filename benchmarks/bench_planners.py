@@ -2,7 +2,7 @@
 
     python benchmarks/bench_planners.py [--episodes 1000] [--target-speed 1] [--markdown PATH]
 
-Each planner runs the same episode set (seed 0) through ``matsmi.evaluation.rollout``, all
+Each planner runs the same episode set (seed 0) through ``matsmi.policies.rollout``, all
 episodes stepped together as one batch. Planners end episodes at different times, so the
 comparison is per batch step: the reference in the same run is the world alone stepping the
 same episodes with zero actions, and the ratio is a planner's time per batch step (its
@@ -20,7 +20,7 @@ import numpy as np
 
 from matsmi.bench import append_markdown_section, machine
 from matsmi.config import load_scenario
-from matsmi.evaluation.rollout import run_episodes
+from matsmi.policies.rollout import run_episodes
 from matsmi.policies.registry import make_policy, planner_names
 from matsmi.sim.world import World
 

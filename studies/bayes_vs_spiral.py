@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from matsmi.config import load_scenario
-from matsmi.evaluation.rollout import run_episodes
+from matsmi.policies.rollout import run_episodes
 from matsmi.policies.registry import make_policy
 from matsmi.sim.world import World
 

@@ -21,7 +21,7 @@ from pathlib import Path
 
 from matsmi.config import load_scenario
 from matsmi.evaluation.paper import PAPER_TABLE1
-from matsmi.evaluation.rollout import run_episodes
+from matsmi.policies.rollout import run_episodes
 from matsmi.policies.spiral import Spiral
 from matsmi.sim.world import World
 

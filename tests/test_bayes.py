@@ -10,7 +10,7 @@ import pytest
 
 from matsmi import make_world
 from matsmi.config import load_scenario
-from matsmi.evaluation.rollout import run_episodes
+from matsmi.policies.rollout import run_episodes
 from matsmi.policies.bayes import Bayes
 
 L_M = 20_000.0

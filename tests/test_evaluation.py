@@ -8,7 +8,7 @@ import pytest
 from matsmi import make_world
 from matsmi.config import load_scenario
 from matsmi.evaluation.evaluate import evaluate, reference_curves
-from matsmi.evaluation.rollout import EpisodeRecords, run_episodes
+from matsmi.policies.rollout import EpisodeRecords, run_episodes
 from matsmi.evaluation.stats import (
     bootstrap_ci,
     detection_curve,

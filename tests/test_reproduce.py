@@ -209,7 +209,7 @@ def test_mean_interval_by_hand():
 
 
 def test_convergence_counts_full_windows_only():
-    from matsmi.plots import episodes_to_fraction
+    from matsmi.evaluation.learning import episodes_to_fraction
 
     # A lucky first episode, then 0.5 success from episode 11 on: final level 0.5, 95 % = 0.475.
     success = np.array([1] + [0] * 9 + [1, 0] * 45)  # 100 episodes

@@ -7,16 +7,12 @@ and in tests. :func:`draw_episode` returns an HxWx3 uint8 array; :func:`save_png
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.colors import ListedColormap
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle
-
-if TYPE_CHECKING:
-    from matsmi.config import ScenarioConfig
 
 AUV_COLOURS = ("tab:green", "tab:blue", "black", "tab:purple", "tab:brown", "tab:cyan")
 TARGET_COLOUR = "tab:orange"
@@ -130,52 +126,3 @@ def save_gif(frames: list[np.ndarray], path: str | Path, fps: int = 8) -> Path:
     images = [Image.fromarray(f) for f in frames]
     images[0].save(path, save_all=True, append_images=images[1:], duration=int(1000 / fps), loop=0)
     return path
-
-
-def render_policy_episode(
-    spec: str, config: ScenarioConfig, seed: int, episode: int, out: Path
-) -> tuple[str, str]:
-    """Draw episode ``episode`` of seed ``seed`` flown by ``spec`` (a planner, ``oracle`` or a
-    trained run) like the paper's Figures 5-7: a PNG of the whole episode, or a GIF of it.
-
-    ``config`` must already be the policy's own scenario (``scenario_for``). Returns the
-    policy's name and the episode's outcome in words.
-    """
-    from matsmi.config import check_int
-    from matsmi.evaluation.evaluate import build_policy
-    from matsmi.evaluation.rollout import record_episode
-    from matsmi.sim.world import World
-
-    check_int("episode", episode, 0, 2**63 - 1)
-    out = Path(out)
-    world = World(config, num_envs=1, seed=seed)
-    actor = build_policy(spec, config, world, seed)
-    auv, target, info = record_episode(world, actor, seed, episode)
-    found = bool(info["found"][0])
-    steps = len(auv) - 1
-    name = getattr(actor, "name", spec)
-    outcome = (
-        f"found at step {steps}"
-        if found
-        else ("target left D" if info["left_area"][0] else "not found")
-    )
-    e = config.env
-
-    def frame(upto: int) -> np.ndarray:
-        return draw_episode(
-            e.area_m,
-            auv[: upto + 1],
-            target[: upto + 1],
-            e.sonar_range_m,
-            found_at_m=target[upto] if found and upto == steps else None,
-            shade_coverage=True,
-            title=f"{name}, {config.name}, seed {seed}, episode {episode}: "
-            + (outcome if upto == steps else f"step {upto}"),
-        )
-
-    if out.suffix == ".gif":
-        stride = max(1, steps // 60)
-        save_gif([frame(k) for k in [*range(0, steps, stride), steps]], out)
-    else:
-        save_png(frame(steps), out)
-    return name, outcome

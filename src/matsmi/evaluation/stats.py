@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from matsmi.evaluation.rollout import EpisodeRecords
+from matsmi.policies.rollout import EpisodeRecords
 
 BOOTSTRAP_RESAMPLES = 2000
 BOOTSTRAP_SEED = 20221116  # fixed: intervals are a function of the records only

@@ -230,7 +230,7 @@ def write_figures(grid: GridConfig, results: Sequence[dict[str, Any]], out: Path
     method (Figures 5-7), per target speed."""
     from matsmi.evaluation.evaluate import reference_curves, scenario_for
     from matsmi.plots import plot_detection_curves, plot_learning_curves
-    from matsmi.render import render_policy_episode
+    from matsmi.evaluation.episode_figure import render_policy_episode
     from matsmi.reproduce.trials import scenario_at
 
     figures = out / "figures"

@@ -79,7 +79,7 @@ def _train(spec: dict[str, Any], run_dir: Path) -> int | None:
     """Train (or resume) the trial's run; the episode at which its rolling ASSR first reaches
     95 % of its final level (paper §4.3), ``None`` if it never does."""
     from matsmi.config import make_train_config
-    from matsmi.plots import episodes_to_fraction, read_run
+    from matsmi.evaluation.learning import episodes_to_fraction, read_run
     from matsmi.rl.train import CHECKPOINT, train
 
     resume = (run_dir / CHECKPOINT).is_file()
