@@ -331,23 +331,23 @@ def test_actions_do_not_depend_on_the_true_target(name):
         ),
         (
             lambda: Spiral(PAPER, 1, spacing_m=0),
-            "spacing_m=0 is not allowed: must be a finite number of metres > 0",
+            "spacing_m=0 is not allowed: must be a finite number > 0",
         ),
         (
             lambda: Sweep(PAPER, 1, spacing_m=-2000.0),
-            "spacing_m=-2000.0 is not allowed: must be a finite number of metres > 0",
+            "spacing_m=-2000.0 is not allowed: must be a finite number > 0",
         ),
         (
             lambda: Spiral(PAPER, 1, spacing_m=float("nan")),
-            "spacing_m=nan is not allowed: must be a finite number of metres > 0",
+            "spacing_m=nan is not allowed: must be a finite number > 0",
         ),
         (
             lambda: Spiral(PAPER, 1, duration_steps=0),
-            "duration_steps=0 is not allowed: must be an integer >= 1 (steps)",
+            "duration_steps=0 is not allowed: must be an integer >= 1",
         ),
         (
             lambda: Spiral(PAPER, 1, duration_steps=2.5),
-            "duration_steps=2.5 is not allowed: must be an integer >= 1 (steps)",
+            "duration_steps=2.5 is not allowed: must be an integer >= 1",
         ),
         (
             lambda: Spiral(PAPER, 1, duration_steps=50),

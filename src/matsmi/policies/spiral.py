@@ -43,12 +43,11 @@ import math
 
 import numpy as np
 
-from matsmi.config import ScenarioConfig
+from matsmi.config import ScenarioConfig, check_choice
 from matsmi.errors import ConfigError
 from matsmi.policies.waypoints import (
     AFTER,
     WaypointFollower,
-    check_choice,
     check_duration,
     check_spacing,
     make_plan,

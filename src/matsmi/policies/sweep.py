@@ -38,11 +38,10 @@ import math
 
 import numpy as np
 
-from matsmi.config import ScenarioConfig
+from matsmi.config import ScenarioConfig, check_choice
 from matsmi.policies.waypoints import (
     AFTER,
     WaypointFollower,
-    check_choice,
     check_spacing,
     make_plan,
 )

@@ -25,13 +25,13 @@ of the leg divided by the steps left on it, so the AUVs fly slower and still fin
 from __future__ import annotations
 
 import heapq
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
+from matsmi.config import check_choice, check_int, check_positive
 from matsmi.errors import ConfigError
 
 AFTER = ("reverse", "repeat", "hold")
@@ -64,37 +64,15 @@ class Plan:
         )
 
 
-def check_choice(name: str, value: Any, choices: Sequence[str]) -> None:
-    if value not in choices:
-        raise ConfigError(f"{name}={value!r} is not allowed: must be one of {', '.join(choices)}")
-
-
 def check_spacing(spacing_m: Any) -> float:
-    """A track spacing: a finite number of metres > 0."""
-    ok = (
-        isinstance(spacing_m, (int, float))
-        and not isinstance(spacing_m, bool)
-        and math.isfinite(spacing_m)
-        and spacing_m > 0
-    )
-    if not ok:
-        raise ConfigError(
-            f"spacing_m={spacing_m!r} is not allowed: must be a finite number of metres > 0"
-        )
+    """A track spacing: a finite number of metres > 0 (the scenario's own field checks)."""
+    check_positive("spacing_m", spacing_m)
     return float(spacing_m)
 
 
 def check_duration(duration_steps: Any) -> int:
     """A paced first-pass duration: an integer number of steps >= 1."""
-    ok = (
-        isinstance(duration_steps, (int, np.integer))
-        and not isinstance(duration_steps, bool)
-        and duration_steps >= 1
-    )
-    if not ok:
-        raise ConfigError(
-            f"duration_steps={duration_steps!r} is not allowed: must be an integer >= 1 (steps)"
-        )
+    check_int("duration_steps", duration_steps)
     return int(duration_steps)
 
 
