@@ -18,8 +18,15 @@ import numpy as np
 import typer
 
 from matsmi import __version__
-from matsmi.config import load_scenario, parse_override, preset_names
+from matsmi.config import (
+    check_episodes,
+    check_num_envs,
+    load_scenario,
+    parse_override,
+    preset_names,
+)
 from matsmi.errors import ConfigError, DataError
+from matsmi.files import check_output_dir, check_output_file
 
 app = typer.Typer(
     help="matsmi: multi-AUV maritime search for moving, invisible objects.",
@@ -105,7 +112,7 @@ def simulate_cmd(
     target_speed: SpeedOpt = None,
     tracks: TracksOpt = None,
     episodes: Annotated[int, typer.Option(help="Episodes to simulate.", min=1)] = 16,
-    seed: Annotated[int, typer.Option(help="Seed of the episode set.")] = 0,
+    seed: Annotated[int, typer.Option(help="Seed of the episode set.", min=0)] = 0,
     num_envs: Annotated[int, typer.Option(help="Environments stepped together.", min=1)] = 16,
     out: Annotated[Path, typer.Option(help="Directory for the picture and summary.")] = Path(
         "out/simulate"
@@ -114,12 +121,15 @@ def simulate_cmd(
     """Simulate episodes with the random-heading search and draw episode 0."""
     from tqdm import tqdm
 
-    from matsmi.evaluation.rollout import record_episode, run_episodes
     from matsmi.policies.random_heading import RandomHeading
+    from matsmi.policies.rollout import record_episode, run_episodes
     from matsmi.render import draw_episode, save_png
     from matsmi.sim.world import World
 
     config = resolve(scenario, sets, target_speed, tracks)
+    check_episodes("--episodes", episodes)
+    check_num_envs("--num-envs", num_envs)
+    check_output_dir(out)
     e = config.env
     world = World(config, num_envs=min(num_envs, episodes), seed=seed)
     policy = RandomHeading(world.num_envs, e.num_agents, e.area_m, e.max_speed_mps * e.step_s, seed)
@@ -163,8 +173,8 @@ def simulate_cmd(
 def _policy_specs(policy: str, target_speed: float | None) -> list[str]:
     """``all``: the shipped pretrained policies for this speed, every planner, the oracle."""
     from matsmi.evaluation.evaluate import ORACLE
-    from matsmi.policies.learned import shipped_for
     from matsmi.policies.registry import planner_names
+    from matsmi.rl.policy import shipped_for
 
     if policy != "all":
         return [policy]
@@ -188,7 +198,7 @@ def evaluate_cmd(
     tracks: TracksOpt = None,
     episodes: Annotated[int, typer.Option(help="Episodes of the fixed episode set.", min=1)] = 1000,
     seed: Annotated[
-        int, typer.Option(help="Seed of the episode set (paired across policies).")
+        int, typer.Option(help="Seed of the episode set (paired across policies).", min=0)
     ] = 0,
     num_envs: Annotated[
         int | None,
@@ -199,20 +209,34 @@ def evaluate_cmd(
     ] = None,
     out: Annotated[
         Path | None,
-        typer.Option(help="Directory for the Markdown table, detection curves (PNG and JSON)."),
+        typer.Option(
+            help="Directory for the Markdown table, detection curves (PNG and JSON), "
+            "results.json and episodes.csv (one row per policy and episode; `matsmi report` reads "
+            "the directory)."
+        ),
     ] = None,
 ) -> None:
     """Evaluate policies on a fixed, paired episode set: ASSR, AST, 95 % bootstrap intervals."""
     from tqdm import tqdm
 
-    from matsmi.evaluation.evaluate import evaluate, reference_curves, scenario_for
+    from matsmi.evaluation.evaluate import evaluate, policy_kind, reference_curves, scenario_for
     from matsmi.evaluation.paper import paper_rows
     from matsmi.plots import plot_detection_curves, results_table
+    from matsmi.webreport.episodes import episodes_csv
 
     config = resolve(scenario, sets, target_speed, tracks)
+    check_episodes("--episodes", episodes)
+    if num_envs is not None:
+        check_num_envs("--num-envs", num_envs)
+    if json_path is not None:
+        check_output_file(json_path, "--json")
+    if out is not None:
+        check_output_dir(out)
     specs = _policy_specs(policy, config.drift.target_speed)
     for spec in specs:  # refuse a missing run or pretrained file before any work starts
         scenario_for(spec, config)
+        if policy_kind(spec) == "run":
+            typer.echo(f"policy {spec!r}: the trained run in {Path(spec).resolve()}", err=True)
     results = []
     with tqdm(total=episodes * len(specs), desc="episodes", unit="ep") as bar:
         for spec in specs:
@@ -230,11 +254,12 @@ def evaluate_cmd(
     summaries = [r.summary for r in results]
     table = results_table(summaries, paper_rows(config.drift.target_speed))
     typer.echo(table, nl=False)
-    payload = {
+    listed = {  # the shape --out always writes; --json flattens a single result
         "results": [r.to_json() for r in results],
         "config": config.to_dict(),
         "matsmi_version": __version__,
     }
+    payload = listed
     if len(results) == 1:
         payload = {**results[0].to_json(), "config": config.to_dict()}
     if json_path is not None:
@@ -254,7 +279,12 @@ def evaluate_cmd(
             **{k: np.round(v, 6).tolist() for k, v in {**curves, **refs}.items()},
         }
         (out / "detection_curves.json").write_text(json.dumps(numbers))
-        typer.echo(f"wrote {out / 'table.md'}, {png} and {out / 'detection_curves.json'}")
+        (out / "results.json").write_text(json.dumps(listed, indent=2))
+        (out / "episodes.csv").write_text(episodes_csv(results))
+        typer.echo(
+            f"wrote {out / 'table.md'}, {png}, {out / 'detection_curves.json'}, "
+            f"{out / 'results.json'} and {out / 'episodes.csv'}"
+        )
 
 
 @app.command("render")
@@ -265,15 +295,16 @@ def render_cmd(
     sets: SetOpt = None,
     target_speed: SpeedOpt = None,
     tracks: TracksOpt = None,
-    seed: Annotated[int, typer.Option(help="Seed of the episode set.")] = 0,
+    seed: Annotated[int, typer.Option(help="Seed of the episode set.", min=0)] = 0,
     episode: Annotated[int, typer.Option(help="Which episode of the set to draw.", min=0)] = 0,
 ) -> None:
     """Draw one episode like the paper's Figures 5-7: paths, swept areas, target track."""
+    from matsmi.evaluation.episode_figure import render_policy_episode
     from matsmi.evaluation.evaluate import scenario_for
-    from matsmi.render import render_policy_episode
 
     if out.suffix not in (".png", ".gif"):
         raise ConfigError(f"--out {str(out)!r} is not allowed: the file must end in .png or .gif")
+    check_output_file(out)
     config = scenario_for(policy, resolve(scenario, sets, target_speed, tracks))
     name, outcome = render_policy_episode(policy, config, seed, episode, out)
     typer.echo(f"wrote {out}: {name}, {outcome}")
@@ -281,7 +312,13 @@ def render_cmd(
 
 @app.command("train")
 def train_cmd(
-    algo: Annotated[str, typer.Option(help="matsmi (coords + map features) or maddpg (coords).")],
+    algo: Annotated[
+        str,
+        typer.Option(
+            help="matsmi (coords + map features) or maddpg (coords), MADDPG learners; mappo or "
+            "ippo: PPO with a centralised or independent critics (map features)."
+        ),
+    ],
     run_dir: Annotated[
         Path, typer.Option(help="Run directory: config, metrics.csv, tb/, checkpoints.")
     ],
@@ -298,6 +335,9 @@ def train_cmd(
     resume: Annotated[
         bool, typer.Option(help="Continue the run in --run-dir from its last checkpoint.")
     ] = False,
+    device: Annotated[
+        str | None, typer.Option(help="Torch device of mappo / ippo: cpu (default) or cuda.")
+    ] = None,
     scenario: ScenarioOpt = "paper",
     sets: SetOpt = None,
     tracks: TracksOpt = None,
@@ -309,22 +349,36 @@ def train_cmd(
         ),
     ] = None,
 ) -> None:
-    """Train MADDPG or MATSMI (paper Algorithm 1) with a resumable run directory."""
+    """Train MADDPG or MATSMI (paper Algorithm 1), or MAPPO / IPPO, with a resumable run
+    directory."""
     from matsmi.config import make_train_config
     from matsmi.rl.maddpg import NonFiniteLoss
     from matsmi.rl.train import train
 
     values: dict[str, Any] = dict(parse_override(s) for s in train_sets or [])
     values["algo"] = algo
-    for key, value in (("episodes", episodes), ("seed", seed), ("num_envs", num_envs)):
+    for key, value in (
+        ("episodes", episodes),
+        ("seed", seed),
+        ("num_envs", num_envs),
+        ("device", device),
+    ):
         if value is not None:
             values[key] = value
     train_cfg = make_train_config(**values)
     config = resolve(scenario, sets, target_speed, tracks)
+    check_output_dir(run_dir, "--run-dir")
     try:
         trainer = train(train_cfg, config, run_dir, resume=resume)
     except NonFiniteLoss as exc:
-        raise ConfigError(f"{exc}; the last good checkpoint in {str(run_dir)!r} is intact") from exc
+        from matsmi.rl.train import has_checkpoint
+
+        kept = (
+            f"the last good checkpoint in {str(run_dir)!r} is intact"
+            if has_checkpoint(run_dir)
+            else f"no checkpoint had been saved yet; {str(run_dir)!r} restarts from episode 0"
+        )
+        raise ConfigError(f"{exc}; {kept}") from exc
     assr, ast = trainer.rolling()
     typer.echo(
         f"trained {train_cfg.algo} for {trainer.episode} episodes: last-100 ASSR {assr:.1%}, "
@@ -354,13 +408,21 @@ def plot_cmd(
 @data_app.command("build-library")
 def build_library_cmd(
     source: Annotated[Path, typer.Argument(help="CF trajectory NetCDF or CSV of drift tracks.")],
-    output: Annotated[Path, typer.Option("-o", "--output", help="Library file to write (.npz).")],
+    output: Annotated[
+        Path,
+        typer.Option(
+            "-o",
+            "--output",
+            help="Library file to write (.npz); an existing file is replaced only if it is a "
+            "matsmi library.",
+        ),
+    ],
     min_speed_mps: Annotated[
         float, typer.Option(help="Stretches slower than this over 6 h are dropped (strandings).")
     ] = 0.02,
 ) -> None:
     """Turn drifter tracks into a compact track library for ``--set library=FILE``."""
-    from matsmi.sim.ocean_data import build_library
+    from matsmi.ocean.library import build_library
 
     tracks = build_library(source, output, min_speed_mps=min_speed_mps)
     hours = sum(float(t[-1] - t[0]) for t in tracks.time_s) / 3600.0
@@ -383,7 +445,7 @@ def reproduce_cmd(
         str | None,
         typer.Option(
             help="Run each trial as a Ray task: 'local' (start Ray here), 'auto' (join the running "
-            "cluster) or a cluster address. Needs pip install 'matsmi[ray]'."
+            "cluster) or a cluster address. Needs pip install 'matsmi\\[ray]'."
         ),
     ] = None,
     workers: Annotated[
@@ -403,6 +465,7 @@ def reproduce_cmd(
     from matsmi.reproduce.runner import run_grid
 
     grid = load_grid(preset)
+    check_output_dir(out)
     slots = workers or os.cpu_count() or 1
     bars: list = []  # the grid's one progress bar, made when the number of trials is known
 
@@ -426,14 +489,40 @@ def reproduce_cmd(
     for trial, error in report.failed.items():
         typer.echo(f"trial {trial} failed: {error}", err=True)
     written = write_outputs(grid, out)
+    if report.done:  # the web report of what finished (partial grids say so on the page)
+        from matsmi.webreport import write_report
+
+        written.append(write_report([out], out / "report")[0])
     typer.echo(
         f"grid {grid.name}: {report.done} of {report.total} trials "
         f"finished ({report.skipped} already done, {len(report.finished)} now, "
         f"{len(report.failed)} failed) in {report.seconds:.0f} s; wrote "
-        + ", ".join(str(p) for p in written if p.parent == out)
+        + ", ".join(str(p) for p in written if p.parent == out or p.parent == out / "report")
     )
     if not report.ok:
         raise typer.Exit(1)
+
+
+@app.command("report")
+def report_cmd(
+    dirs: Annotated[
+        list[Path],
+        typer.Argument(
+            help="A `matsmi reproduce` output directory, or one or more `matsmi evaluate --out` "
+            "directories of one scenario and episode set (one speed each, or several policies)."
+        ),
+    ],
+    out: Annotated[
+        Path, typer.Option(help="Folder for the site: index.html, plotly.min.js, report.json.")
+    ],
+) -> None:
+    """Write one self-contained web page of results: Table 1 (sortable), detection and learning
+    curves, and episode replays of two methods side by side. Opens from the file system."""
+    from matsmi.webreport import write_report
+
+    paths = write_report(dirs, out, echo=typer.echo)
+    sizes = ", ".join(f"{p.name} {p.stat().st_size / 1e6:.2f} MB" for p in paths)
+    typer.echo(f"wrote {paths[0]} ({sizes}): open it in a browser")
 
 
 @app.command("bench")
@@ -447,6 +536,10 @@ def bench_cmd(
     """Measure env-steps per second of the batched world and the PettingZoo env."""
     from matsmi.bench import run_benchmarks
 
+    if json_path is not None:
+        check_output_file(json_path, "--json")
+    if markdown is not None:
+        check_output_file(markdown, "--markdown")
     run_benchmarks(quick=quick, json_path=json_path, markdown_path=markdown, echo=typer.echo)
 
 

@@ -1,0 +1,414 @@
+// The matsmi report page: draws the JSON in #report-data (schema: matsmi.webreport) with
+// Plotly. Everything runs from the file system: no server, no network.
+(function () {
+  "use strict";
+  const R = JSON.parse(document.getElementById("report-data").textContent);
+  const W = R.world;
+  const N = W.num_agents;
+  const KM = 1000.0;
+  const NEVER = -(2 ** 30);
+  const COLOURS = ["#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2", "#7f7f7f"];
+  const PLOT_CONFIG = { displaylogo: false, responsive: false };
+
+  function el(tag, attrs, text) {
+    const node = document.createElement(tag);
+    for (const [k, v] of Object.entries(attrs || {})) node.setAttribute(k, v);
+    if (text !== undefined) node.textContent = text;
+    return node;
+  }
+  function hours(step) { return (step * W.step_s) / 3600.0; }
+  function speedText(key) { return key === "native" ? "native speed" : key + " m/s"; }
+
+  // ------------------------------------------------------------------ header
+  document.getElementById("source").textContent =
+    "matsmi " + R.matsmi_version + " · " + R.source.kind + " output " + R.source.dirs.join(", ") +
+    " · scenario " + R.source.scenario + " · " + R.world.num_agents + " AUVs in a " +
+    (W.area_m / KM) + " km square, sonar " + (W.sonar_range_m / KM) + " km, step " + W.step_s + " s";
+  const notes = document.getElementById("notes");
+  for (const note of R.notes) notes.appendChild(el("li", {}, note));
+
+  // ------------------------------------------------------------------- table
+  function interval(cell, key, scale, digits) {
+    const [lo, hi] = cell[key + "_ci95"];
+    return (scale * cell[key]).toFixed(digits) + " [" + (scale * lo).toFixed(digits) + ", " +
+      (scale * hi).toFixed(digits) + "]";
+  }
+  function buildTable() {
+    const T = R.table;
+    document.getElementById("table-rule").textContent = "Intervals: " + T.interval_rule + "." +
+      (T.show_paper ? " Paper: the paper's Table 1 (mean ± its reported spread)." : "");
+    const columns = [{ title: "method", text: (r) => r.label + (r.privileged ? " (privileged)" : ""), sort: (r) => r.label }];
+    for (const v of R.speeds) {
+      const c = (r) => r.cells[v];
+      columns.push({ title: "ASSR % at " + speedText(v), text: (r) => (c(r) ? interval(c(r), "assr", 100, 1) : "not run"), sort: (r) => (c(r) ? c(r).assr : NaN) });
+      if (T.show_paper) columns.push({ title: "paper", text: (r) => (c(r) && c(r).paper_assr) || "-", sort: (r) => parseFloat((c(r) && c(r).paper_assr) || "NaN") });
+      columns.push({ title: "AST steps at " + speedText(v), text: (r) => (c(r) ? interval(c(r), "ast", 1, 1) : "not run"), sort: (r) => (c(r) ? c(r).ast : NaN) });
+      if (T.show_paper) columns.push({ title: "paper", text: (r) => (c(r) && c(r).paper_ast) || "-", sort: (r) => parseFloat((c(r) && c(r).paper_ast) || "NaN") });
+    }
+    const table = document.getElementById("report-table");
+    const head = el("tr");
+    const body = el("tbody");
+    let rows = T.rows.slice();
+    const state = { column: -1, descending: false };
+    function render() {
+      body.replaceChildren();
+      for (const row of rows) {
+        const tr = el("tr");
+        for (const col of columns) {
+          const text = col.text(row);
+          tr.appendChild(el("td", text === "not run" ? { class: "missing" } : {}, text));
+        }
+        body.appendChild(tr);
+      }
+    }
+    columns.forEach((col, i) => {
+      const th = el("th", { "data-column": String(i) }, col.title);
+      th.addEventListener("click", () => {
+        state.descending = state.column === i ? !state.descending : false;
+        state.column = i;
+        rows.sort((a, b) => {
+          const x = col.sort(a), y = col.sort(b);
+          const xn = typeof x === "number" && isNaN(x), yn = typeof y === "number" && isNaN(y);
+          if (xn || yn) return xn - yn; // missing values last either way
+          const order = x < y ? -1 : x > y ? 1 : 0;
+          return state.descending ? -order : order;
+        });
+        for (const other of head.children) other.classList.remove("sorted-asc", "sorted-desc");
+        th.classList.add(state.descending ? "sorted-desc" : "sorted-asc");
+        render();
+      });
+      head.appendChild(th);
+    });
+    const thead = el("thead");
+    thead.appendChild(head);
+    table.replaceChildren(thead, body);
+    render();
+  }
+
+  // --------------------------------------------------------------- detection
+  function buildDetection() {
+    const holder = document.getElementById("detection-plots");
+    for (const v of R.speeds) {
+      const d = R.detection[v];
+      const div = el("div", { id: "detection-" + v, class: "plot" });
+      holder.appendChild(div);
+      const traces = [];
+      let i = 0;
+      const hover = "%{fullData.name}<br>step %{x} (%{customdata:.1f} h): %{y:.3f}<extra></extra>";
+      for (const [label, curve] of Object.entries(d.curves)) {
+        const privileged = d.privileged.includes(label);
+        traces.push({
+          x: curve.map((_, n) => n), y: curve, customdata: curve.map((_, n) => hours(n)),
+          name: label + (privileged ? " (privileged)" : ""), mode: "lines", hovertemplate: hover,
+          line: { width: 2, color: COLOURS[i++ % COLOURS.length], dash: privileged ? "dot" : "solid" },
+        });
+      }
+      for (const [label, curve] of Object.entries(d.bounds)) {
+        traces.push({
+          x: curve.map((_, n) => n), y: curve, customdata: curve.map((_, n) => hours(n)),
+          name: label, mode: "lines", hovertemplate: hover,
+          line: { width: 1, dash: "dash", color: label.includes("Koopman") ? "grey" : "black" },
+        });
+      }
+      Plotly.newPlot(div, traces, {
+        title: { text: speedText(v) + ", " + d.episodes + " episodes (seed " + d.seed + ")", font: { size: 13 }, x: 0.02, xanchor: "left" },
+        xaxis: { title: { text: "step n" }, range: [0, W.max_steps] },
+        yaxis: { title: { text: "found by step n" }, range: [0, 1.02] },
+        margin: { l: 55, r: 10, t: 40, b: 45 },
+        legend: { font: { size: 9 }, x: 0.99, xanchor: "right", y: 0.02, yanchor: "bottom", bgcolor: "rgba(255,255,255,0.8)" },
+      }, PLOT_CONFIG);
+    }
+  }
+
+  // ---------------------------------------------------------------- learning
+  function buildLearning() {
+    const holder = document.getElementById("learning-plots");
+    const speeds = R.speeds.filter((v) => R.learning[v]);
+    if (!speeds.length) {
+      document.getElementById("learning-explain").textContent =
+        "No training runs in the reported directories (planners and shipped policies only).";
+      return;
+    }
+    document.getElementById("learning-explain").textContent =
+      "Rolling means over " + R.learning[speeds[0]].window_episodes + " training episodes; the " +
+      "line is the mean over seeds, the band spans the lowest and highest seed.";
+    const panels = [["assr", "ASSR"], ["ast", "AST (steps)"], ["return", "episode reward"]];
+    for (const v of speeds) {
+      const L = R.learning[v];
+      const div = el("div", { id: "learning-" + v, class: "plot wide" });
+      holder.appendChild(div);
+      const traces = [];
+      const layout = {
+        title: { text: "training at " + speedText(v), font: { size: 13 }, x: 0.02, xanchor: "left" },
+        margin: { l: 55, r: 10, t: 40, b: 45 }, legend: { font: { size: 10 } },
+      };
+      panels.forEach(([key, title], p) => {
+        const axis = p === 0 ? "" : String(p + 1);
+        layout["xaxis" + axis] = { domain: [p * 0.36, p * 0.36 + 0.28], title: { text: "episode" }, anchor: "y" + axis };
+        layout["yaxis" + axis] = { title: { text: title }, anchor: "x" + axis };
+        if (key === "assr") layout["yaxis" + axis].range = [0, 1];
+        L.series.forEach((s, i) => {
+          const colour = COLOURS[i % COLOURS.length];
+          const common = { x: s.episode, xaxis: "x" + axis, yaxis: "y" + axis, legendgroup: s.label };
+          if (s.seeds > 1) {
+            traces.push({ ...common, y: s[key].hi, mode: "lines", line: { width: 0 }, showlegend: false, hoverinfo: "skip" });
+            traces.push({ ...common, y: s[key].lo, mode: "lines", line: { width: 0 }, fill: "tonexty", fillcolor: colour + "33", showlegend: false, hoverinfo: "skip" });
+          }
+          traces.push({
+            ...common, y: s[key].mean, mode: "lines", line: { width: 1.6, color: colour },
+            name: s.label + " (" + s.seeds + " seed" + (s.seeds > 1 ? "s" : "") + ")", showlegend: p === 0,
+            hovertemplate: s.label + "<br>episode %{x}: %{y:.3f}<extra>" + title + "</extra>",
+          });
+        });
+      });
+      Plotly.newPlot(div, traces, layout, PLOT_CONFIG);
+    }
+  }
+
+  // ------------------------------------------------------------------ replay
+  const nx = Math.max(1, Math.ceil(W.area_m / W.cell_m - 1e-9));
+  const cellKm = Array.from({ length: nx }, (_, i) => ((i + 0.5) * W.cell_m) / KM);
+
+  // The exploration map of matsmi.sim.exploration (shared team map): a cell is explored at
+  // step t when its centre is within sonar range of an AUV (inclusive); its value is the
+  // count of explorations while t - last_visit < map_memory_steps, else 0.
+  function explorationFrames(ep) {
+    if (ep._frames) return ep._frames;
+    const cells = nx * nx;
+    const last = new Int32Array(cells).fill(NEVER);
+    const count = new Int32Array(cells);
+    const r2 = W.sonar_range_m * W.sonar_range_m;
+    const reach = Math.ceil(W.sonar_range_m / W.cell_m) + 1;
+    const mem = W.map_memory_steps;
+    const frames = [new Int16Array(cells)];
+    for (let t = 1; t <= ep.steps; t++) {
+      const hit = new Set();
+      for (let n = 0; n < N; n++) {
+        const x = ep.auv_m[(t * N + n) * 2], y = ep.auv_m[(t * N + n) * 2 + 1];
+        const ax = Math.floor(x / W.cell_m), ay = Math.floor(y / W.cell_m);
+        for (let iy = ay - reach; iy <= ay + reach; iy++) {
+          if (iy < 0 || iy >= nx) continue;
+          const dy = (iy + 0.5) * W.cell_m - y;
+          for (let ix = ax - reach; ix <= ax + reach; ix++) {
+            if (ix < 0 || ix >= nx) continue;
+            const dx = (ix + 0.5) * W.cell_m - x;
+            if (dx * dx + dy * dy <= r2) hit.add(iy * nx + ix);
+          }
+        }
+      }
+      for (const c of hit) {
+        count[c] = last[c] > t - mem ? count[c] + 1 : 1;
+        last[c] = t;
+      }
+      const frame = new Int16Array(cells);
+      for (let c = 0; c < cells; c++) frame[c] = t - last[c] < mem ? count[c] : 0;
+      frames.push(frame);
+    }
+    ep._frames = frames;
+    return frames;
+  }
+
+  function outcomeText(ep, label) {
+    const t = ep.steps;
+    let text;
+    if (ep.outcome === "found") text = "found at step " + t + " (" + hours(t).toFixed(2) + " h) by AUV " + (ep.detector + 1);
+    else if (ep.outcome === "left_area") text = "target left D unfound at step " + t + " (" + hours(t).toFixed(2) + " h)";
+    else text = "not found within " + W.max_steps + " steps (" + hours(W.max_steps).toFixed(1) + " h)";
+    return label + ": " + text;
+  }
+
+  const S = { speed: R.speeds[0], a: null, b: null, episode: null, step: 0, timer: null };
+  const $ = (id) => document.getElementById(id);
+
+  function replayData() { return R.replay[S.speed]; }
+  function episodeOf(method) { return replayData().episodes[method][String(S.episode)]; }
+  function maxStep() {
+    const eps = [S.a, S.b].filter((m) => m).map(episodeOf);
+    return Math.max(0, ...eps.map((ep) => ep.steps));
+  }
+
+  function panelFigure(method, step) {
+    const D = replayData();
+    const ep = episodeOf(method);
+    const t = Math.min(step, ep.steps);
+    const frame = explorationFrames(ep)[t];
+    const z = [];
+    for (let iy = 0; iy < nx; iy++) z.push(Array.from(frame.subarray(iy * nx, (iy + 1) * nx)));
+    const traces = [{
+      type: "heatmap", x: cellKm, y: cellKm, z: z, zmin: 0, zmax: 10, colorscale: [[0, "#ffffff"], [0.1, "#deebf7"], [0.5, "#6baed6"], [1, "#08306b"]],
+      showscale: true, colorbar: { title: { text: "count" }, len: 0.6, thickness: 12 },
+      hovertemplate: "cell (%{x:.1f}, %{y:.1f}) km: %{z}<extra>exploration map</extra>",
+    }];
+    const shapes = [{ type: "rect", x0: 0, y0: 0, x1: W.area_m / KM, y1: W.area_m / KM, line: { color: "#444", width: 1 } }];
+    const r = W.sonar_range_m / KM;
+    const nowX = [], nowY = [];
+    for (let n = 0; n < N; n++) {
+      const xs = [], ys = [];
+      for (let s = 0; s <= t; s++) {
+        xs.push(ep.auv_m[(s * N + n) * 2] / KM);
+        ys.push(ep.auv_m[(s * N + n) * 2 + 1] / KM);
+      }
+      const colour = COLOURS[n % COLOURS.length];
+      traces.push({ x: xs, y: ys, mode: "lines", line: { color: colour, width: 1.5 }, name: "AUV " + (n + 1), hoverinfo: "skip" });
+      nowX.push(xs[t]);
+      nowY.push(ys[t]);
+      shapes.push({ type: "circle", x0: xs[t] - r, x1: xs[t] + r, y0: ys[t] - r, y1: ys[t] + r, line: { color: colour, width: 1 }, fillcolor: colour + "22" });
+    }
+    traces.push({
+      x: nowX, y: nowY, mode: "markers+text", text: nowX.map((_, n) => String(n + 1)), textposition: "top center",
+      marker: { size: 9, color: nowX.map((_, n) => COLOURS[n % COLOURS.length]), line: { color: "white", width: 1 } },
+      name: "AUVs now", showlegend: false, hovertemplate: "AUV %{text}: (%{x:.2f}, %{y:.2f}) km<extra></extra>",
+    });
+    const tx = [], ty = [];
+    for (let s = 0; s <= t; s++) {
+      tx.push(ep.target_m[2 * s] / KM);
+      ty.push(ep.target_m[2 * s + 1] / KM);
+    }
+    traces.push({ x: tx, y: ty, mode: "lines", line: { color: "#d62728", width: 1.5, dash: "dash" }, name: "target track", hoverinfo: "skip" });
+    const ended = t === ep.steps;
+    const symbol = ended && ep.outcome === "found" ? "star" : ended && ep.outcome === "left_area" ? "x" : "circle-open";
+    traces.push({
+      x: [tx[t]], y: [ty[t]], mode: "markers", marker: { symbol: symbol, size: ended ? 14 : 10, color: "#d62728", line: { width: 2, color: "#d62728" } },
+      name: "target", showlegend: false, hovertemplate: "target: (%{x:.2f}, %{y:.2f}) km<extra></extra>",
+    });
+    const pad = 0.04 * (W.area_m / KM);
+    const layout = {
+      title: { text: D.labels[method] + " · episode " + S.episode, font: { size: 13 }, x: 0.02, xanchor: "left" },
+      xaxis: { range: [-pad, W.area_m / KM + pad], title: { text: "x (km)" }, constrain: "domain" },
+      yaxis: { range: [-pad, W.area_m / KM + pad], title: { text: "y (km)" }, scaleanchor: "x" },
+      shapes: shapes, showlegend: true, legend: { orientation: "h", y: -0.12, font: { size: 10 } },
+      margin: { l: 50, r: 10, t: 40, b: 40 },
+    };
+    return { traces, layout };
+  }
+
+  function outcomeLine(method) {
+    const D = replayData();
+    const ep = episodeOf(method);
+    const running = S.step < ep.steps;
+    let text = running ? D.labels[method] + ": searching (ends at step " + ep.steps + ")" : outcomeText(ep, D.labels[method]);
+    if (ep.evaluated) {
+      const e = ep.evaluated;
+      text += " · evaluated: " + e.outcome.replace("_", " ") + (e.search_time_steps !== null ? " (search time " + e.search_time_steps + ")" : "");
+      if (ep.matches_evaluation === false) text += " · this replay differs from the evaluated flight (the policy draws from a batch-wide random stream)";
+    }
+    if (D.notes[method]) text += " · policy: " + D.notes[method];
+    return text;
+  }
+
+  function draw() {
+    const top = maxStep();
+    S.step = Math.min(S.step, top);
+    const slider = $("replay-step");
+    slider.max = String(top);
+    slider.value = String(S.step);
+    $("replay-step-text").textContent = "step " + S.step + " of " + top + " · " + hours(S.step).toFixed(2) + " h";
+    for (const [side, method] of [["a", S.a], ["b", S.b]]) {
+      const div = $("replay-" + side);
+      if (!method) {
+        Plotly.purge(div);
+        $("replay-outcome-" + side).textContent = "";
+        continue;
+      }
+      const fig = panelFigure(method, S.step);
+      Plotly.react(div, fig.traces, fig.layout, PLOT_CONFIG);
+      const line = $("replay-outcome-" + side);
+      line.textContent = outcomeLine(method);
+      line.className = "outcome" + (episodeOf(method).matches_evaluation === false ? " warn" : "");
+    }
+  }
+
+  function fillSelect(select, values, labels, chosen) {
+    select.replaceChildren();
+    for (const v of values) select.appendChild(el("option", { value: String(v) }, labels(v)));
+    if (chosen !== null && chosen !== undefined) select.value = String(chosen);
+  }
+
+  function episodeLabel(k) {
+    const parts = [];
+    for (const m of [S.a, S.b].filter((x) => x)) {
+      const ep = replayData().episodes[m][String(k)];
+      parts.push(replayData().labels[m] + " " + (ep.outcome === "found" ? "found " + ep.steps : ep.outcome === "left_area" ? "left D" : "time limit"));
+    }
+    return "episode " + k + " (" + parts.join(", ") + ")";
+  }
+
+  function fillEpisodes() {
+    const D = replayData();
+    fillSelect($("replay-episode"), D.episode_ids, episodeLabel, S.episode);
+  }
+
+  function chooseSpeed(v) {
+    S.speed = v;
+    const D = replayData();
+    const methods = D.methods;
+    S.a = methods.length ? methods[0] : null;
+    S.b = methods.length > 1 ? methods[1] : S.a;
+    S.episode = D.episode_ids.length ? D.episode_ids[0] : null;
+    S.step = 0;
+    const label = (m) => D.labels[m];
+    fillSelect($("replay-method-a"), methods, label, S.a);
+    fillSelect($("replay-method-b"), methods, label, S.b);
+    fillEpisodes();
+    $("replay-pair-note").textContent = methods.length ? "" : "no method at this speed could be replayed";
+    $("replay-missing").textContent = Object.entries(D.notes)
+      .filter(([m]) => !methods.includes(m))
+      .map(([m, note]) => D.labels[m] + ": " + note)
+      .join("; ");
+    if (S.a) draw();
+  }
+
+  function stop() {
+    if (S.timer !== null) clearInterval(S.timer);
+    S.timer = null;
+    $("replay-play").textContent = "play";
+  }
+
+  function play() {
+    if (S.timer !== null) return stop();
+    if (S.step >= maxStep()) S.step = 0;
+    $("replay-play").textContent = "pause";
+    S.timer = setInterval(() => {
+      if (S.step >= maxStep()) return stop();
+      S.step += 1;
+      draw();
+    }, 100);
+  }
+
+  function buildReplay() {
+    fillSelect($("replay-speed"), R.speeds, speedText, S.speed);
+    $("replay-speed").addEventListener("change", (e) => { stop(); chooseSpeed(e.target.value); });
+    $("replay-method-a").addEventListener("change", (e) => { S.a = e.target.value; fillEpisodes(); draw(); });
+    $("replay-method-b").addEventListener("change", (e) => { S.b = e.target.value; fillEpisodes(); draw(); });
+    $("replay-episode").addEventListener("change", (e) => { stop(); S.episode = Number(e.target.value); S.step = 0; draw(); });
+    $("replay-step").addEventListener("input", (e) => { S.step = Number(e.target.value); draw(); });
+    $("replay-play").addEventListener("click", play);
+    $("replay-pair").addEventListener("click", () => {
+      const D = replayData();
+      const pair = D.pairs.find((p) => p.found === S.a && p.missed === S.b);
+      const names = D.labels[S.a] + " found the target and " + D.labels[S.b] + " did not";
+      if (!pair) {
+        $("replay-pair-note").textContent = "no episode among the first " + D.window_episodes + " where " + names;
+        return;
+      }
+      stop();
+      S.episode = pair.episode_id;
+      S.step = 0;
+      fillEpisodes();
+      $("replay-pair-note").textContent = "episode " + pair.episode_id + ": the first where " + names;
+      draw();
+    });
+    chooseSpeed(S.speed);
+  }
+
+  buildTable();
+  buildDetection();
+  buildLearning();
+  buildReplay();
+  window.matsmiReport = {
+    data: R,
+    state: S,
+    explorationMap: (method, episode, step) =>
+      Array.from(explorationFrames(R.replay[S.speed].episodes[method][String(episode)])[step]),
+  };
+})();
