@@ -3,12 +3,28 @@
 from __future__ import annotations
 
 import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
 from cli_helpers import run
 
 from matsmi.ocean.library import load_library
+
+
+def test_entry_points_run_in_a_fresh_process():
+    """``python -m matsmi`` and the ``matsmi`` console script, as a user starts them: help,
+    and bad input as one error line with exit status 2 (no traceback)."""
+    assert "reproduce" in run("--help", fresh=True).stdout
+    proc = run("config", "--set", "max_steps=0", check=False, fresh=True)
+    assert proc.returncode == 2 and proc.stderr.startswith("error: max_steps=0 is not allowed")
+    assert "Traceback" not in proc.stderr
+    script = shutil.which("matsmi") or str(Path(sys.executable).with_name("matsmi"))
+    console = subprocess.run([script, "--version"], capture_output=True, text=True, timeout=120)
+    assert console.returncode == 0 and console.stdout.strip()
 
 
 def test_help_lists_every_command():

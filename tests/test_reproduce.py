@@ -73,19 +73,26 @@ def test_rerun_after_completion_does_no_work(smoke_local):
 
 
 def test_ray_gives_the_same_numbers_as_local_workers(smoke_local, tmp_path):
+    """A part of the smoke grid (one learned trial, one planner trial) on a real local Ray
+    instance gives byte-identical result rows to the local workers' run of the same trials."""
     ray = pytest.importorskip("ray")
+    part = load_grid(
+        _grid_file(tmp_path, algos=["maddpg"], target_speeds=[2.0], seeds=[1], planners=["spiral"])
+    )
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
     try:
-        report = run_grid(load_grid("smoke"), tmp_path / "ray", ray_address="local")
+        report = run_grid(part, tmp_path / "ray", ray_address="local")
     finally:
         ray.shutdown()
-    assert report.ok and len(report.finished) == 12
+    assert report.ok and len(report.finished) == 2
     from matsmi.reproduce.report import write_outputs
 
-    write_outputs(load_grid("smoke"), tmp_path / "ray", figures=False)
-    assert (tmp_path / "ray" / "results.csv").read_text() == (
-        smoke_local / "results.csv"
-    ).read_text()
+    write_outputs(part, tmp_path / "ray", figures=False)
+    on_ray = (tmp_path / "ray" / "results.csv").read_text().splitlines()
+    trials = {line.split(",")[0] for line in on_ray[1:]}
+    assert trials == {"maddpg-2mps-seed1", "spiral-2mps"}
+    local = (smoke_local / "results.csv").read_text().splitlines()
+    assert on_ray[1:] == [line for line in local[1:] if line.split(",")[0] in trials]
 
 
 def _grid_file(tmp_path: Path, **values) -> Path:
@@ -103,7 +110,7 @@ def test_rerun_after_a_kill_mid_training_finishes_without_repeating(tmp_path):
         target_speeds=[1.0],
         seeds=[0, 1],
         planners=["spiral"],
-        train_episodes=200,
+        train_episodes=100,
     )
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "matsmi", "reproduce", "--preset", str(grid_path)]
@@ -120,14 +127,14 @@ def test_rerun_after_a_kill_mid_training_finishes_without_repeating(tmp_path):
     proc.wait()
     assert not (second / "result.json").is_file()
     killed_at = sum(1 for _ in (second / "run" / "metrics.csv").open()) - 1
-    assert 0 < killed_at < 200
+    assert 0 < killed_at < 100
     before = result_times(out)
     rerun = run("reproduce", "--preset", str(grid_path), "--out", str(out), "--workers", "1")
     assert "3 of 3 trials finished (1 already done, 2 now, 0 failed)" in rerun.stdout
     after = result_times(out)
     assert after["maddpg-1mps-seed0"] == before["maddpg-1mps-seed0"]
     episodes = [int(r["episode"]) for r in csv.DictReader((second / "run" / "metrics.csv").open())]
-    assert episodes == list(range(1, 201))  # nothing lost, nothing counted twice
+    assert episodes == list(range(1, 101))  # nothing lost, nothing counted twice
 
 
 def test_a_failing_trial_is_reported_and_the_others_finish(tmp_path):

@@ -561,10 +561,15 @@ def _root(
     """matsmi: multi-AUV maritime search for moving, invisible objects."""
 
 
+def error_line(exc: ConfigError | DataError) -> str:
+    """The one line a user sees for bad input."""
+    return f"error: {exc}"
+
+
 def main() -> None:
     """Console entry point: run the app, turning bad input into one clear line."""
     try:
         app()
     except (ConfigError, DataError) as exc:
-        typer.echo(f"error: {exc}", err=True)
+        typer.echo(error_line(exc), err=True)
         sys.exit(2)
