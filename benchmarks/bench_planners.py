@@ -20,8 +20,8 @@ import numpy as np
 
 from matsmi.bench import append_markdown_section, machine
 from matsmi.config import load_scenario
-from matsmi.policies.rollout import run_episodes
 from matsmi.policies.registry import make_policy, planner_names
+from matsmi.policies.rollout import run_episodes
 from matsmi.sim.world import World
 
 

@@ -20,8 +20,8 @@ from pathlib import Path
 import numpy as np
 
 from matsmi.config import load_scenario
-from matsmi.policies.rollout import run_episodes
 from matsmi.policies.registry import make_policy
+from matsmi.policies.rollout import run_episodes
 from matsmi.sim.world import World
 
 BANDS_KM = (0.0, 1.0, 2.0, 4.0, 10.0)

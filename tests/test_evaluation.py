@@ -8,7 +8,6 @@ import pytest
 from matsmi import make_world
 from matsmi.config import load_scenario
 from matsmi.evaluation.evaluate import evaluate, reference_curves
-from matsmi.policies.rollout import EpisodeRecords, run_episodes
 from matsmi.evaluation.stats import (
     bootstrap_ci,
     detection_curve,
@@ -19,6 +18,7 @@ from matsmi.evaluation.stats import (
     sweep_rate_per_step,
 )
 from matsmi.policies.registry import make_policy
+from matsmi.policies.rollout import EpisodeRecords, run_episodes
 
 
 def _records(found, times, left=None):
@@ -31,7 +31,7 @@ def _records(found, times, left=None):
 
 
 def test_assr_and_ast_by_hand():
-    # 3 of 4 found at steps 10, 20, 30; the failure costs max_steps = 100 (DESIGN §1)
+    # 3 of 4 found at steps 10, 20, 30; the failure costs max_steps = 100 (docs/design.md, "The world")
     r = _records([1, 1, 1, 0], [10, 20, 30, 100], left=[0, 0, 0, 1])
     s = summarise(r, 100)
     assert s["assr"] == 0.75

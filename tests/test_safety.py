@@ -167,8 +167,8 @@ def test_an_unreachable_ray_address_is_refused_at_once(tmp_path):
 
 
 def test_render_starts_the_requested_episode_directly(tmp_path):
-    from matsmi.policies.rollout import record_episode, run_episodes
     from matsmi.policies.registry import make_policy
+    from matsmi.policies.rollout import record_episode, run_episodes
     from matsmi.sim.world import World
 
     config = load_scenario("tiny")

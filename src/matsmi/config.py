@@ -167,7 +167,7 @@ def check_num_envs(name: str, value: Any) -> None:
 
 @dataclass(frozen=True)
 class EnvConfig:
-    """The world: area, AUVs, sonar, sensing and endings (paper §3.1, §4.1; DESIGN §1)."""
+    """The world: area, AUVs, sonar, sensing and endings (paper §3.1, §4.1; docs/design.md, "The world")."""
 
     area_m: float = 20_000.0
     """Side of the square search area D, metres; D = [0, area_m]^2 (paper §4.1)."""
@@ -192,7 +192,7 @@ class EnvConfig:
     position_noise_m: float = 20.0
     """Std of the Gaussian noise on observed (never true) AUV coordinates, metres."""
     max_steps: int = 400
-    """Time limit t_m in steps; reaching it truncates the episode (DESIGN §1)."""
+    """Time limit t_m in steps; reaching it truncates the episode (docs/design.md, "The world")."""
     observation: str = "coords"
     """What an agent observes: ``coords`` (MADDPG) or ``matsmi`` (coords + 8 map features)."""
     observe_step_fraction: bool = False
@@ -276,7 +276,7 @@ class EnvConfig:
 
 @dataclass(frozen=True)
 class DriftConfig:
-    """How the target drifts (DESIGN §2)."""
+    """How the target drifts (docs/design.md, "Drift")."""
 
     drift: str = "library"
     """Drift model: ``library`` (real drifter windows), ``field`` (a current field), ``synthetic``."""
@@ -363,7 +363,7 @@ class DriftConfig:
 
 @dataclass(frozen=True)
 class MapConfig:
-    """The shared exploration map and its 8-direction features (paper §3.2.1; DESIGN §3)."""
+    """The shared exploration map and its 8-direction features (paper §3.2.1; docs/design.md, "Exploration map and features")."""
 
     cell_m: float = 1_000.0
     """Side of a map cell, metres."""

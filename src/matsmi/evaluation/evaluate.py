@@ -19,7 +19,6 @@ import numpy as np
 from matsmi import __version__
 from matsmi.config import ScenarioConfig
 from matsmi.errors import ConfigError
-from matsmi.evaluation.rollout import EpisodeRecords, run_episodes
 from matsmi.evaluation.stats import (
     detection_curve,
     exhaustive_bound,
@@ -28,6 +27,7 @@ from matsmi.evaluation.stats import (
     sweep_rate_per_step,
 )
 from matsmi.policies.base import Policy
+from matsmi.policies.rollout import EpisodeRecords, run_episodes
 from matsmi.sim.world import World
 
 ORACLE = "oracle"
@@ -139,7 +139,7 @@ def evaluate(
 
 
 def reference_curves(config: ScenarioConfig) -> dict[str, np.ndarray]:
-    """Exhaustive-search bound and Koopman random search for the scenario (DESIGN §1)."""
+    """Exhaustive-search bound and Koopman random search for the scenario (docs/design.md, "Metrics")."""
     e = config.env
     rate = sweep_rate_per_step(e.num_agents, e.sonar_range_m, e.max_speed_mps * e.step_s, e.area_m)
     initial = e.num_agents * np.pi * e.sonar_range_m**2 / e.area_m**2

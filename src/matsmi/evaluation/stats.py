@@ -1,4 +1,4 @@
-"""The paper's metrics with honest uncertainty (paper §3.1, eqs. 1-2; DESIGN §1, §5).
+"""The paper's metrics with honest uncertainty (paper §3.1, eqs. 1-2; docs/design.md, "Metrics").
 
 - ASSR (eq. 1): the fraction of episodes in which the target was detected.
 - AST (eq. 2): the mean search time over all episodes, a failure counting ``max_steps`` (the
@@ -50,7 +50,7 @@ def paired_difference(a: np.ndarray, b: np.ndarray, level: float = 0.95) -> dict
 
 
 def summarise(records: EpisodeRecords, max_steps: int) -> dict[str, Any]:
-    """ASSR, AST and their spreads and intervals for one evaluation (DESIGN §5 fields)."""
+    """ASSR, AST and their spreads and intervals for one evaluation (the evaluation JSON fields of docs/design.md, "Metrics")."""
     found = records.found.astype(np.float64)
     time = records.search_time.astype(np.float64)
     success_times = time[records.found]
@@ -80,12 +80,12 @@ def detection_curve(records: EpisodeRecords, max_steps: int) -> np.ndarray:
 
 
 def sweep_rate_per_step(num_agents: int, range_m: float, move_m: float, area_m: float) -> float:
-    """Fraction of D a team sweeps per step: N * (2 r) * (v dt) / L^2 (DESIGN §1: 0.0096)."""
+    """Fraction of D a team sweeps per step: N * (2 r) * (v dt) / L^2 (docs/design.md, "Metrics": 0.0096)."""
     return num_agents * 2.0 * range_m * move_m / area_m**2
 
 
 def exhaustive_bound(n: np.ndarray, rate: float, initial: float) -> np.ndarray:
-    """Best possible POD for a static target: min(1, rate * n + initial) (DESIGN §1)."""
+    """Best possible POD for a static target: min(1, rate * n + initial) (docs/design.md, "Metrics")."""
     return np.minimum(1.0, rate * np.asarray(n, dtype=np.float64) + initial)
 
 

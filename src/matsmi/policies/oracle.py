@@ -1,4 +1,4 @@
-"""The full-information intercept bound (DESIGN §1, §5). PRIVILEGED: not a baseline to beat.
+"""The full-information intercept bound (docs/design.md, "Metrics"). PRIVILEGED: not a baseline to beat.
 
 The oracle knows each episode's true future target track, something no real search can know:
 it draws it from the scenario's generator with the world's seed and the running episode's id

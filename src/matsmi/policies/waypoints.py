@@ -11,7 +11,7 @@ needs at full speed, ``ceil(length / max_move_m)``; the follower steers at the l
 from the AUV's observed own position and moves on when the budget is spent. The final step of a
 leg aims exactly at the waypoint (action length ``min(1, distance / max_move_m)``, so it never
 overshoots): without position noise the AUV arrives exactly, with noise to within one fix error
-(sigma 20 m, DESIGN §1). An arrival test on the noisy fix would need a tolerance of several
+(sigma 20 m, docs/design.md, "The world"). An arrival test on the noisy fix would need a tolerance of several
 sigma, cut every corner by up to that, and end legs a step apart in different environments, so
 symmetric plans (§4.2: "the four agents complete the spiral search at the same time") would drift
 out of step. With budgets the timing is a property of the plan alone, and the actions depend on

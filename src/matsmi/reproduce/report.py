@@ -228,9 +228,9 @@ def _paired(grid: GridConfig, by: dict) -> list[str]:
 def write_figures(grid: GridConfig, results: Sequence[dict[str, Any]], out: Path) -> list[Path]:
     """Learning curves (Figures 3-4), detection curves and one episode's search paths per
     method (Figures 5-7), per target speed."""
+    from matsmi.evaluation.episode_figure import render_policy_episode
     from matsmi.evaluation.evaluate import reference_curves, scenario_for
     from matsmi.plots import plot_detection_curves, plot_learning_curves
-    from matsmi.evaluation.episode_figure import render_policy_episode
     from matsmi.reproduce.trials import scenario_at
 
     figures = out / "figures"
