@@ -148,3 +148,17 @@ def test_bad_render_mode_and_missing_actions():
     env.reset(seed=0)
     with pytest.raises(ValueError, match=r"actions missing for agents \['auv_3'\]"):
         env.step({a: np.zeros(2) for a in env.agents[:3]})
+
+
+def test_torchrl_pettingzoo_wrapper_checks_specs_and_rolls_out_across_episodes():
+    """TorchRL builds its specs from the first infos: they must carry every key from reset on."""
+    pytest.importorskip("torchrl")
+    from torchrl.envs.libs.pettingzoo import PettingZooWrapper
+    from torchrl.envs.utils import check_env_specs
+
+    env = PettingZooWrapper(make_env("tiny", max_steps=20), return_state=True)
+    check_env_specs(env)
+    rollout = env.rollout(50, break_when_any_done=False)
+    assert rollout["next", "done"].sum() >= 2  # two episodes ended and were reset
+    assert rollout["state"].shape == (50, 32)
+    assert (rollout["next", "auv", "info", "episode_id"][:, 0] == 2).any()
