@@ -1,7 +1,8 @@
 """matsmi: multi-AUV maritime search for moving, invisible objects.
 
-``make_world`` gives the batched simulator, ``make_env`` a PettingZoo ``ParallelEnv``; both take
-a scenario preset (``paper`` by default) and keyword overrides of any config field.
+``make_world`` gives the batched simulator, ``make_env`` a PettingZoo ``ParallelEnv``,
+``make_torchrl_env`` a batched TorchRL environment (needs ``torchrl``); all take a scenario
+preset (``paper`` by default) and keyword overrides of any config field.
 """
 
 from __future__ import annotations
@@ -35,4 +36,23 @@ def make_env(scenario: str | Path = "paper", render_mode: str | None = None, **o
     return SearchParallelEnv(load_scenario(scenario, **overrides), render_mode=render_mode)
 
 
-__all__ = ["__version__", "make_env", "make_world"]
+def make_torchrl_env(
+    num_envs: int,
+    scenario: str | Path = "paper",
+    seed: int = 0,
+    device: str = "cpu",
+    **overrides: Any,
+):
+    """A TorchRL ``EnvBase`` over a world of ``num_envs`` environments, batch size
+    ``[num_envs]`` (:class:`~matsmi.envs.torchrl_env.MatsmiTorchRLEnv`)."""
+    try:
+        from matsmi.envs.torchrl_env import MatsmiTorchRLEnv
+    except ModuleNotFoundError as exc:
+        raise ModuleNotFoundError(
+            f"make_torchrl_env needs torchrl ({exc}); install it with pip install torchrl"
+        ) from exc
+
+    return MatsmiTorchRLEnv(make_world(num_envs, scenario, seed, **overrides), device=device)
+
+
+__all__ = ["__version__", "make_env", "make_torchrl_env", "make_world"]

@@ -47,6 +47,33 @@ def world_rate(num_envs: int, steps: int, repeats: int, **overrides: Any) -> flo
     return _best_rate(run, repeats)
 
 
+def torchrl_env_rate(num_envs: int, steps: int, repeats: int, **overrides: Any) -> float:
+    """Env-steps/s of :func:`matsmi.make_torchrl_env` under the same actions as
+    :func:`world_rate`, stepped as TorchRL's rollouts and collectors do
+    (``step_and_maybe_reset``: the step, then the partial reset of finished environments)."""
+    import torch
+
+    from matsmi import make_torchrl_env
+
+    env = make_torchrl_env(num_envs, seed=0, **overrides)
+    n = env.world.num_agents
+    actions = torch.from_numpy(
+        np.random.default_rng(0).uniform(-1, 1, (8, num_envs, n, 2)).astype(np.float32)
+    )
+    state = {"td": env.reset()}
+
+    def run() -> int:
+        td = state["td"]
+        for k in range(steps):
+            td.set(("agents", "action"), actions[k % 8])
+            _, td = env.step_and_maybe_reset(td)
+        state["td"] = td
+        return steps * num_envs
+
+    run()  # warm-up
+    return _best_rate(run, repeats)
+
+
 def parallel_env_rate(env, steps: int, repeats: int) -> float:
     """Env-steps/s of a PettingZoo ParallelEnv under random actions, resetting when done."""
     env.reset(seed=0)
@@ -111,6 +138,8 @@ def run_benchmarks(
     rows.append(("MPE simple_spread ParallelEnv (reference)", reference, "-"))
     pz = parallel_env_rate(make_env(), steps * 4, repeats)
     rows.append(("matsmi PettingZoo env, coords", pz, ">= 10 000"))
+    pz_matsmi = parallel_env_rate(make_env(observation="matsmi"), steps * 4, repeats)
+    rows.append(("matsmi PettingZoo env, matsmi obs", pz_matsmi, "-"))
     for num_envs in (1, 64, 1024):
         rate = world_rate(num_envs, steps if num_envs > 1 else steps * 4, repeats)
         rows.append(
