@@ -638,7 +638,8 @@ ACTOR_OTHER_ACTIONS = ("buffer", "current")
 
 @dataclass(frozen=True)
 class TrainConfig:
-    """MADDPG / MATSMI hyperparameters (paper §2.3, §3.2.2, §3.4; Lowe et al. 2017).
+    """MADDPG / MATSMI hyperparameters (paper §2.3, §3.2.2, §3.4; Lowe et al. 2017), and those
+    of MAPPO / IPPO (from ``ppo_gamma`` on; :mod:`matsmi.rl.ppo`).
 
     Each default says where it comes from: "MADDPG" = the original paper and code (Lowe et al.,
     NeurIPS 2017), "paper" = the MATSMI paper, "ours" = our tuning in this world.

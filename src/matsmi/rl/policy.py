@@ -3,7 +3,10 @@
 A run directory holds ``policy.pt`` (the actors and the run's full config). The shipped
 policies live in ``matsmi/pretrained/{algo}-{speed}mps.pt`` and are named
 ``matsmi-pretrained`` / ``maddpg-pretrained``: the file matching the scenario's target speed is
-used. The evaluation world must give the actors the observation they were trained on, so
+used. A MAPPO / IPPO run's ``actors`` are its shared Gaussian actor
+(:class:`matsmi.rl.ppo.GaussianActor`), evaluated deterministically (the clipped mean); the
+algorithm in the run's config says which network the weights fill. The evaluation world must
+give the actors the observation they were trained on, so
 :func:`policy_scenario` puts the run's observation and map settings into the scenario.
 :class:`ActorPolicy` is the one adapter from actors to the Policy interface: training's
 periodic evaluations use it too. Policy files are read with ``torch.load(weights_only=True)``
@@ -20,8 +23,9 @@ import numpy as np
 import torch
 
 from matsmi import tensorfile
-from matsmi.config import ScenarioConfig
+from matsmi.config import PPO_ALGOS, ScenarioConfig
 from matsmi.errors import ConfigError, DataError
+from matsmi.policies.mlp import MLPPolicy, is_mlp_state, load_mlp_policy
 from matsmi.rl.networks import Actors
 
 PRETRAINED = ("matsmi-pretrained", "maddpg-pretrained")
@@ -67,6 +71,9 @@ def policy_file(spec: str, target_speed: float | None) -> Path:
 def _load(path: Path) -> dict:
     """A policy file's contents, checked for the structure :func:`load_policy` needs."""
     state = tensorfile.load(path, "policy file")
+    if is_mlp_state(state):  # exported from another library (examples/benchmarl_train.py)
+        load_mlp_policy(state, str(path))  # checks its layers and weights
+        return state
     ok = (
         isinstance(state, dict)
         and isinstance(state.get("actors"), dict)
@@ -107,30 +114,46 @@ def policy_scenario(spec: str, config: ScenarioConfig) -> ScenarioConfig:
 
 
 class ActorPolicy:
-    """Noise-free trained actors: act(obs [B, N, D]) -> [B, N, 2]."""
+    """Noise-free trained actors: act(obs [B, N, D]) -> [B, N, 2].
 
-    def __init__(self, actors: Actors, name: str) -> None:
+    ``actors`` maps observations [N, B, D] to (actions [N, B, 2], _): the MADDPG
+    :class:`~matsmi.rl.networks.Actors` or the PPO :class:`~matsmi.rl.ppo.GaussianActor`.
+    """
+
+    def __init__(self, actors: torch.nn.Module, name: str) -> None:
         self.actors = actors
         self.name = name
+        self.device = next(actors.parameters()).device
 
     def reset(self, mask: np.ndarray) -> None:
         """Actors are memoryless: nothing to reset."""
 
     @torch.no_grad()
     def act(self, observations: np.ndarray) -> np.ndarray:
-        action, _ = self.actors(torch.as_tensor(observations, dtype=torch.float32).transpose(0, 1))
-        return action.transpose(0, 1).numpy()
+        obs = torch.as_tensor(observations, dtype=torch.float32).to(self.device)
+        action, _ = self.actors(obs.transpose(0, 1))
+        return action.transpose(0, 1).cpu().numpy()
 
 
-def load_policy(spec: str, config: ScenarioConfig) -> ActorPolicy:
+def load_policy(spec: str, config: ScenarioConfig) -> ActorPolicy | MLPPolicy:
     """Load the actors of a run directory or a pretrained name."""
     from matsmi.rl.train import run_configs_from_dict
 
     path = policy_file(spec, config.drift.target_speed)
     state = _load(path)
-    train_cfg, scenario = run_configs_from_dict(state["config"])
-    obs_dim = state["actors"]["net.weights.0"].shape[-2]
-    actors = Actors(scenario.env.num_agents, obs_dim, train_cfg.hidden)
+    if is_mlp_state(state):
+        source = state["config"].get("source", {})
+        library, algorithm = source.get("library", "mlp"), source.get("algorithm", "policy")
+        return load_mlp_policy(state, f"{library} {algorithm} ({Path(spec).name})")
+    train_cfg, scenario = run_configs_from_dict(state["config"], f"the config in {str(path)!r}")
+    n, in_dim = scenario.env.num_agents, state["actors"]["net.weights.0"].shape[-2]
+    if train_cfg.algo in PPO_ALGOS:
+        from matsmi.rl.ppo import GaussianActor
+
+        # the actor's input is the observation and the agent's one-hot
+        actors = GaussianActor(n, max(in_dim - n, 1), train_cfg.hidden, train_cfg.init_action_std)
+    else:
+        actors = Actors(n, in_dim, train_cfg.hidden)
     try:
         actors.load_state_dict(state["actors"])
     except RuntimeError as exc:  # missing, unexpected or mis-shaped weights

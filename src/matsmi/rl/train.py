@@ -61,8 +61,8 @@ from matsmi.config import (
     read_run_config,
 )
 from matsmi.errors import ConfigError, DataError
-from matsmi.evaluation.rollout import run_episodes
 from matsmi.files import atomic_write_bytes, atomic_write_text
+from matsmi.policies.rollout import run_episodes
 from matsmi.rl.maddpg import MADDPG
 from matsmi.rl.policy import ActorPolicy
 from matsmi.rl.ppo import PPO

@@ -16,13 +16,27 @@ With ``shared_reward`` (the default) every agent is paid the team's total of eac
 search is cooperative, any AUV's detection is the team's success, and the paper's rewards are
 "based on the shared exploration maps of all agents". Terms are reported as paid, so the sum of
 the reported terms is exactly the reward each agent receives.
+
+The belief reward (``reward=belief``, ours, issue 11) replaces the ``target`` term: each step,
+every agent is paid ``target_reward`` times the fraction of a fixed sample of K target futures
+(:meth:`matsmi.sim.futures.FutureSampler.planning_sample`) that the AUVs detect this step for
+the first time; a future that leaves D undetected is dropped unpaid (:class:`BeliefMass`). Over
+an episode the term sums to ``target_reward`` times the sample's detected fraction, a
+Monte-Carlo estimate of the probability that the team's path finds the target, without the
+noise of where the one hidden target happened to be (the detection reward under the prior;
+potential-based in the sense of Ng, Harada & Russell 1999). The episode still ends when the
+real target is detected or leaves D, so the success rate measured is the real one.
 """
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from matsmi.config import ScenarioConfig
+from matsmi.errors import DataError
+from matsmi.sim import sonar
 
 TERMS = ("target", "wall", "new_cells", "revisits", "step", "exit")
 
@@ -35,28 +49,125 @@ def reward_terms(
     new_cells: np.ndarray | None,
     revisits: np.ndarray | None,
     left_area: np.ndarray,
+    belief_mass: np.ndarray | None = None,
 ) -> dict[str, np.ndarray]:
-    """Reward terms as paid to each agent: name -> [B, N] float64.
+    """Reward terms as paid to each agent: name -> [B, N] float64 (:func:`reward_table`)."""
+    table = reward_table(
+        config, t, detected_by, wall_bump, new_cells, revisits, left_area, belief_mass
+    )
+    return dict(zip(TERMS, table, strict=True))
+
+
+def reward_table(
+    config: ScenarioConfig,
+    t: np.ndarray,
+    detected_by: np.ndarray,
+    wall_bump: np.ndarray,
+    new_cells: np.ndarray | None,
+    revisits: np.ndarray | None,
+    left_area: np.ndarray,
+    belief_mass: np.ndarray | None = None,
+) -> np.ndarray:
+    """Reward terms as paid to each agent: [K, B, N] float64, row k the term ``TERMS[k]``.
 
     t [B] the step just taken; detected_by, wall_bump [B, N] bool; new_cells, revisits [B, N]
     cell credits (None when the scenario keeps no exploration map); left_area [B] bool, the
-    target left D unfound this step. The terms are rows of one [K, B, N] array, so summing
-    them is a single reduction.
+    target left D unfound this step; belief_mass [B] (``reward=belief``) the fraction of the
+    belief sample detected this step (:meth:`BeliefMass.step`). The terms are rows of one
+    array, so summing them is a single reduction.
     """
     r, e = config.reward, config.env
     b, n = detected_by.shape
     stacked = np.zeros((len(TERMS), b, n))  # [K, B, N], one row per term
-    hits = detected_by.sum(axis=1, keepdims=True)  # [B, 1]
-    if hits.any():
+    if np.count_nonzero(detected_by):
+        hits = detected_by @ np.ones(n)  # [B] AUVs detecting (a matmul: see World._any_agent)
         payout = r.target_reward + r.target_early_bonus * (1.0 - t / e.max_steps)  # [B]
-        stacked[0] = detected_by * (payout[:, None] / np.maximum(hits, 1))
-    stacked[1] = -r.wall_penalty * wall_bump
+        stacked[0] = detected_by * (payout / np.maximum(hits, 1))[:, None]
+    np.multiply(wall_bump, -r.wall_penalty, out=stacked[1])
     if new_cells is not None:
-        stacked[2] = r.new_cell_reward * new_cells
-        stacked[3] = -r.revisit_penalty * revisits
+        np.multiply(new_cells, r.new_cell_reward, out=stacked[2])
+        np.multiply(revisits, -r.revisit_penalty, out=stacked[3])
     stacked[4] = -r.step_penalty
     if r.exit_penalty:
         stacked[5] = -(r.exit_penalty / n) * left_area[:, None]
     if r.shared_reward:
-        stacked = np.repeat(stacked.sum(axis=2, keepdims=True), n, axis=2)
-    return dict(zip(TERMS, stacked, strict=True))
+        stacked = stacked.sum(axis=2, keepdims=True).repeat(n, axis=2)
+    if belief_mass is not None:  # the team's find, paid to every agent in place of ``target``
+        stacked[0] = (r.target_reward * belief_mass)[:, None]
+    return stacked
+
+
+class BeliefMass:
+    """Which of K fixed target futures are still undetected and inside D, per environment.
+
+    ``track_m`` [K, T+1, 2] (row t = the futures' positions after step t) is shared by every
+    environment and episode; the mask ``alive`` [B, K] bool is B * K bytes (256 kB at
+    B = 1 024, K = 256), the step's scratch arrays 9 * N * B * K bytes (9.4 MB at N = 4),
+    allocated once. Detection uses the world's sonar model on the true AUV positions.
+    """
+
+    def __init__(
+        self, track_m: np.ndarray, num_envs: int, area_m: float, sonar_range_m: float
+    ) -> None:
+        # float32 coordinate planes [T+1, K]: metres to 1 mm in a 20 km square, and half the
+        # memory traffic of the [N, B, K] distance test, the whole cost of this reward.
+        self.x_m = np.ascontiguousarray(track_m[:, :, 0].T, dtype=np.float32)
+        self.y_m = np.ascontiguousarray(track_m[:, :, 1].T, dtype=np.float32)
+        self.num_tracks = track_m.shape[0]
+        self.area_m = float(area_m)
+        self._range2 = np.float32(float(sonar_range_m) ** 2)
+        self.alive = np.ones((num_envs, self.num_tracks), dtype=bool)  # [B, K]
+        self._scratch: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+
+    def reset(self, env: np.ndarray) -> None:
+        """A new episode in environments ``env`` [E]: every future is undetected again."""
+        self.alive[env] = True
+
+    def _buffers(self, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Agent-major [N, B, K] scratch (dx, dy, seen): contiguous slabs per agent make the
+        arithmetic and the any-agent reduction 5x faster than a trailing agent axis."""
+        shape = (n, *self.alive.shape)
+        if self._scratch is None or self._scratch[0].shape != shape:
+            f32 = np.float32
+            self._scratch = (np.empty(shape, f32), np.empty(shape, f32), np.empty(shape, bool))
+        return self._scratch
+
+    def step(
+        self,
+        t: np.ndarray,
+        auv_m: np.ndarray,
+        beam_start_rad: np.ndarray | None = None,
+        arc_rad: float = sonar.TWO_PI,
+    ) -> np.ndarray:
+        """The fraction [B] of the K futures detected for the first time at step ``t`` [B] by
+        AUVs at ``auv_m`` [B, N, 2]; those detected or outside D leave the mask. With a sector
+        scan, ``beam_start_rad`` [B, N] is each beam's bearing at the step's start."""
+        fx, fy = self.x_m[t], self.y_m[t]  # [B, K]
+        auv = np.moveaxis(auv_m.astype(np.float32), 1, 0)  # [N, B, 2]
+        dx, dy, seen = self._buffers(auv.shape[0])  # [N, B, K] each
+        np.subtract(fx, auv[..., 0, None], out=dx)
+        np.subtract(fy, auv[..., 1, None], out=dy)
+        in_arc = None
+        if beam_start_rad is not None and arc_rad < sonar.TWO_PI:
+            bearing = np.arctan2(dy, dx)  # [N, B, K]
+            beam = beam_start_rad.T[..., None]  # [N, B, 1]
+            in_arc = np.mod(bearing - beam, sonar.TWO_PI) < arc_rad
+        np.multiply(dx, dx, out=dx)
+        np.multiply(dy, dy, out=dy)
+        np.add(dx, dy, out=dx)
+        np.less_equal(dx, self._range2, out=seen)
+        if in_arc is not None:
+            seen &= in_arc
+        detected = np.logical_or.reduce(seen, axis=0) & self.alive  # [B, K]
+        outside = (fx < 0.0) | (fx > self.area_m) | (fy < 0.0) | (fy > self.area_m)  # [B, K]
+        self.alive &= ~(detected | outside)
+        return np.count_nonzero(detected, axis=1) / self.num_tracks
+
+    def state_dict(self) -> dict[str, Any]:
+        return {"alive": self.alive.copy()}
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        alive = np.asarray(state["alive"], dtype=bool)
+        if alive.shape != self.alive.shape:
+            raise DataError(f"belief mask of shape {alive.shape}, this world {self.alive.shape}")
+        self.alive = alive.copy()

@@ -44,7 +44,7 @@ from matsmi.sim.drift import make_drift
 from matsmi.sim.exploration import ExplorationMap
 from matsmi.sim.futures import target_starts
 from matsmi.sim.observations import NUM_FEATURES, ObservationBuilder
-from matsmi.sim.rewards import reward_terms
+from matsmi.sim.rewards import TERMS, BeliefMass, reward_table
 from matsmi.sim.statedict import array_like, load_arrays, save_arrays
 
 
@@ -67,9 +67,13 @@ class World:
         self._arc_rad = sonar.sweep_arc_rad(e)
         self._starts_m = np.asarray(e.starts(), dtype=np.float64)  # [N, 2]
         self._pairs = np.triu_indices(self.num_agents, k=1)
-        self._pair_incidence = np.zeros((len(self._pairs[0]), self.num_agents))  # [P, N]
-        self._pair_incidence[np.arange(len(self._pairs[0])), self._pairs[0]] = 1.0
-        self._pair_incidence[np.arange(len(self._pairs[0])), self._pairs[1]] = 1.0
+        pairs = np.arange(len(self._pairs[0]))
+        self._pair_incidence = np.zeros((len(pairs), self.num_agents), dtype=bool)  # [P, N]
+        self._pair_incidence[pairs, self._pairs[0]] = True
+        self._pair_incidence[pairs, self._pairs[1]] = True
+        # flags [B, N] @ this [N] = any over the agents: a bool matmul, several times faster than
+        # .any(axis=1) (numpy reduces a short last axis row by row; benchmarks at 1 024 envs).
+        self._any_agent = np.ones(self.num_agents, dtype=bool)
         self.drift = make_drift(config, num_envs, self.seed)
         r = config.reward
         needs_map = e.observation == "matsmi" or r.new_cell_reward != 0 or r.revisit_penalty != 0
@@ -99,6 +103,17 @@ class World:
         self.final_pos_m = self.pos_m.copy()
         self.final_target_m = self.target_m.copy()
         self._start_features: np.ndarray | None = None  # [N, 8], set by reset()
+        self._envs = np.arange(b)  # [B] every environment's index
+        self._unfound = np.full(b, -1)  # [B] detector and detection step when nothing is found
+        self._unfound_time = np.full(b, self.max_steps)  # [B] search time if nothing is found
+        self._noise = None  # position-sensor noise, drawn ahead (rng.StepNoise)
+        if e.position_noise_m > 0:
+            # Blocks of 64 steps for a few environments (a draw's fixed cost spread wider), 16
+            # for many (fewer draws wasted on episodes that end inside a block).
+            block_steps = max(16, min(64, 1024 // b))
+            self._noise = rng.StepNoise(rng.NOISE, 2 * n, b, e.position_noise_m, block_steps)
+            self._noise.refill(self.seed, self._envs, self.episode_id, self.t)
+        self.belief = self._make_belief() if r.reward == "belief" else None
 
     # ------------------------------------------------------------------ reset
     def reset(self, seed: int | None = None, episode_ids: np.ndarray | None = None) -> np.ndarray:
@@ -145,11 +160,16 @@ class World:
         """Begin the next episode in environments ``env`` ([K] indices)."""
         ids = self.next_episode_id[env]
         self.next_episode_id[env] += self.num_envs
+        # A step's info holds episode_id, target_start_m and t themselves, not copies: they are
+        # replaced here, never written in place.
+        self.episode_id = self.episode_id.copy()
         self.episode_id[env] = ids
         start_m = target_starts(self.seed, ids, self.area_m)
         self.target_m[env] = start_m
+        self.target_start_m = self.target_start_m.copy()
         self.target_start_m[env] = start_m
         self.pos_m[env] = self._starts_m
+        self.t = self.t.copy()
         self.t[env] = 0
         self.beam_start_rad[env] = (
             2 * np.pi * rng.uniform(self.seed, ids, rng.EPISODE, 1, self.num_agents)
@@ -159,17 +179,28 @@ class World:
             mask = np.zeros(self.num_envs, dtype=bool)
             mask[env] = True
             self.map.reset(mask)
+        if self.belief is not None:
+            self.belief.reset(env)
         self._sense(env)
 
+    def _make_belief(self) -> BeliefMass:
+        """The belief reward's K futures: the scenario's own prior, drawn once from the planning
+        range of episode ids of this world's seed (never an evaluated episode)."""
+        from matsmi.sim.futures import FutureSampler
+
+        k = self.config.reward.belief_samples
+        futures = FutureSampler(self.config, chunk=min(k, 4096)).planning_sample(self.seed, k)
+        return BeliefMass(
+            futures.track_m, self.num_envs, self.area_m, self.config.env.sonar_range_m
+        )
+
     def _sense(self, env: np.ndarray | slice) -> None:
-        """Draw this step's position-sensor noise for the given environments."""
-        sigma = self.config.env.position_noise_m
-        pos = self.pos_m[env]
-        if sigma > 0:
-            noise = rng.normal(
-                self.seed, self.episode_id[env], rng.NOISE, self.t[env], 2 * self.num_agents
-            )
-            pos = pos + sigma * noise.reshape(pos.shape)
+        """Apply this step's position-sensor noise, ``position_noise_m * rng.normal(seed,
+        episode, NOISE, t, 2 N)``, in the given environments ([K] indices or a slice)."""
+        pos = self.pos_m[env]  # [K, N, 2]
+        if self._noise is not None:
+            noise_m = self._noise.at(self.seed, self._envs[env], self.episode_id[env], self.t[env])
+            pos = pos + noise_m.reshape(pos.shape)
         self.observed_m[env] = pos
 
     def _observe_started(self, env: np.ndarray) -> np.ndarray:
@@ -197,64 +228,75 @@ class World:
         actions: [B, N, 2] in [-1, 1]^2 (scaled by ``max_speed_mps``).
         Returns (obs [B, N, obs_dim], rewards [B, N], terminations [B], truncations [B], info).
         """
-        actions = self._check_actions(actions)
+        actions = self._check_actions(actions)  # [B, N, 2]
         e = self.config.env
-        t_next = self.t + 1
+        t_next = self.t + 1  # [B]
         old_target = self.target_m
-        self.target_m = self.drift.step(t_next, old_target, self.episode_id)
+        self.target_m = self.drift.step(t_next, old_target, self.episode_id)  # [B, 2]
 
-        norm = np.sqrt(np.einsum("bnk,bnk->bn", actions, actions))  # [B, N]
+        square = actions * actions
+        norm = np.sqrt(square[..., 0] + square[..., 1])  # [B, N]
         move = actions * (self._max_move_m / np.maximum(norm, 1.0))[..., None]  # [B, N, 2]
         if e.auv_in_current:
             move = move + self._current_at_auvs(old_target, t_next) * e.step_s
         proposed = self.pos_m + move
         clipped = np.minimum(np.maximum(proposed, 0.0), self.area_m)
-        wall_bump = (clipped != proposed).any(axis=2)  # [B, N]
-        cancelled = self._cancel_collisions(clipped)
-        self.pos_m = np.where(cancelled[..., None], self.pos_m, clipped)
+        bumped = clipped != proposed  # [B, N, 2]
+        wall_bump = bumped[..., 0] | bumped[..., 1]  # [B, N]
+        self.pos_m, cancelled = self._cancel_collisions(clipped)
         self.t = t_next
 
         detected_by = sonar.in_range(self.pos_m, self.target_m, e.sonar_range_m)  # [B, N]
+        belief_mass = None if self.belief is None else self._belief_step(t_next)  # [B]
         if e.sonar == "sector_scan":
             detected_by &= sonar.in_sweep(
                 self.pos_m, self.target_m, self.beam_start_rad, self._arc_rad
             )
             self.beam_start_rad = np.mod(self.beam_start_rad + self._arc_rad, 2 * np.pi)
-        found = detected_by.any(axis=1)  # [B]
-        outside = ((self.target_m < 0.0) | (self.target_m > self.area_m)).any(axis=1)
-        left_area = outside & ~found
-        terminated = found | left_area
-        truncated = (t_next >= self.max_steps) & ~terminated
+        found = detected_by @ self._any_agent  # [B]
+        off = (self.target_m < 0.0) | (self.target_m > self.area_m)  # [B, 2]
+        outside = off[:, 0] | off[:, 1]  # [B]
+        terminated = found | outside
+        # For booleans a > b is a & ~b: one operation instead of two.
+        left_area = outside > found  # the target left D unfound
+        truncated = (t_next >= self.max_steps) > terminated
 
         new_cells = revisits = None
         if self.map is not None:
             new_cells, revisits = self.map.update(self.pos_m, t_next)
-        terms = reward_terms(
-            self.config, t_next, detected_by, wall_bump, new_cells, revisits, left_area
-        )  # name -> [B, N]
-        rewards = np.add.reduce(list(terms.values()))
+        table = reward_table(
+            self.config, t_next, detected_by, wall_bump, new_cells, revisits, left_area, belief_mass
+        )  # [K, B, N], one row per term
+        rewards = np.add.reduce(table, axis=0)  # [B, N]
 
         self._sense(slice(None))
         obs = self.observe()
         done = terminated | truncated
+        if np.count_nonzero(found):
+            detector = np.where(found, detected_by.argmax(axis=1), -1)
+            detection_step = np.where(found, t_next, -1)
+            search_time = np.where(found, t_next, self.max_steps)
+        else:  # most steps: nothing found anywhere
+            detector, detection_step = self._unfound.copy(), self._unfound.copy()
+            search_time = self._unfound_time.copy()
         info: dict[str, Any] = {
             "found": found,
             "left_area": left_area,
             "detected_by": detected_by,
-            "detector": np.where(found, np.argmax(detected_by, axis=1), -1),
-            "detection_step": np.where(found, t_next, -1),
-            "search_time": np.where(found, t_next, self.max_steps),
-            "episode_id": self.episode_id.copy(),
-            "target_start_m": self.target_start_m.copy(),
-            "steps": t_next.copy(),
+            "detector": detector,
+            "detection_step": detection_step,
+            "search_time": search_time,
+            "episode_id": self.episode_id,
+            "target_start_m": self.target_start_m,
+            "steps": t_next,
             "wall_bump": wall_bump,
             "collision": cancelled,
-            "reward_terms": terms,
+            "reward_terms": dict(zip(TERMS, table, strict=True)),  # name -> [B, N]
             "final_obs": obs,
         }
         self.final_pos_m = self.pos_m
         self.final_target_m = self.target_m
-        if done.any():
+        if np.count_nonzero(done):
             self.pos_m = self.pos_m.copy()
             self.target_m = self.target_m.copy()
             started = np.flatnonzero(done)
@@ -263,32 +305,44 @@ class World:
             obs[started] = self._observe_started(started)
         return obs, rewards, terminated, truncated, info
 
+    def _belief_step(self, t_next: np.ndarray) -> np.ndarray:
+        """[B] fraction of the belief sample first detected this step (before the beam turns)."""
+        beam = self.beam_start_rad if self.config.env.sonar == "sector_scan" else None
+        return self.belief.step(t_next, self.pos_m, beam, self._arc_rad)
+
     def _check_actions(self, actions: np.ndarray) -> np.ndarray:
         actions = np.asarray(actions, dtype=np.float64)
         expected = (self.num_envs, self.num_agents, 2)
         if actions.shape != expected:
             raise ValueError(f"actions must have shape {expected}, got {actions.shape}")
-        if not np.isfinite(actions).all():
+        if np.count_nonzero(np.isfinite(actions)) != actions.size:  # cheaper than .all()
             raise ValueError("actions contain NaN or infinite values")
         return actions
 
-    def _cancel_collisions(self, proposed_m: np.ndarray) -> np.ndarray:
-        """[B, N] bool: moves cancelled so that no two AUVs end closer than min_separation_m."""
+    def _cancel_collisions(self, proposed_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Cancel the moves that would bring two AUVs closer than min_separation_m.
+
+        Returns the positions [B, N, 2] after the step (``proposed_m`` itself when nothing is
+        cancelled) and the cancelled moves [B, N] bool.
+        """
         cancelled = np.zeros(proposed_m.shape[:2], dtype=bool)
         if self._sep2 == 0.0 or self.num_agents == 1:
-            return cancelled
+            return proposed_m, cancelled
         first, second = self._pairs  # [P] agent indices of every unordered pair
+        cand = proposed_m  # [B, N, 2] positions if the moves not yet cancelled are made
         for _ in range(self.num_agents):
-            cand = np.where(cancelled[..., None], self.pos_m, proposed_m)  # [B, N, 2]
-            delta = cand[:, first] - cand[:, second]  # [B, P, 2]
-            close = np.einsum("bpk,bpk->bp", delta, delta) < self._sep2  # [B, P]
-            if not close.any():
+            # .take, not cand[:, first]: several times faster at any batch size.
+            delta = cand.take(first, axis=1) - cand.take(second, axis=1)  # [B, P, 2]
+            square = delta * delta
+            close = square[..., 0] + square[..., 1] < self._sep2  # [B, P]
+            if not np.count_nonzero(close):
                 break
-            conflict = (close.astype(np.float64) @ self._pair_incidence > 0) & ~cancelled
-            if not conflict.any():
+            conflict = (close @ self._pair_incidence) & ~cancelled  # [B, N]: in a close pair
+            if not np.count_nonzero(conflict):
                 break
             cancelled |= conflict
-        return cancelled
+            cand = np.where(cancelled[..., None], self.pos_m, proposed_m)
+        return cand, cancelled
 
     def _current_at_auvs(self, old_target_m: np.ndarray, t_next: np.ndarray) -> np.ndarray:
         """Current carrying the AUVs this step, [B, N, 2] m/s (DESIGN §2, ``auv_in_current``)."""
@@ -338,6 +392,8 @@ class World:
             state["start_features"] = self._start_features.copy()
         if self.map is not None:
             state["map"] = self.map.state_dict()
+        if self.belief is not None:
+            state["belief"] = self.belief.state_dict()
         return state
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
@@ -348,21 +404,34 @@ class World:
                 raise DataError(f"world state has {key}={state.get(key)!r}, this world {value}")
         if ("map" in state) != (self.map is not None):
             raise DataError("world state and this world disagree on having an exploration map")
+        if ("belief" in state) != (self.belief is not None):
+            raise DataError("world state and this world disagree on having a belief reward")
         for name in self._STATE:  # check before anything changes
             array_like(state, name, getattr(self, name))
         self.drift.load_state_dict(state.get("drift"))
         if self.map is not None:
             self.map.load_state_dict(state["map"])
+        if self.belief is not None:
+            self.belief.load_state_dict(state["belief"])
         load_arrays(self, state, self._STATE)
         self.seed = int(state["seed"])
         self.drift.seed = self.seed
+        if self._noise is not None:
+            self._noise.refill(self.seed, self._envs, self.episode_id, self.t)
         features = state.get("start_features")
         self._start_features = None if features is None else np.asarray(features).copy()
 
     def memory_bytes(self) -> int:
         """Bytes held in this world's arrays (state, drift windows, exploration map)."""
         total = 0
-        for holder in (self, self.drift, getattr(self.drift, "windows", None), self.map):
+        for holder in (
+            self,
+            self.drift,
+            getattr(self.drift, "windows", None),
+            self.map,
+            self.belief,
+            self._noise,
+        ):
             if holder is None:
                 continue
             for value in vars(holder).values():

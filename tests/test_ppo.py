@@ -1,0 +1,411 @@
+"""MAPPO / IPPO (matsmi.rl.ppo) and the belief reward: GAE, bootstrapping, runs, learning."""
+
+from __future__ import annotations
+
+import csv
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+import torch
+from typer.testing import CliRunner
+
+from matsmi.cli import app
+from matsmi.config import load_scenario, make_train_config
+from matsmi.errors import ConfigError
+from matsmi.rl import train as train_module
+from matsmi.rl.maddpg import NonFiniteLoss
+from matsmi.rl.ppo import PPO, gae
+from matsmi.rl.train import Trainer, train
+from matsmi.sim import sonar as sonar_module
+from matsmi.sim.futures import FutureSampler
+from matsmi.sim.rewards import BeliefMass
+from matsmi.sim.world import World
+
+TINY_PPO = {
+    "algo": "mappo",
+    "episodes": 48,
+    "num_envs": 8,
+    "rollout_steps": 8,
+    "minibatches": 2,
+    "ppo_epochs": 2,
+    "eval_every": 24,
+    "eval_episodes": 8,
+    "checkpoint_every": 12,
+    "hidden": 16,
+}
+
+
+def tiny_cfg(**overrides):
+    return make_train_config(**{**TINY_PPO, **overrides})
+
+
+def _rows(path):
+    with path.open() as fh:
+        return list(csv.DictReader(fh))
+
+
+# ------------------------------------------------------------------------------ returns
+def test_gae_against_a_hand_computed_case():
+    """Env 0 terminates at t=1, env 1 is truncated at t=1; both restart at t=2."""
+    g, lam = 0.9, 0.5
+    r = torch.tensor([[1.0, 1.0], [2.0, 2.0], [3.0, 3.0]]).unsqueeze(-1)  # [T=3, B=2, N=1]
+    v = torch.tensor([[0.5, 0.5], [0.4, 0.4], [0.2, 0.2]]).unsqueeze(-1)
+    v_next = torch.tensor([[0.4, 0.4], [9.0, 9.0], [0.7, 0.7]]).unsqueeze(-1)  # 9 = V(final)
+    terminated = torch.tensor([[0.0, 0.0], [1.0, 0.0], [0.0, 0.0]])
+    done = torch.tensor([[0.0, 0.0], [1.0, 1.0], [0.0, 0.0]])
+    adv = gae(r, v, v_next, terminated, done, g, lam)[..., 0]
+    # t = 2 (the new episodes): a one-step delta, bootstrapped from V(s_3) = 0.7
+    d2 = 3.0 + g * 0.7 - 0.2
+    # t = 1: env 0 terminated (no bootstrap), env 1 truncated (bootstraps V(final) = 9)
+    d1_term, d1_trunc = 2.0 - 0.4, 2.0 + g * 9.0 - 0.4
+    # t = 0: chains into t = 1 of the same episode, never into t = 2
+    d0 = 1.0 + g * 0.4 - 0.5
+    expected = torch.tensor(
+        [[d0 + g * lam * d1_term, d0 + g * lam * d1_trunc], [d1_term, d1_trunc], [d2, d2]]
+    )
+    torch.testing.assert_close(adv, expected)
+
+
+def test_value_target_bootstraps_through_truncation_only():
+    cfg = tiny_cfg(rollout_steps=1, num_envs=3, ppo_gamma=0.9, minibatches=1)
+    learner = PPO(cfg, num_agents=2, obs_dim=5, num_envs=3)
+    rng = np.random.default_rng(0)
+    obs = rng.random((3, 2, 5), dtype=np.float32)
+    final = rng.random((3, 2, 5), dtype=np.float32)
+    learner.act(obs)
+    rewards = np.array([[1.0, 1.0], [2.0, 2.0], [3.0, 3.0]])
+    terminated = np.array([True, False, False])
+    truncated = np.array([False, True, False])
+    learner.observe(rewards, final, terminated, terminated | truncated)
+    _, targets = learner.returns()  # [1, 3, 2]
+    with torch.no_grad():
+        v_final = learner._values(torch.from_numpy(final))  # [3, 2]
+    r = torch.from_numpy(rewards * cfg.reward_scale).float()
+    torch.testing.assert_close(targets[0, 0], r[0])  # terminated: the reward alone
+    torch.testing.assert_close(targets[0, 1], r[1] + 0.9 * v_final[1])  # truncated: bootstraps
+    torch.testing.assert_close(targets[0, 2], r[2] + 0.9 * v_final[2])  # running: bootstraps
+
+
+# ------------------------------------------------------------------------ belief reward
+def test_belief_reward_sums_to_the_detected_fraction_on_a_hand_built_case():
+    """4 futures, 3 steps, one AUV moving (500, 500) -> (500, 2500), range 100 m: future 0 is
+    met at t=1 (and again at t=2: paid once), future 1 leaves D at t=2 and is back on the AUV
+    at t=3 (removed when it left: never paid), future 2 is met at t=3, future 3 never."""
+    track = np.array(
+        [
+            [[500, 500], [500, 520], [500, 1500], [0, 0]],
+            [[900, 900], [900, 900], [-10, 500], [500, 2500]],
+            [[3000, 3000], [3000, 3000], [3000, 3000], [500, 2550]],
+            [[4000, 100], [4000, 100], [4000, 100], [4000, 100]],
+        ],
+        dtype=np.float64,
+    )  # [K=4, T+1=4, 2]
+    belief = BeliefMass(track, num_envs=1, area_m=5000.0, sonar_range_m=100.0)
+    path = [(500, 500), (500, 1500), (500, 2500)]  # the AUV after steps 1, 2, 3
+    paid = [
+        belief.step(np.array([t]), np.array([[path[t - 1]]], dtype=np.float64))[0]
+        for t in (1, 2, 3)
+    ]
+    np.testing.assert_allclose(paid, [0.25, 0.0, 0.25])
+    assert sum(paid) == pytest.approx(0.5)  # futures 0 and 2 of 4
+    np.testing.assert_array_equal(belief.alive, [[False, False, False, True]])
+    belief.reset(np.array([0]))
+    assert belief.alive.all()
+
+
+def test_world_belief_reward_sums_to_the_sample_fraction_its_paths_detect():
+    """An episode's belief term is target_reward x the fraction of the world's own K futures
+    that come within range of an AUV before leaving D, recomputed here from the AUV paths."""
+    k = 32
+    scen = load_scenario("tiny", reward="belief", belief_samples=k, max_steps=15)
+    world = World(scen, num_envs=4, seed=3)
+    world.reset()
+    rng = np.random.default_rng(0)
+    paths, paid = [], np.zeros(4)
+    for _ in range(scen.env.max_steps):  # every episode is cut at max_steps at the latest
+        _, _, terminated, truncated, info = world.step(rng.uniform(-1, 1, (4, 4, 2)))
+        paths.append(world.final_pos_m.copy())
+        paid += info["reward_terms"]["target"][:, 0]
+        if (terminated | truncated).any():
+            break
+    ended = np.flatnonzero(terminated | truncated)
+    assert ended.size
+    track = FutureSampler(scen, chunk=k).planning_sample(3, k).track_m  # [K, T+1, 2]
+    for b in ended:
+        found = 0
+        for j in range(k):
+            for t, pos in enumerate(paths, start=1):
+                if (np.linalg.norm(pos[b] - track[j, t], axis=1) <= scen.env.sonar_range_m).any():
+                    found += 1
+                    break
+                if ((track[j, t] < 0) | (track[j, t] > scen.env.area_m)).any():
+                    break
+        assert paid[b] == pytest.approx(scen.reward.target_reward * found / k)
+    assert paid[ended].max() > 0
+
+
+@pytest.mark.parametrize("sonar", ["disk", "sector_scan"])
+def test_belief_futures_are_detected_exactly_when_the_world_detects_the_same_track(sonar):
+    """With env b's own target track as future b, future b leaves env b's mask at the very step
+    env b's episode terminates (found or left D), and never in a truncated one."""
+    scen = load_scenario("tiny", sonar=sonar, max_steps=40, target_speed=2.0)
+    b = 16
+    world = World(scen, num_envs=b, seed=5)
+    world.reset()
+    track = FutureSampler(scen, chunk=b).sample(5, world.episode_id.copy()).track_m
+    belief = BeliefMass(track, b, scen.env.area_m, scen.env.sonar_range_m)
+    arc = sonar_module.sweep_arc_rad(scen.env) if sonar == "sector_scan" else sonar_module.TWO_PI
+    own = np.arange(b)
+    ended = np.zeros(b, dtype=bool)
+    rng = np.random.default_rng(1)
+    for t in range(1, scen.env.max_steps + 1):
+        beam = world.beam_start_rad.copy()
+        _, _, terminated, truncated, _ = world.step(rng.uniform(-1, 1, (b, 4, 2)))
+        before = belief.alive[own, own].copy()
+        belief.step(np.full(b, t), world.final_pos_m, beam, arc)
+        flipped = before & ~belief.alive[own, own]
+        live = ~ended
+        np.testing.assert_array_equal(flipped[live], terminated[live])
+        ended |= terminated | truncated
+    assert ended.all() and (~belief.alive[own, own]).sum() >= 4
+
+
+def test_belief_reward_resumes_from_the_world_state():
+    scen = load_scenario("tiny", reward="belief", belief_samples=16)
+    a, b = World(scen, num_envs=3, seed=1), World(scen, num_envs=3, seed=1)
+    a.reset()
+    b.reset()
+    act = np.full((3, 4, 2), 0.5)
+    for _ in range(5):
+        a.step(act)
+    b.load_state_dict(a.state_dict())
+    ra, rb = a.step(act)[1], b.step(act)[1]
+    np.testing.assert_array_equal(ra, rb)
+    with pytest.raises(ConfigError, match=r"reward='bayes' is not allowed: must be one of paper"):
+        load_scenario("tiny", reward="bayes")
+
+
+# --------------------------------------------------------------------------------- runs
+def test_tiny_mappo_and_ippo_train_and_evaluate_through_the_cli(tmp_path):
+    runner = CliRunner()
+    for algo in ("mappo", "ippo"):
+        run = tmp_path / algo
+        sets = [f"--train-set={k}={v}" for k, v in TINY_PPO.items() if k != "algo"]
+        result = runner.invoke(
+            app,
+            ["train", "--algo", algo, "--scenario", "tiny", "--run-dir", str(run), *sets],
+        )
+        assert result.exit_code == 0, result.output
+        assert f"trained {algo} for 48 episodes" in result.output
+        rows = _rows(run / "metrics.csv")
+        assert [int(r["episode"]) for r in rows] == list(range(1, 49))
+        assert float(rows[0]["noise_std"]) == pytest.approx(0.5)  # the initial action std
+        for name in ("config.yaml", "checkpoint.pt", "policy.pt", "evals.csv"):
+            assert (run / name).is_file()
+        tb = list((run / "tb").iterdir())
+        assert any(p.name.startswith("events.out.tfevents") for p in tb)
+        result = runner.invoke(
+            app,
+            ["evaluate", "--policy", str(run), "--scenario", "tiny", "--episodes", "8"],
+        )
+        assert result.exit_code == 0, result.output
+        assert f"{algo} ({algo})" in result.output
+
+
+def test_a_ppo_policy_acts_with_its_deterministic_mean(tmp_path):
+    from matsmi.rl.policy import load_policy
+
+    run = tmp_path / "run"
+    trainer = train(tiny_cfg(episodes=16), load_scenario("tiny"), run, progress=False)
+    policy = load_policy(str(run), load_scenario("tiny"))
+    obs = trainer.world.reset(5)
+    with torch.no_grad():
+        mean = trainer.learner.actor.mean(torch.from_numpy(obs).transpose(0, 1))
+    np.testing.assert_allclose(policy.act(obs), mean.clamp(-1, 1).transpose(0, 1).numpy())
+
+
+def test_same_seed_same_metrics_twice(tmp_path):
+    scen = load_scenario("tiny")
+    a = train(tiny_cfg(episodes=24), scen, tmp_path / "a", progress=False)
+    b = train(tiny_cfg(episodes=24), scen, tmp_path / "b", progress=False)
+    assert a.updates == b.updates > 0
+    assert _rows(tmp_path / "a" / "metrics.csv") == _rows(tmp_path / "b" / "metrics.csv")
+    for p, q in zip(a.learner.actor.parameters(), b.learner.actor.parameters(), strict=True):
+        torch.testing.assert_close(p, q, rtol=0, atol=0)
+    train(tiny_cfg(episodes=24, seed=1), scen, tmp_path / "c", progress=False)
+    assert _rows(tmp_path / "c" / "metrics.csv") != _rows(tmp_path / "a" / "metrics.csv")
+
+
+class _Killed(Exception):
+    """Stands for a SIGKILL: the run stops between two steps, its files as they are."""
+
+
+def test_resume_after_a_kill_continues_exactly(tmp_path, monkeypatch):
+    scen = load_scenario("tiny", reward="belief", belief_samples=16)
+    full = tmp_path / "full"
+    train(tiny_cfg(), scen, full, progress=False)
+    killed = tmp_path / "killed"
+    original = Trainer.step
+
+    def step_then_die(self, on_episode):
+        original(self, on_episode)
+        if self.saved_episode >= 12 and self.episode >= self.saved_episode + 5:
+            raise _Killed  # some episodes past a checkpoint, before the next one
+
+    monkeypatch.setattr(Trainer, "step", step_then_die)
+    with pytest.raises(_Killed):
+        train(tiny_cfg(), scen, killed, progress=False)
+    assert 12 <= len(_rows(killed / "metrics.csv")) < 48
+    monkeypatch.setattr(Trainer, "step", original)
+    trainer = train(tiny_cfg(), scen, killed, resume=True, progress=False)
+    assert trainer.episode == 48
+    assert _rows(killed / "metrics.csv") == _rows(full / "metrics.csv")
+    assert _rows(killed / "evals.csv") == _rows(full / "evals.csv")
+
+
+@pytest.mark.slow
+def test_resume_after_sigkill_continues_exactly(tmp_path):
+    """A real SIGKILL of a ``matsmi train --algo mappo`` process, then ``--resume`` (slow: two
+    process starts; the in-process kill above covers the default suite)."""
+    values = {**TINY_PPO, "episodes": 240, "eval_every": 80}
+    full = tmp_path / "full"
+    train(make_train_config(**values), load_scenario("tiny"), full, progress=False)
+    killed = tmp_path / "killed"
+    sets = [f"--train-set={k}={v}" for k, v in values.items() if k not in ("algo", "episodes")]
+    cmd = [sys.executable, "-m", "matsmi", "train", "--algo", "mappo", "--scenario", "tiny"]
+    cmd += ["--episodes", "240", "--run-dir", str(killed), *sets]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    while time.time() < deadline:  # wait for a checkpoint and some episodes past it
+        rows = _rows(killed / "metrics.csv") if (killed / "metrics.csv").exists() else []
+        if (killed / "checkpoint.pt").exists() and len(rows) >= 60:
+            break
+        time.sleep(0.02)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert len(_rows(killed / "metrics.csv")) < 240, "the run finished before it could be killed"
+    proc = subprocess.run([*cmd, "--resume"], capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    assert _rows(killed / "metrics.csv") == _rows(full / "metrics.csv")
+    assert _rows(killed / "evals.csv") == _rows(full / "evals.csv")
+
+
+def test_a_non_finite_loss_stops_cleanly_with_the_last_good_checkpoint_intact(
+    tmp_path, monkeypatch
+):
+    run = tmp_path / "run"
+    original = PPO.observe
+    calls = {"n": 0}
+
+    def poisoned(self, rewards, *args):
+        calls["n"] += 1
+        if calls["n"] > 40:  # after the first checkpoints, a reward becomes NaN
+            rewards = rewards.copy()
+            rewards[0, 0] = np.nan
+        original(self, rewards, *args)
+
+    monkeypatch.setattr(PPO, "observe", poisoned)
+    sets = [f"--train-set={k}={v}" for k, v in TINY_PPO.items() if k != "algo"]
+    args = ["train", "--algo", "mappo", "--scenario", "tiny", "--run-dir", str(run), *sets]
+    result = CliRunner().invoke(app, args)
+    assert isinstance(result.exception, ConfigError)
+    assert "the PPO loss is nan: training stopped; the last good checkpoint in" in str(
+        result.exception
+    )
+    state = torch.load(run / "checkpoint.pt", weights_only=True)
+    assert 0 < state["episode"] < 48
+    assert all(torch.isfinite(v).all() for v in state["learner"]["actor"].values())
+    assert len(_rows(run / "metrics.csv")) >= state["episode"]
+    monkeypatch.setattr(PPO, "observe", original)
+    result = CliRunner().invoke(app, [*args, "--resume"])  # the checkpoint resumes
+    assert result.exit_code == 0, result.output
+    assert [int(r["episode"]) for r in _rows(run / "metrics.csv")] == list(range(1, 49))
+    with pytest.raises(NonFiniteLoss):
+        learner = PPO(tiny_cfg(rollout_steps=1, num_envs=1, minibatches=1), 2, 3, 1)
+        learner.act(np.zeros((1, 2, 3), dtype=np.float32))
+        learner.observe(
+            np.full((1, 2), np.inf), np.zeros((1, 2, 3), np.float32), np.zeros(1), np.zeros(1)
+        )
+        learner.update()
+
+
+def test_a_run_made_before_the_ppo_keys_existed_still_resumes(tmp_path):
+    """Its config.yaml lacks the PPO keys: it ran with their defaults, so nothing differs."""
+    import dataclasses
+
+    import yaml
+
+    from matsmi.rl.train import ResumeError
+
+    scen = load_scenario("tiny")
+    cfg = make_train_config(
+        algo="maddpg", episodes=8, num_envs=4, eval_every=8, eval_episodes=4, hidden=8
+    )
+    run = tmp_path / "run"
+    train(cfg, scen, run, progress=False)
+    doc = yaml.safe_load((run / "config.yaml").read_text())
+    for key in ("ppo_gamma", "rollout_steps", "device"):
+        del doc["train"][key]
+    (run / "config.yaml").write_text(yaml.safe_dump(doc, sort_keys=False))
+    assert train(cfg, scen, run, resume=True, progress=False).episode == 8
+    with pytest.raises(ResumeError, match=r"train\.rollout_steps: run has 64, now 32"):
+        train(dataclasses.replace(cfg, rollout_steps=32), scen, run, resume=True, progress=False)
+
+
+def test_bad_ppo_values():
+    with pytest.raises(ConfigError, match=r"ppo_gamma=1\.0 is not allowed: must be in \[0, 1\)"):
+        make_train_config(algo="mappo", ppo_gamma=1.0)
+    with pytest.raises(
+        ConfigError, match=r"device='cuda' is not allowed: only mappo and ippo run on cuda"
+    ):
+        make_train_config(algo="maddpg", device="cuda")
+    with pytest.raises(ConfigError, match=r"minibatches=0 is not allowed"):
+        make_train_config(algo="mappo", minibatches=0)
+    if not torch.cuda.is_available():
+        with pytest.raises(ConfigError, match=r"device='cuda' is not available"):
+            PPO(make_train_config(algo="mappo", device="cuda"), 4, 8, 2)
+
+
+# ------------------------------------------------------------------------------ learning
+def test_a_short_training_on_an_easy_scenario_beats_its_untrained_start(tmp_path):
+    """A 6 km square, a slow target, a 1.2 km sonar, AUVs from the corners: standing still
+    (the untrained mean action is ~0) finds only targets that start near a corner; a policy
+    that moves finds far more. The same fixed evaluation set (200 episodes) scores both."""
+    scen = load_scenario("tiny", sonar_range_m=1200.0, target_speed=0.1, max_steps=30)
+    cfg = tiny_cfg(
+        episodes=600,
+        num_envs=64,
+        rollout_steps=16,
+        minibatches=4,
+        ppo_epochs=4,
+        hidden=32,
+        ppo_lr=1e-3,
+        eval_every=600,
+        eval_episodes=200,
+        checkpoint_every=600,
+    )
+    untrained = Trainer(cfg, scen, tmp_path / "unused").evaluate()["assr"]
+    train(cfg, scen, tmp_path / "run", progress=False)
+    trained = float(_rows(tmp_path / "run" / "evals.csv")[-1]["assr"])
+    assert trained >= untrained + 0.25, (untrained, trained)  # measured: 0.155 -> 0.73
+
+
+def test_checkpoints_wait_for_the_rollout_boundary(tmp_path, monkeypatch):
+    saved = []
+    original = Trainer.save_checkpoint
+
+    def record(self):
+        saved.append((self.episode, self.algo.at_boundary()))
+        original(self)
+
+    monkeypatch.setattr(Trainer, "save_checkpoint", record)
+    train(tiny_cfg(), load_scenario("tiny"), tmp_path / "run", progress=False)
+    assert saved[-1][0] == 48
+    assert all(boundary for _, boundary in saved[:-1]) and len(saved) > 2
+    keys = set(torch.load(tmp_path / "run" / "checkpoint.pt", weights_only=True))
+    assert keys >= train_module.CHECKPOINT_KEYS | {"learner", "updates"}
