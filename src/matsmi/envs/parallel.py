@@ -57,6 +57,7 @@ class SearchParallelEnv(ParallelEnv):
         self._seeded = False
         self._history: list[tuple[np.ndarray, np.ndarray]] = []
         self._found_at: np.ndarray | None = None
+        self._term_keys = tuple(f"reward_{t}" for t in TERMS)  # info keys of the reward terms
 
     def observation_space(self, agent: str) -> spaces.Box:
         return self._obs_spaces[agent]
@@ -102,41 +103,46 @@ class SearchParallelEnv(ParallelEnv):
     def step(self, actions: dict[str, Any]):
         if not self.agents:
             raise RuntimeError("step() called on a finished episode: call reset() first")
-        missing = [a for a in self.agents if a not in actions]
-        if missing:
-            raise ValueError(f"actions missing for agents {missing}")
-        batch = np.stack([np.asarray(actions[a], dtype=np.float64) for a in self.agents])[None]
+        agents = self.agents
+        try:
+            batch = np.array([actions[a] for a in agents], dtype=np.float64)[None]  # [1, N, 2]
+        except KeyError:
+            missing = [a for a in agents if a not in actions]
+            raise ValueError(f"actions missing for agents {missing}") from None
         obs, rewards, terminated, truncated, info = self.world.step(batch)
-        done = bool(terminated[0] or truncated[0])
-        self._history.append(
-            (self.world.final_pos_m[0].copy(), self.world.final_target_m[0].copy())
-        )
-        if info["found"][0]:
-            self._found_at = self.world.final_target_m[0].copy()
+        ended, cut = bool(terminated[0]), bool(truncated[0])
+        done = ended or cut
+        found = bool(info["found"][0])
+        if self.render_mode is not None:  # the path so far, for render()
+            self._history.append(
+                (self.world.final_pos_m[0].copy(), self.world.final_target_m[0].copy())
+            )
+            if found:
+                self._found_at = self.world.final_target_m[0].copy()
         self._obs = info["final_obs"] if done else obs
         self._next_obs = obs if done else None
-        agents = self.agents
-        observations = {a: self._obs[0, i] for i, a in enumerate(agents)}
-        reward = {a: float(rewards[0, i]) for i, a in enumerate(agents)}
-        terminations = {a: bool(terminated[0]) for a in agents}
-        truncations = {a: bool(truncated[0]) for a in agents}
+        # Python values from whole rows (.tolist()), not element by element: the dicts are most
+        # of this adapter's cost per step.
+        observations = dict(zip(agents, self._obs[0], strict=True))
+        reward = dict(zip(agents, rewards[0].tolist(), strict=True))
         shared = {
-            "found": bool(info["found"][0]),
+            "found": found,
             "left_area": bool(info["left_area"][0]),
             "detection_step": int(info["detection_step"][0]),
             "search_time": int(info["search_time"][0]),
             "episode_id": int(info["episode_id"][0]),
             "steps": int(info["steps"][0]),
         }
-        infos = {
-            a: {
-                **shared,
-                "wall_bump": bool(info["wall_bump"][0, i]),
-                "collision": bool(info["collision"][0, i]),
-                **{f"reward_{t}": float(info["reward_terms"][t][0, i]) for t in TERMS},
-            }
-            for i, a in enumerate(agents)
-        }
+        terms = zip(*(info["reward_terms"][t][0].tolist() for t in TERMS), strict=True)  # N x [K]
+        bumps, hits = info["wall_bump"][0].tolist(), info["collision"][0].tolist()
+        infos = {}
+        for a, bump, hit, paid in zip(agents, bumps, hits, terms, strict=True):
+            infos[a] = agent_info = shared.copy()
+            agent_info["wall_bump"] = bump
+            agent_info["collision"] = hit
+            agent_info.update(zip(self._term_keys, paid, strict=True))
+        terminations = dict.fromkeys(agents, ended)
+        truncations = dict.fromkeys(agents, cut)
         if done:
             self.agents = []
         return observations, reward, terminations, truncations, infos

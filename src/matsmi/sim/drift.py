@@ -192,7 +192,10 @@ class _Stateful:
 def _rotate(vec_m: np.ndarray, cos: np.ndarray, sin: np.ndarray) -> np.ndarray:
     """Rotate [K, 2] vectors by per-row angles given as cos/sin [K]."""
     x, y = vec_m[:, 0], vec_m[:, 1]
-    return np.stack([cos * x - sin * y, sin * x + cos * y], axis=1)
+    out = np.empty(vec_m.shape)  # [K, 2]; writing both columns beats np.stack (a hot line)
+    np.subtract(cos * x, sin * y, out=out[:, 0])
+    np.add(sin * x, cos * y, out=out[:, 1])
+    return out
 
 
 class LibraryDrift(_Stateful):

@@ -173,7 +173,7 @@ def _pair_geometry(pos_t: np.ndarray, agent_t: np.ndarray, others: np.ndarray, c
     alpha0 = 2 u0.g - |g|^2 with u0 = centre of i's own cell - p_i; the unit axis is for lines.
     """
     u0 = (agent_t + 0.5) * cell_m - pos_t  # [2, N_i, B]
-    g = (pos_t[:, others] - pos_t[:, None])[:, :, None]  # [2, N - 1, 1, N_i, B]
+    g = (pos_t.take(others, axis=1) - pos_t[:, None])[:, :, None]  # [2, N - 1, 1, N_i, B]
     alpha0 = g[0] * (2.0 * u0[0] - g[0]) + g[1] * (2.0 * u0[1] - g[1])
     g *= 2.0 * cell_m
     return g[0], g[1], alpha0
@@ -223,16 +223,45 @@ class ExplorationMap:
         self.sonar_range_m = float(sonar_range_m)
         self._range2_m2 = self.sonar_range_m**2
         self._comm2_m2 = None if cfg.comm_range_m is None else float(cfg.comm_range_m) ** 2
-        reach = sonar_reach(self.sonar_range_m, self.cell_m)
-        self._reach = np.arange(-reach, reach + 1)[:, None, None]  # [2h+1, 1, 1] cell offsets
+        self._build_sonar_tables(sonar_reach(self.sonar_range_m, self.cell_m))
         b, n, c = self.num_envs, self.num_agents, self.num_cells
         self._last = np.full((b, c), NEVER, dtype=np.int32)  # the shared, true team map
         self._count = np.zeros((b, c), dtype=np.int32)
         if self._comm2_m2 is not None:
             self._key = np.full((b, n, c), NEVER_KEY, dtype=np.int64)  # each agent's own map
+        # AUVs exploring each cell this step, zero between steps: counting into a kept buffer
+        # beats a bincount of B * C fresh bins (3x at 1 024 environments).
+        self._explorers = np.zeros(b * c, dtype=np.intp)
+        # [N + 1] a cell's credit to each of its k explorers, 1 / k, indexed by k (k = 0 unused)
+        self._share = np.concatenate([[np.inf], 1.0 / np.arange(1, n + 1)])
         self._build_view_tables()
 
     # ----------------------------------------------------------------- tables
+    def _build_sonar_tables(self, reach: int) -> None:
+        """Per-axis tables of the cells a sonar can explore, built once (``_sonar_cells``).
+
+        Along either axis (the grid is square), the candidate cells of an AUV in cell a are
+        a - h .. a + h; entry ``a + k`` of ``_line_centre_m`` is the centre of cell a - h + k,
+        k = 0..2h, or inf off the grid (never in range). ``_candidate_base`` [S, B, 1] holds,
+        for each of the S = (2h + 1)^2 candidates, its offset from the AUV's cell in the raveled
+        [B, C] map, environment included.
+        """
+        b, n, side = self.num_envs, self.num_agents, 2 * reach + 1
+        self._stencil = np.arange(side)[:, None, None, None]  # [2h+1, 1, 1, 1]
+        line = np.arange(-reach, self.nx + reach)  # [nx + 2h] cell along an axis
+        centre_m = (line + 0.5) * self.cell_m
+        centre_m[(line < 0) | (line >= self.nx)] = np.inf
+        self._line_centre_m = centre_m
+        offset = np.arange(-reach, reach + 1)
+        stencil_flat = offset[:, None] * self.nx + offset  # [2h+1 (y), 2h+1 (x)]
+        env_first = np.arange(b) * self.num_cells  # [B] where each map starts
+        self._candidate_base = stencil_flat.reshape(-1, 1, 1) + env_first[:, None]  # [S, B, 1]
+        # Flat candidate k = (s, env, agent) belongs to env_agent = k % (B N), in env_of[it].
+        self._candidate_env_agent = np.arange(side * side * b * n) % (b * n)  # [S B N]
+        self._env_of = np.arange(b * n) // n  # [B N]
+        self._flat_stride = np.array([1, self.nx])  # [2]: (ix, iy) . this = flat index
+        self._max_cell = np.array([self.nx - 1, self.ny - 1])  # [2]
+
     def _build_view_tables(self) -> None:
         """Index tables for the features, built once.
 
@@ -261,6 +290,15 @@ class ExplorationMap:
         ray_flat = k[:, None] * (RAY_STEPS[:, 1] * self.nx + RAY_STEPS[:, 0])  # [l, 8]
         self._ray_flat = ray_flat[:, :, None, None]  # [l, 8, 1, 1] offsets in a plane
         self._ray_k = k.astype(np.int32)[:, None, None, None]  # [l, 1, 1, 1]
+        # Cells from the agent's cell to the edge a ray heads for, per axis: the agent's index
+        # heading down the axis, n - 1 minus it heading up, l along the other axis (the ray
+        # cannot leave the grid within l). Rows of _room [5, N, B]: ax, ay, nx - 1 - ax,
+        # ny - 1 - ay, l; ray d reads rows _room_x[d] and _room_y[d].
+        self._room = np.empty((5, n, b), dtype=np.int64)
+        self._room[4] = lm
+        self._room_last = np.array([self.nx - 1, self.ny - 1])[:, None, None]  # [2, 1, 1]
+        self._room_x = np.select([RAY_STEPS[:, 0] < 0, RAY_STEPS[:, 0] > 0], [0, 2], 4)  # [8]
+        self._room_y = np.select([RAY_STEPS[:, 1] < 0, RAY_STEPS[:, 1] > 0], [1, 3], 4)  # [8]
         others = [[j for j in range(n) if j != i] for i in range(n)]
         self._others = np.array(others, dtype=np.intp).reshape(n, n - 1).T  # [N - 1, N]
         self._sector_order, self._sector_starts, sizes = sector_groups(lm)
@@ -319,7 +357,8 @@ class ExplorationMap:
 
     def _steps(self, t: np.ndarray) -> np.ndarray:
         """The step per environment as int64 [B] (a scalar is broadcast)."""
-        return np.broadcast_to(np.asarray(t, dtype=np.int64), (self.num_envs,))
+        t = np.asarray(t, dtype=np.int64)
+        return t if t.shape == (self.num_envs,) else np.broadcast_to(t, (self.num_envs,))
 
     def _check_pos(self, pos_m: np.ndarray) -> np.ndarray:
         """Positions as float64 [B, N, 2], or a ValueError naming the expected shape."""
@@ -333,31 +372,29 @@ class ExplorationMap:
 
     def agent_cells(self, pos_m: np.ndarray) -> np.ndarray:
         """[B, N, 2] int64 (ix, iy) of each AUV's cell: floor(pos / cell) clipped into the grid."""
-        cell = np.floor(pos_m / self.cell_m).astype(np.int64)
-        np.clip(cell[..., 0], 0, self.nx - 1, out=cell[..., 0])
-        np.clip(cell[..., 1], 0, self.ny - 1, out=cell[..., 1])
-        return cell
+        # Truncation equals floor for pos >= 0, and sends every pos < 0 to a cell <= 0 as floor
+        # does, so after the clip no floor is needed.
+        cell = (pos_m / self.cell_m).astype(np.int64)
+        return np.minimum(np.maximum(cell, 0), self._max_cell)
 
     # ----------------------------------------------------------------- update
     def _sonar_cells(self, pos_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Cells each AUV explores: flat indices [S, B, N] and a hit mask [S, B, N].
+        """Cells each AUV explores: indices into the raveled [B, C] map [S, B, N] (meaningful
+        where they hit) and a hit mask [S, B, N].
 
         Hit = inside the grid and centre within range (squared distances, inclusive), over the
         S = (2 h + 1)^2 candidate cells around the AUV's cell. Squared distances are separable,
         dx^2 + dy^2, so each axis is done once on [2h+1, B, N] and the square is one broadcast
-        add; a candidate column or row off the grid gets dx^2 = inf and never hits.
+        add; a candidate column or row off the grid gets dx^2 = inf and never hits. Both axes
+        are read from the line table at once (``_build_sonar_tables``).
         """
         agent = self.agent_cells(pos_m)  # [B, N, 2]
-        ix = agent[..., 0] + self._reach  # [2h+1, B, N]
-        iy = agent[..., 1] + self._reach
-        dx2 = ((ix + 0.5) * self.cell_m - pos_m[..., 0]) ** 2
-        dy2 = ((iy + 0.5) * self.cell_m - pos_m[..., 1]) ** 2
-        dx2[(ix < 0) | (ix >= self.nx)] = np.inf
-        dy2[(iy < 0) | (iy >= self.ny)] = np.inf
-        hit = dy2[:, None] + dx2 <= self._range2_m2  # [2h+1 (y), 2h+1 (x), B, N]
-        flat = np.clip(iy, 0, self.ny - 1)[:, None] * self.nx + np.clip(ix, 0, self.nx - 1)
-        s = hit.shape[0] * hit.shape[1]
-        return flat.reshape(s, *flat.shape[2:]), hit.reshape(s, *hit.shape[2:])
+        gap_m = self._line_centre_m[agent + self._stencil] - pos_m  # [2h+1, B, N, 2]
+        gap2 = gap_m * gap_m
+        hit = gap2[:, None, ..., 1] + gap2[None, :, ..., 0] <= self._range2_m2
+        s = hit.shape[0] * hit.shape[1]  # hit [2h+1 (y), 2h+1 (x), B, N]
+        cells = agent @ self._flat_stride + self._candidate_base  # [S, B, N]
+        return cells, hit.reshape(s, *hit.shape[2:])
 
     def _record(
         self, last: np.ndarray, count: np.ndarray, idx: np.ndarray, t_idx: np.ndarray
@@ -368,7 +405,7 @@ class ExplorationMap:
         several AUVs) read the same old value and write the same new one: one increment per step.
         """
         remembered = last[idx] > t_idx - self.memory_steps
-        count[idx] = np.where(remembered, count[idx] + 1, 1)
+        count[idx] = count[idx] * remembered + 1  # one more if remembered, else a first
         last[idx] = t_idx
         return remembered
 
@@ -380,19 +417,20 @@ class ExplorationMap:
         pos_m = self._check_pos(pos_m)
         t = self._steps(t)
         b, n, c = self.num_envs, self.num_agents, self.num_cells
-        flat, hit = self._sonar_cells(pos_m)  # [S, B, N]
-        where = np.flatnonzero(hit)  # [H] explorations (stencil cell, env, agent) this step
-        env_agent = where % (b * n)  # [H] flat (env, agent) index
-        env = env_agent // n
-        cell = flat.reshape(-1)[where]  # [H] cell index in its map
-        shared = cell + env * c  # [H] into the raveled [B, C]
-        explorers = np.bincount(shared, minlength=b * c)[shared]  # [H] AUVs on that cell
-        share = 1.0 / explorers
+        cells, hit = self._sonar_cells(pos_m)  # [S, B, N]
+        where = hit.reshape(-1).nonzero()[0]  # [H] explorations (stencil cell, env, agent)
+        env_agent = self._candidate_env_agent[where]  # [H] flat (env, agent) index
+        env = self._env_of[env_agent]  # [H]
+        shared = cells.reshape(-1)[where]  # [H] into the raveled [B, C]
+        np.add.at(self._explorers, shared, 1)
+        share = self._share[self._explorers[shared]]  # [H] 1 / (AUVs on that cell)
+        self._explorers[shared] = 0
         remembered = self._record(self._last.reshape(-1), self._count.reshape(-1), shared, t[env])
-        new = np.bincount(env_agent, weights=share * ~remembered, minlength=b * n)
-        revisited = np.bincount(env_agent, weights=share * remembered, minlength=b * n)
+        # One weighted count for both: bins [0, B N) new cells, [B N, 2 B N) revisits.
+        credit = np.bincount(env_agent + remembered * (b * n), weights=share, minlength=2 * b * n)
+        new, revisited = credit[: b * n], credit[b * n :]
         if self._comm2_m2 is not None:
-            own = cell + env_agent * c  # [H] into the raveled [B, N, C]
+            own = shared + (env_agent - env) * c  # [H] into the raveled [B, N, C]
             self._record_packed(own, t[env])
             self._merge_neighbours(pos_m)
         return new.reshape(b, n), revisited.reshape(b, n)
@@ -492,9 +530,11 @@ class ExplorationMap:
         ax, ay = agent_t  # [N, B]
         base = (self._plane.T * ny + ay) * nx + ax  # [N, B]
         idx = np.add(base, self._ray_flat, out=self._ray_idx)  # [l, 8, N, B]
-        seen = np.take(self._rem.reshape(-1), idx, mode="clip", out=self._ray_seen)
-        room_x = np.take(np.stack([ax, np.full_like(ax, lm), nx - 1 - ax]), RAY_STEPS[:, 0] + 1, 0)
-        room_y = np.take(np.stack([ay, np.full_like(ay, lm), ny - 1 - ay]), RAY_STEPS[:, 1] + 1, 0)
+        seen = self._rem.reshape(-1).take(idx, mode="clip", out=self._ray_seen)
+        room = self._room  # [5, N, B], rows as in _build_view_tables
+        room[:2] = agent_t
+        np.subtract(self._room_last, agent_t, out=room[2:4])
+        room_x, room_y = room.take(self._room_x, axis=0), room.take(self._room_y, axis=0)
         lower = np.minimum(room_x, room_y) + 1.0  # [8, N, B]: off the grid from k = lower on
         k = self._ray_k
         if pair is not None:
@@ -503,9 +543,9 @@ class ExplorationMap:
             beta = np.concatenate([gx, gx + gy, gy, gy - gx], axis=1)  # [N - 1, 4, N_i, B]
             lo, hi = _claimed_half_lines(alpha0, beta)  # [4, N, B]
             lower = np.minimum(lower, np.concatenate([lo, -hi]))  # claimed from k on
-            upper = np.clip(np.concatenate([hi, -lo]), 0, lm + 1).astype(np.int32)
+            upper = np.minimum(np.maximum(np.concatenate([hi, -lo]), 0), lm + 1).astype(np.int32)
             seen |= np.less_equal(k, upper, out=self._ray_claimed)  # claimed up to k
-        lower = np.clip(lower, 0, lm + 1).astype(np.int32)
+        lower = np.minimum(np.maximum(lower, 0), lm + 1).astype(np.int32)
         seen |= np.greater_equal(k, lower, out=self._ray_claimed)
         counts = seen.sum(axis=0, dtype=np.uint8 if lm < 256 else np.int64)  # [8, N, B]
         means = counts.astype(np.float32) / np.float32(lm)
@@ -524,9 +564,9 @@ class ExplorationMap:
             lo = np.clip(lo, -lm - 1, lm + 1) + (lm + 1)
             hi = np.clip(hi, -lm - 1, lm + 1) + (lm + 1)
             code = (lo * (side + 2) + hi).astype(np.intp).transpose(1, 2, 0)  # [N, B, rows]
-            seen |= np.take(self._claim_rows, code, axis=0)  # [N, B, rows, cols]
+            seen |= self._claim_rows.take(code, axis=0)  # [N, B, rows, cols]
         explored = seen.reshape(n * b, side * side).view(np.uint8)
-        grouped = np.take(explored, self._sector_order, axis=1)  # [N B, cells by sector]
+        grouped = explored.take(self._sector_order, axis=1)  # [N B, cells by sector]
         counts = np.add.reduceat(grouped, self._sector_starts, axis=1, dtype=np.int32)  # [N B, 8]
         means = (counts.astype(np.float32) / self._sector_sizes).reshape(n, b, NUM_DIRECTIONS)
         return np.ascontiguousarray(means.transpose(1, 0, 2))  # [B, N, 8]

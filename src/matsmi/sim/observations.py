@@ -43,7 +43,7 @@ class ObservationBuilder:
         """observed_m [B, N, 2], t [B], features [B, N, 8] or None -> [B, N, obs_dim] float32."""
         b, n, _ = observed_m.shape
         unit = np.minimum(np.maximum(observed_m * (1.0 / self.area_m), 0.0), 1.0)
-        coords = unit[:, self.order]  # [B, N, N, 2]
+        coords = unit.take(self.order, axis=1)  # [B, N, N, 2] (faster than unit[:, order])
         parts = [coords.reshape(b, n, self.coord_dim)]
         if self.with_features:
             parts.append(features)

@@ -6,16 +6,24 @@ target start, drift window and noise under different policies. Paired comparison
 (the same episodes for every policy at a given seed) need each episode's randomness to depend
 only on its id. Hashing the counters with SplitMix64 gives that, vectorised over environments,
 and makes episode k identical whatever the batch size.
+
+Because a draw depends only on its counters, draws can be made before they are needed: the
+per-step position noise is drawn a block of steps ahead (:class:`StepNoise`), the same numbers
+with a fraction of the calls.
 """
 
 from __future__ import annotations
+
+import functools
 
 import numpy as np
 
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 _MUL1 = np.uint64(0xBF58476D1CE4E5B9)
 _MUL2 = np.uint64(0x94D049BB133111EB)
+_SHIFTS = (np.uint64(30), np.uint64(27), np.uint64(31))
 _TO_UNIT = 2.0**-53
+_BITS_53 = np.uint64(11)
 
 # Streams: one per kind of draw, so adding draws of one kind never shifts another.
 EPISODE = 1  # target start, drift window, rotation, sonar phase: drawn once at reset
@@ -24,39 +32,100 @@ DRIFT = 3  # drift noise (Ornstein-Uhlenbeck, random walk), drawn every step
 
 
 def _mix(x: np.ndarray) -> np.ndarray:
-    """SplitMix64 finaliser on uint64 arrays (wrapping arithmetic)."""
+    """SplitMix64 finaliser on uint64 arrays (wrapping arithmetic), in place on one copy."""
     z = x + _GOLDEN
-    z = (z ^ (z >> np.uint64(30))) * _MUL1
-    z = (z ^ (z >> np.uint64(27))) * _MUL2
-    return z ^ (z >> np.uint64(31))
+    z ^= z >> _SHIFTS[0]
+    z *= _MUL1
+    z ^= z >> _SHIFTS[1]
+    z *= _MUL2
+    z ^= z >> _SHIFTS[2]
+    return z
 
 
 def _keys(seed: int, episode_ids: np.ndarray, stream: int, steps: np.ndarray | int) -> np.ndarray:
-    """One 64-bit key per row: the counters spread by odd multipliers, then mixed."""
+    """One 64-bit key per row: the counters spread by odd multipliers, then mixed.
+
+    ``episode_ids`` and ``steps`` broadcast together: [K] and [K] (or a scalar step) give [K]
+    keys, [K, 1] and [K, W] give [K, W].
+    """
     base = np.uint64(((seed * 0x2545F4914F6CDD1D) ^ (stream << 56)) & 0xFFFFFFFFFFFFFFFF)
     ep = np.asarray(episode_ids, dtype=np.uint64) * _MUL1
     st = np.asarray(steps, dtype=np.uint64) * _MUL2
-    return _mix(ep ^ st ^ base)  # [K]
+    return _mix(ep ^ st ^ base)  # [K] or [K, W]
+
+
+@functools.cache
+def _counters(count: int) -> np.ndarray:
+    """[count] the per-draw counters 1..count spread by the golden ratio (read-only)."""
+    counters = np.arange(1, count + 1, dtype=np.uint64) * _GOLDEN
+    counters.flags.writeable = False
+    return counters
 
 
 def uniform(
     seed: int, episode_ids: np.ndarray, stream: int, steps: np.ndarray | int, count: int
 ) -> np.ndarray:
-    """Uniform draws in [0, 1): [K, count], row k a function of (seed, episode_ids[k], step)."""
+    """Uniform draws in [0, 1): [K, count], row k a function of (seed, episode_ids[k], step).
+
+    With ``episode_ids`` [K, 1] and ``steps`` [K, W], draws [K, W, count] (row (k, w) the one
+    of episode k at step steps[k, w]).
+    """
     with np.errstate(over="ignore"):
         keys = _keys(seed, episode_ids, stream, steps)
-        counters = np.arange(1, count + 1, dtype=np.uint64) * _GOLDEN
-        bits = _mix(keys[:, None] + counters[None, :])
-    return (bits >> np.uint64(11)).astype(np.float64) * _TO_UNIT
+        bits = _mix(keys[..., None] + _counters(count))  # [..., count]
+    return np.multiply(bits >> _BITS_53, _TO_UNIT)  # 53 bits, exactly representable
 
 
 def normal(
     seed: int, episode_ids: np.ndarray, stream: int, steps: np.ndarray | int, count: int
 ) -> np.ndarray:
-    """Standard normal draws [K, count] by Box-Muller from :func:`uniform`."""
+    """Standard normal draws [K, count] (or [K, W, count], see :func:`uniform`) by Box-Muller."""
     half = (count + 1) // 2
     u = uniform(seed, episode_ids, stream, steps, 2 * half)
-    radius = np.sqrt(-2.0 * np.log1p(-u[:, :half]))  # 1 - u in (0, 1]: log is finite
-    angle = 2.0 * np.pi * u[:, half:]
-    z = np.concatenate([radius * np.cos(angle), radius * np.sin(angle)], axis=1)
-    return z[:, :count]
+    radius = np.sqrt(-2.0 * np.log1p(-u[..., :half]))  # 1 - u in (0, 1]: log is finite
+    angle = 2.0 * np.pi * u[..., half:]
+    z = np.empty(u.shape)
+    np.multiply(radius, np.cos(angle), out=z[..., :half])
+    np.multiply(radius, np.sin(angle), out=z[..., half:])
+    return z[..., :count]
+
+
+class StepNoise:
+    """Normal draws of one stream for every environment and step, made ``block_steps`` ahead.
+
+    Environment b's draws at step t are ``scale * normal(seed, episode_id[b], stream, t,
+    count)``, bit for bit: only the moment they are made changes. One call of :func:`normal`
+    per environment and block replaces one per step; for few environments the ~40 small array
+    operations of a call, not its arithmetic, are what it costs. A block holds the steps
+    ``[t - t % block_steps, t - t % block_steps + block_steps)``; :meth:`at` draws the block a
+    step enters, so resets (t = 0) need nothing else. The blocks are derived state: after the
+    seed, episode ids or steps are set from outside (a loaded checkpoint), call :meth:`refill`.
+    """
+
+    def __init__(
+        self, stream: int, count: int, num_envs: int, scale: float = 1.0, block_steps: int = 16
+    ) -> None:
+        self.stream = stream
+        self.count = count
+        self.scale = scale
+        self.block_steps = block_steps
+        self.draws = np.zeros((num_envs, block_steps, count))  # [B, W, count]
+        self._offsets = np.arange(block_steps)  # [W]
+
+    def refill(self, seed: int, env: np.ndarray, episode_ids: np.ndarray, t: np.ndarray) -> None:
+        """Draw the blocks holding steps ``t`` [K] of episodes ``episode_ids`` [K] for
+        environments ``env`` [K]."""
+        first = t - t % self.block_steps  # [K]
+        steps = first[:, None] + self._offsets  # [K, W]
+        draws = normal(seed, episode_ids[:, None], self.stream, steps, self.count)
+        self.draws[env] = self.scale * draws
+
+    def at(self, seed: int, env: np.ndarray, episode_ids: np.ndarray, t: np.ndarray) -> np.ndarray:
+        """Scaled draws [K, count] of environments ``env`` [K] (episodes ``episode_ids``) at
+        steps ``t`` [K]; draws the blocks the steps enter."""
+        phase = t % self.block_steps  # [K]
+        if np.count_nonzero(phase) < len(phase):  # some step enters a new block
+            entering = (phase == 0).nonzero()[0]
+            self.refill(seed, env[entering], episode_ids[entering], t[entering])
+        rows = self.draws.reshape(-1, self.count)  # [B W, count], a view
+        return rows.take(env * self.block_steps + phase, axis=0)

@@ -33,7 +33,8 @@ def sweep_arc_rad(cfg: EnvConfig) -> float:
 def in_range(auv_m: np.ndarray, target_m: np.ndarray, range_m: float) -> np.ndarray:
     """[B, N] bool: target within range of each AUV. auv_m [B, N, 2], target_m [B, 2]."""
     delta = target_m[:, None, :] - auv_m  # [B, N, 2]
-    return np.einsum("bnk,bnk->bn", delta, delta) <= range_m * range_m
+    square = delta * delta
+    return square[..., 0] + square[..., 1] <= range_m * range_m
 
 
 def in_sweep(

@@ -110,7 +110,7 @@ class World:
         if e.position_noise_m > 0:
             # Blocks of 64 steps for a few environments (a draw's fixed cost spread wider), 16
             # for many (fewer draws wasted on episodes that end inside a block).
-            block_steps = max(16, min(64, 1024 // b))
+            block_steps = 64 if b <= 16 else 16
             self._noise = rng.StepNoise(rng.NOISE, 2 * n, b, e.position_noise_m, block_steps)
             self._noise.refill(self.seed, self._envs, self.episode_id, self.t)
         self.belief = self._make_belief() if r.reward == "belief" else None
