@@ -133,7 +133,7 @@ def main() -> None:
             f"({args.rollouts} rollouts of {rollout}) after one warm-up rollout.",
             table,
             [
-                "Goal (issue 11): >= 30 000 env-steps/s end to end on 2 cores. Best of "
+                "Goal: >= 30 000 env-steps/s end to end on 2 cores. Best of "
                 f"{args.repeats} rounds over all rows; the machine is shared with other work, "
                 "which slows some rounds by up to 2x."
             ],

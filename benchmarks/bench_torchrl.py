@@ -1,4 +1,4 @@
-"""TorchRL env against the raw batched world it wraps (issue goal: within 1.5x at 1 024 envs).
+"""TorchRL env against the raw batched world it wraps (goal: within 1.5x at 1 024 envs).
 
     python benchmarks/bench_torchrl.py [--num-envs 1024] [--steps 300] [--markdown PATH]
 

@@ -57,7 +57,7 @@ def _csv(tmp_path: Path, text: str, name: str = "t.csv") -> Path:
 
 
 # ----------------------------------------------------------------------------------------------
-# issue 13 item 4: build-library writes only files matsmi owns
+# build-library writes only files matsmi owns
 # ----------------------------------------------------------------------------------------------
 
 
@@ -122,7 +122,7 @@ def test_a_failed_save_leaves_the_old_library_whole(tmp_path, monkeypatch):
 
 
 # ----------------------------------------------------------------------------------------------
-# issue 13 item 8: values that were silently wrapped, accepted or overflowed
+# values that were silently wrapped, accepted or overflowed
 # ----------------------------------------------------------------------------------------------
 
 
@@ -178,7 +178,7 @@ def test_windows_beyond_float32_are_refused_naming_the_track():
 
 
 # ----------------------------------------------------------------------------------------------
-# issue 13 item 10: an error line, never a traceback
+# an error line, never a traceback
 # ----------------------------------------------------------------------------------------------
 
 
@@ -235,7 +235,7 @@ def test_a_track_spanning_1e15_s_is_refused_with_the_size_it_needs(tmp_path):
 
 
 # ----------------------------------------------------------------------------------------------
-# issue 13 item 11: messages that mislead
+# messages that mislead
 # ----------------------------------------------------------------------------------------------
 
 

@@ -1,7 +1,7 @@
 """matsmi.ocean is loaded only when data are read: the simulator imports none of it.
 
-``import matsmi.sim.world`` used to load xarray and pandas through the ocean-data readers
-(issue 9); the drift models now import the reader they need when they are built. One fresh
+``import matsmi.sim.world`` used to load xarray and pandas through the ocean-data
+readers; the drift models now import the reader they need when they are built. One fresh
 interpreter checks the whole chain, since modules already imported by other tests would hide it.
 """
 

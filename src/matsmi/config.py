@@ -411,7 +411,7 @@ class RewardConfig:
     """Pay every agent the team's total (cooperative search) instead of its own terms."""
     reward: str = "paper"
     """``paper``: the terms above; ``belief``: the detection term becomes ``target_reward`` times
-    the mass of a fixed sample of target futures detected this step (ours, issue 11; see
+    the mass of a fixed sample of target futures detected this step (ours; see
     :mod:`matsmi.sim.rewards`)."""
     belief_samples: int = 256
     """K, the target futures of the belief reward (the world keeps a [B, K] bool mask)."""
@@ -629,7 +629,7 @@ def parse_override(text: str) -> tuple[str, Any]:
 ALGOS = ("matsmi", "maddpg")
 """The paper's learners (MADDPG with and without the map features)."""
 PPO_ALGOS = ("mappo", "ippo")
-"""Multi-agent PPO with a centralised or independent critics (issue 11)."""
+"""Multi-agent PPO with a centralised or independent critics."""
 TRAIN_ALGOS = ALGOS + PPO_ALGOS
 """Every algorithm ``matsmi train`` takes."""
 DEVICES = ("cpu", "cuda")

@@ -1,4 +1,4 @@
-"""Multi-agent PPO: MAPPO (centralised critic) and IPPO (independent critics), issue 11.
+"""Multi-agent PPO: MAPPO (centralised critic) and IPPO (independent critics).
 
 On-policy, in the form of Yu et al. 2022 ("The Surprising Effectiveness of PPO in Cooperative
 Multi-Agent Games") on top of PPO (Schulman et al. 2017) and GAE (Schulman et al. 2016):

@@ -17,7 +17,7 @@ search is cooperative, any AUV's detection is the team's success, and the paper'
 "based on the shared exploration maps of all agents". Terms are reported as paid, so the sum of
 the reported terms is exactly the reward each agent receives.
 
-The belief reward (``reward=belief``, ours, issue 11) replaces the ``target`` term: each step,
+The belief reward (``reward=belief``, ours) replaces the ``target`` term: each step,
 every agent is paid ``target_reward`` times the fraction of a fixed sample of K target futures
 (:meth:`matsmi.sim.futures.FutureSampler.planning_sample`) that the AUVs detect this step for
 the first time; a future that leaves D undetected is dropped unpaid (:class:`BeliefMass`). Over
