@@ -2,7 +2,8 @@
 
     python benchmarks/bench_planners.py [--episodes 1000] [--target-speed 1] [--markdown PATH]
 
-Each planner runs the same episode set (seed 0) through ``matsmi.policies.rollout``, all
+Each planner runs the same episode set (seed 0; ``optimized`` is planned, or read from the plan
+cache, before its clock starts) through ``matsmi.policies.rollout``, all
 episodes stepped together as one batch. Planners end episodes at different times, so the
 comparison is per batch step: the reference in the same run is the world alone stepping the
 same episodes with zero actions, and the ratio is a planner's time per batch step (its
@@ -99,7 +100,9 @@ def main() -> None:
             f"python benchmarks/bench_planners.py --episodes {args.episodes} "
             f"--target-speed {args.target_speed:g} --markdown {args.markdown}",
             f"Machine: {machine()}. {args.episodes} episodes of the paper scenario (400 steps) "
-            f"at {args.target_speed:g} m/s, seed 0, stepped as one batch. Goal: spiral under 10 s.",
+            f"at {args.target_speed:g} m/s, seed 0, stepped as one batch. Goals: spiral under "
+            "10 s; bayes at most 20x the world alone per step; optimized (flying a plan, planned "
+            "before the clock starts) no slower per step than spiral.",
             table,
             [],
         )

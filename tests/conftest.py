@@ -27,6 +27,21 @@ class StillDrift:
         return target_m.copy()
 
 
+@pytest.fixture(scope="session", autouse=True)
+def plan_cache(tmp_path_factory):
+    """Plans made by ``--policy optimized`` go to a temporary cache, never the user's."""
+    import os
+
+    path = tmp_path_factory.mktemp("matsmi-cache")
+    old = os.environ.get("MATSMI_CACHE_DIR")
+    os.environ["MATSMI_CACHE_DIR"] = str(path)
+    yield path
+    if old is None:
+        os.environ.pop("MATSMI_CACHE_DIR", None)
+    else:
+        os.environ["MATSMI_CACHE_DIR"] = old
+
+
 @pytest.fixture
 def data_dir() -> Path:
     return DATA

@@ -10,8 +10,9 @@ import pytest
 
 from matsmi import make_world
 from matsmi.config import load_scenario
-from matsmi.policies.rollout import run_episodes
 from matsmi.policies.bayes import Bayes
+from matsmi.policies.rollout import run_episodes
+from matsmi.sim.futures import PLANNING_EPISODE_OFFSET, FutureSampler
 
 L_M = 20_000.0
 
@@ -80,7 +81,8 @@ def test_all_zero_belief_is_redrawn_without_warnings():
     obs = _obs(auv, 4)
     for _ in range(5):
         planner.act(obs)
-    planner.weight[0] = 0.0  # every particle explained away in env 0
+    planner.mass[0] = 0.0  # every particle explained away in env 0
+    planner.total[0] = 0.0
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         with np.errstate(all="raise"):
@@ -89,7 +91,8 @@ def test_all_zero_belief_is_redrawn_without_warnings():
     assert np.isfinite(planner.weight).all() and np.isfinite(actions).all()
     np.testing.assert_allclose(planner.weight.sum(axis=1), 1.0)
     # The new belief sits in D, outside the cells just searched around the AUVs.
-    now = planner.positions(planner.t - 1)[0]
+    now = planner.positions(planner.t - 1)[0][planner.weight[0] > 0]
+    assert len(now) > 100
     assert ((now.real >= 0) & (now.real <= L_M) & (now.imag >= 0) & (now.imag <= L_M)).all()
     assert (np.abs(now[:, None] - _complex(auv[0])[None]).min(axis=1) > 500).all()
 
@@ -159,7 +162,7 @@ def test_runs_whole_episodes(num_envs, overrides):
 def test_field_drift_runs(data_dir):
     path = str(data_dir / "maracoos_hfradar_currents_2022-02-21T1200.nc")
     world = make_world(2, drift="field", field_path=path, max_steps=30, seed=0)
-    planner = Bayes(world.config, 2, seed=0, num_particles=300, plan_particles=100, bank_paths=64)
+    planner = Bayes(world.config, 2, seed=0, num_particles=300, plan_particles=100)
     obs = world.reset(0)
     for _ in range(30):
         actions = planner.act(obs)
@@ -169,16 +172,30 @@ def test_field_drift_runs(data_dir):
     np.testing.assert_allclose(planner.weight.sum(axis=1), 1.0)
 
 
-def test_synthetic_bank_never_replays_the_worlds_episodes():
-    world = make_world(4, drift="synthetic", seed=0)
-    planner = Bayes(world.config, 4, seed=0, num_particles=200, bank_paths=16)
-    world.reset(0)
-    start = world.target_m.copy()
-    for _ in range(5):
-        world.step(np.zeros((4, 4, 2)))
-    true_disp = np.round(_complex(world.final_target_m - start), 3)  # [4] after 5 steps
-    bank = planner.bank_m.reshape(planner.bank_size, planner.bank_len)[:, 5]  # [W]
-    assert not np.isin(np.round(bank.astype(complex), 3), true_disp).any()
+@pytest.mark.parametrize("drift", ["library", "synthetic"])
+def test_particles_are_the_shared_samplers_futures_never_an_evaluated_episode(drift):
+    config = load_scenario("tiny", drift=drift)
+    planner = Bayes(config, 2, seed=4, num_particles=50)
+    assert planner.particle_ids.min() >= PLANNING_EPISODE_OFFSET
+    futures = FutureSampler(config).sample(4, planner.particle_ids)
+    expected = futures.track_m[..., 0] + 1j * futures.track_m[..., 1]  # [P, T+1]
+    np.testing.assert_allclose(planner.track_m.T, expected, rtol=0, atol=1e-2)
+
+
+@pytest.mark.parametrize("sonar", ["disk", "sector_scan"])
+def test_update_reads_only_the_particles_near_the_auvs_and_misses_none(sonar):
+    """The bucketed update equals the miss probability computed against every particle."""
+    config = load_scenario("paper", sonar=sonar)
+    planner = Bayes(config, 2, seed=2, num_particles=3000)
+    rng = np.random.default_rng(0)
+    auv = rng.uniform(0, L_M, (2, 4, 2))
+    auv[0, 1] = auv[0, 0] + [300.0, 0.0]  # two AUVs close together: a particle near both
+    here, before = _one_update(planner, auv)
+    expected = before * planner.miss_probability(here, _complex(auv).astype(np.complex64))
+    expected *= planner.inside[1]
+    expected /= expected.sum(axis=1, keepdims=True)
+    assert (expected < before / before.sum(axis=1, keepdims=True) * 0.99).sum() > 50
+    np.testing.assert_allclose(planner.weight, expected, rtol=1e-4, atol=1e-12)
 
 
 def test_bad_arguments_are_refused():

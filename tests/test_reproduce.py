@@ -32,22 +32,22 @@ def result_times(out: Path) -> dict[str, int]:
 def smoke_local(tmp_path_factory) -> Path:
     out = tmp_path_factory.mktemp("smoke") / "local"
     proc = run("reproduce", "--preset", "smoke", "--out", str(out), "--workers", "2")
-    assert "12 of 12 trials finished (0 already done, 12 now, 0 failed)" in proc.stdout
+    assert "14 of 14 trials finished (0 already done, 14 now, 0 failed)" in proc.stdout
     return out
 
 
 def test_smoke_grid_writes_results_table_and_figures(smoke_local):
     grid = load_grid("smoke")
     specs = trial_specs(grid)
-    assert len(specs) == 2 * 2 * 2 + 2 * 2  # algos x speeds x seeds + planners x speeds
+    assert len(specs) == 2 * 2 * 2 + 3 * 2  # algos x speeds x seeds + planners x speeds
     rows = list(csv.DictReader((smoke_local / "results.csv").open()))
     assert {r["trial"] for r in rows} == {s["id"] for s in specs}
-    assert len(rows) == 8 * 9 + 4 * 8  # learned trials also report their convergence episode
+    assert len(rows) == 8 * 9 + 6 * 8  # learned trials also report their convergence episode
     text = (smoke_local / "results.csv").read_text()
     assert text.startswith("trial,kind,policy,target_speed,seed,metric,value\n")
     assert "seconds" not in text and "/" not in text  # results only: no timings, no paths
     table = (smoke_local / "table1.md").read_text()
-    for method in ("MATSMI", "MADDPG", "spiral", "bayes"):
+    for method in ("MATSMI", "MADDPG", "spiral", "bayes", "optimized"):
         assert f"| {method} |" in table
     assert "## Convergence" in table and "MATSMI - planner" in table
     against_spiral = table.split("## Planners against the paper's spiral")[1]
@@ -62,13 +62,13 @@ def test_smoke_grid_writes_results_table_and_figures(smoke_local):
     saved = yaml.safe_load((smoke_local / "grid.yaml").read_text())
     assert saved["grid"] == grid.to_dict() and "matsmi_version" in saved
     timings = list(csv.DictReader((smoke_local / "timings.csv").open()))
-    assert len(timings) == 12 and all(float(t["seconds"]) > 0 for t in timings)
+    assert len(timings) == 14 and all(float(t["seconds"]) > 0 for t in timings)
 
 
 def test_rerun_after_completion_does_no_work(smoke_local):
     before = result_times(smoke_local)
     proc = run("reproduce", "--preset", "smoke", "--out", str(smoke_local))
-    assert "12 of 12 trials finished (12 already done, 0 now, 0 failed)" in proc.stdout
+    assert "14 of 14 trials finished (14 already done, 0 now, 0 failed)" in proc.stdout
     assert result_times(smoke_local) == before
 
 
@@ -179,7 +179,7 @@ def test_ray_address_without_ray_is_refused(tmp_path):
         ({"algos": ["ppo"]}, "algos holds 'ppo': allowed: matsmi, maddpg"),
         (
             {"planners": ["lawnmower"]},
-            "planners holds 'lawnmower': allowed: random, spiral, sweep, bayes",
+            "planners holds 'lawnmower': allowed: random, spiral, sweep, bayes, optimized",
         ),
         ({"seeds": []}, "seeds is empty: list at least one"),
         ({"train_episodes": 0}, "train_episodes=0 is not allowed: must be an integer >= 1"),

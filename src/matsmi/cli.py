@@ -186,10 +186,11 @@ def evaluate_cmd(
     policy: Annotated[
         str,
         typer.Option(
-            help="A planner (random, spiral, sweep, bayes), 'oracle' (privileged intercept "
-            "bound), a trained run directory, 'matsmi-pretrained' or 'maddpg-pretrained' (shipped "
-            "policies for 1, 2, 3 m/s), or 'all' (the pretrained policies for this speed, every "
-            "planner and the oracle)."
+            help="A planner (random, spiral, sweep, bayes, optimized: the scenario's optimised "
+            "search plan, planned once and cached), a plan file written by `matsmi plan` "
+            "(.json), 'oracle' (privileged intercept bound), a trained run directory, "
+            "'matsmi-pretrained' or 'maddpg-pretrained' (shipped policies for 1, 2, 3 m/s), or "
+            "'all' (the pretrained policies for this speed, every planner and the oracle)."
         ),
     ],
     scenario: ScenarioOpt = "paper",
@@ -285,6 +286,63 @@ def evaluate_cmd(
             f"wrote {out / 'table.md'}, {png}, {out / 'detection_curves.json'}, "
             f"{out / 'results.json'} and {out / 'episodes.csv'}"
         )
+
+
+@app.command("plan")
+def plan_cmd(
+    out: Annotated[Path, typer.Option(help="Plan file to write (.json).")],
+    scenario: ScenarioOpt = "paper",
+    sets: SetOpt = None,
+    target_speed: SpeedOpt = None,
+    tracks: TracksOpt = None,
+    samples: Annotated[
+        int,
+        typer.Option(
+            help="Sampled target futures the plan is optimised on; as many others predict its "
+            "POD (the sample size; --tracks is the drift-track CSV, as in every command).",
+            min=1,
+        ),
+    ] = 20_000,
+    rounds: Annotated[
+        int, typer.Option(help="Coordinate-ascent rounds over the AUVs (the budget).", min=1)
+    ] = 2,
+    seed: Annotated[
+        int,
+        typer.Option(
+            help="Seed of the samples (their episode ids never meet an evaluation's).", min=0
+        ),
+    ] = 0,
+) -> None:
+    """Optimise an open-loop search plan for the scenario: N routes of timed waypoints that
+    maximise the probability of detection over target futures drawn from the scenario's own
+    generator. Writes JSON (routes in metres, lon/lat GeoJSON for a geographic current field,
+    the predicted POD curve); fly it with `matsmi evaluate --policy FILE.json`. The plan is
+    kept in the plan cache too ($MATSMI_CACHE_DIR, else ~/.cache/matsmi), so planning the same
+    scenario and settings again, or `--policy optimized` with the defaults, reads it."""
+    from tqdm import tqdm
+
+    from matsmi.planning.cache import cached_plan
+    from matsmi.planning.optimize import OptimizerSettings
+    from matsmi.planning.plan_file import save_plan
+
+    if out.suffix != ".json":
+        raise ConfigError(f"--out {str(out)!r} is not allowed: the plan file must end in .json")
+    check_output_file(out, "--out")
+    config = resolve(scenario, sets, target_speed, tracks)
+    settings = OptimizerSettings(rounds=rounds)
+    total = settings.ascents * settings.rounds * config.env.num_agents
+    with tqdm(total=total, desc="planning", unit="route") as bar:
+        plan_file, cached, hit = cached_plan(
+            config, samples=samples, seed=seed, settings=settings, on_step=lambda _: bar.update()
+        )
+    save_plan(plan_file, out)
+    p = plan_file.predicted
+    typer.echo(
+        f"predicted on {samples} validation futures: POD {p['pod']:.1%} (spiral "
+        f"{p['spiral_pod']:.1%}), expected search time {p['expected_search_time']:.1f} steps; "
+        f"{p['optimisation_pod']:.1%} on the {samples} it was optimised on; wrote {out}"
+        + (f" (planned before: {cached})" if hit else "")
+    )
 
 
 @app.command("render")

@@ -47,7 +47,8 @@ class Evaluation:
 
 
 def policy_kind(spec: str) -> str:
-    """What ``spec`` names: ``oracle``, ``planner``, ``pretrained`` or ``run`` (a directory).
+    """What ``spec`` names: ``oracle``, ``planner``, ``pretrained``, ``run`` (a directory) or
+    ``plan`` (a plan file: an existing ``.json`` file, :mod:`matsmi.planning.plan_file`).
 
     Reserved names always win over files: with a directory ``./spiral`` present, ``spiral`` is
     still the planner; write ``./spiral`` to mean the directory. A spec that names none of
@@ -65,9 +66,12 @@ def policy_kind(spec: str) -> str:
     path = Path(spec)
     if path.is_dir():
         return "run"
+    if path.suffix == ".json" and path.is_file():
+        return "plan"
     accepted = (
         f"planners {', '.join(planner_names())}; {ORACLE} (privileged); "
-        f"{', '.join(PRETRAINED)}; all; or the path of a trained run directory"
+        f"{', '.join(PRETRAINED)}; all; the path of a trained run directory; or a plan file "
+        "(.json, written by `matsmi plan`)"
     )
     if path.exists():
         raise ConfigError(f"policy {spec!r} is a file, not a run directory; accepted: {accepted}")
@@ -87,6 +91,10 @@ def build_policy(spec: str, config: ScenarioConfig, world: World, seed: int) -> 
         from matsmi.rl.policy import load_policy
 
         return load_policy(spec, config)
+    if kind == "plan":
+        from matsmi.planning.policy import plan_file_policy
+
+        return plan_file_policy(Path(spec), config, world.num_envs)
     from matsmi.policies.registry import make_policy
 
     return make_policy(spec, config, world.num_envs, seed)

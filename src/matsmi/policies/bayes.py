@@ -5,11 +5,13 @@ The idea is the classical one of search theory and of operational search-and-res
 is, lower it wherever the sensors looked and found nothing, and send the searchers where the
 most probability is left.
 
-- **Belief.** ``num_particles`` particles per environment, drawn from the prior the world draws
-  its targets from: a uniform start in D and, for ``library`` drift, a uniform window of the
-  same drifter library and a uniform rotation. A particle carries its whole future with it:
-  its position at any step ``t`` is ``origin + e^{i angle} disp[window, t]`` (positions are
-  complex numbers ``x + iy``), so predicting it ``k`` steps ahead is one table look-up.
+- **Belief.** ``num_particles`` particles, each a whole future of the target drawn from the
+  scenario's own generator by the shared sampler
+  (:meth:`matsmi.sim.futures.FutureSampler.planning_sample`: uniform start, the scenario's drift
+  model, speed class and rotation, from episode ids no evaluation reaches). The futures are the
+  same for every environment; an environment's belief is its own weights over them [B, P].
+  A particle's position at any step is a table look-up, for every drift model alike, and so is
+  the step it leaves D.
 - **Negative information** (Koopman 1946, *Search and Screening*, ch. 2-3; Stone 1975, *Theory
   of Optimal Search*, §2.2): every step the episode is still running, nothing was detected, so
   Bayes' rule multiplies each particle's weight by the probability that the sonar missed it at
@@ -17,9 +19,11 @@ most probability is left.
   so particles outside D get weight 0.
 - **Planning** (Stone 1975, ch. 2, greedy incremental allocation of effort, as SAROPS plans
   search legs): each AUV picks, among ``headings`` full-speed straight tracks of
-  ``horizon_steps`` steps, the one that sweeps the most predicted belief mass. The AUVs choose
-  in turn; the mass an AUV's chosen track would detect is claimed (removed) before the next
-  one chooses, so two AUVs do not chase the same mass.
+  ``horizon_steps`` steps, the one that sweeps the most predicted belief mass, and flies it for
+  ``replan_steps`` steps before choosing again (turning to the nearest open heading when a
+  wall comes in the way meanwhile). The AUVs
+  choose in turn; the mass an AUV's chosen track would detect is claimed (removed) before the
+  next one chooses, so two AUVs do not chase the same mass.
 
 Detection (miss-probability) model
 ----------------------------------
@@ -31,66 +35,57 @@ true range; the planner uses this soft edge, linearised (``0.5 + 0.4 (range - d)
 clipped to [0, 1], the tangent of Phi at 0, so the edge is 2.5 sigma wide). ``sector_scan``
 detects a target in range only when the beam sweeps its bearing; the beam phase is not
 observed, so its marginal detection probability in range is ``arc / 360°`` (0.75 with the
-defaults), taken as independent from step to step (the real phase carries over). Only the
-nearest AUV is scored (overlapping sonar disks are rare: the planner spreads its AUVs).
+defaults), taken as independent from step to step (the real phase carries over). Two AUVs'
+sonars are independent glimpses: a particle near both is multiplied by both miss
+probabilities. Only particles near an AUV can change weight, so the update looks at the
+particles in the grid cells (``range + 3 sigma`` wide) around each AUV, not at all of them.
 
-Zero belief, resampling, rejuvenation
--------------------------------------
+Zero belief
+-----------
 The total weight is checked *before* normalising (DESIGN §6): when it is zero (every particle
-explained away or gone out of D) the environment's belief is re-drawn uniformly over the cells
-of D not searched in the last ``map_memory_steps`` steps (all of D when every cell was), with
-fresh drift windows and rotations. Systematic resampling (Kitagawa 1996) runs when the effective
-sample size ``1 / sum(w^2)`` drops below half the particle count. A copy keeps its parent's
-drift window; copies of one parent would then move as one clump for the rest of the episode,
-so each copy is jittered (regularised particle filter, Musso, Oudjane & Le Gland 2001): its
-position by ``jitter_m`` and its rotation by ``rotation_jitter_deg`` about its current
-position, so the copies fan out along slightly different futures.
+explained away or gone out of D) the environment's belief is re-drawn uniformly over the
+particles now inside D whose cell of the map config was not searched in the last
+``map_memory_steps`` steps (all particles inside D when every cell was; all particles when
+none is inside D).
 
 Urgency: a target that is about to leave D
 ------------------------------------------
 Most failures in this world are targets drifting out of D unfound (DESIGN §1). A particle's
-path is known, so is the step it would leave D (its deadline, on a coarse grid of
-``exit_stride_steps`` steps). Searching a particle now is worth more the sooner it leaves: if
-left alone it would still be found later with probability about ``1 - exp(-rate (deadline -
-t))`` (Koopman's random-search law at the team's sweep rate, ``rate = swept area per step /
-area of D``), so the planner scores a particle's mass times ``exp(-urgency * rate (deadline -
-t))`` (``urgency = 0`` scores plain mass). This is the marginal value of detection for a moving
-target with a deadline, a one-step form of Stone's optimal search for a target that can be
-lost.
+path is known, so is the step it leaves D (its deadline). Searching a particle now is worth
+more the sooner it leaves: if left alone it would still be found later with probability about
+``1 - exp(-rate (deadline - t))`` (Koopman's random-search law at the team's sweep rate,
+``rate = swept area per step / area of D``), so the planner scores a particle's mass times
+``exp(-urgency * rate (deadline - t))`` (``urgency = 0`` scores plain mass). This is the
+marginal value of detection for a moving target with a deadline, a one-step form of Stone's
+optimal search for a target that can be lost.
 
 Fast planning with polar kernels
 --------------------------------
 Scoring every heading against every particle at every horizon step would cost B x P x H x
-horizon distance tests per AUV. Instead the planner takes ``plan_particles`` particles (a fixed,
-evenly spread subset), cuts the horizon into segments of ``segment_steps`` steps and places the
-particles at the first step of each segment. Around an AUV, space is cut into polar bins:
-``bin_m`` rings out to the horizon's reach (coarser rings beyond) times ``bearing_bins``
-bearings. Once, at construction, each bin is sub-sampled on a 4 x 4 grid of points and the
-fraction of it that heading 0's swath covers *first* in each segment (within sonar range of that
-segment's track but of no earlier one) is stored; heading ``h`` is heading 0 turned by ``h``
-bearing shifts, so one table serves all headings. At run time a particle's (segment, ring,
-bearing) bin picks a row of the table, and one matrix product gives every heading's score:
-the sum of the particles' urgency-weighted mass times the fraction of their bin the swath
-covers. The AUVs choose in turn; after each choice, each particle's mass is multiplied by the
-probability that the chosen swath misses it (the ``claim``), so later AUVs score what is left.
-Particles predicted to have left D drop out. A weak terminal term (``terminal_weight``) adds the
-predicted mass around the track's end point, weighted by ``exp(-distance / horizon length)``,
-so an AUV whose horizon holds no mass still heads for the nearest mass. The previous heading's
-score is raised by the factor ``1 + persistence`` (straight tracks sweep more new water than
-zig-zags; 0.3 was chosen on 200-400 episodes at 1-2 m/s, seeds 0 and 7, a gain within the
-noise). Headings whose first step would take the observed position closer than
-``wall_margin_m`` to the edge are not allowed and the move is shortened at the walls, so
-position noise does not cause wall bumps.
+horizon distance tests per AUV. Instead the planner draws ``plan_particles`` particles per
+environment from its urgency-weighted belief (systematic resampling, so each carries the same
+mass), cuts the horizon into segments of ``segment_steps`` steps and places the particles at
+the first step of each segment. Around an AUV, space is cut into polar bins: ``bin_m`` rings
+out to the horizon's reach (coarser rings beyond) times ``bearing_bins`` bearings. Once, at
+construction, each bin is sub-sampled on a 4 x 4 grid of points and the fraction of it that
+heading 0's swath covers *first* in each segment (within sonar range of that segment's track
+but of no earlier one) is stored; heading ``h`` is heading 0 turned by ``h`` bearing shifts, so
+one table serves all headings. At run time a particle's (segment, ring, bearing) bin picks a
+row of the table, and one matrix product gives every heading's score: the sum of the
+particles' mass times the fraction of their bin the swath covers. The AUVs choose in turn;
+after each choice, each particle's mass is multiplied by the probability that the chosen swath
+misses it (the ``claim``), so later AUVs score what is left. Particles predicted to have left
+D drop out. A weak terminal term (``terminal_weight``) adds the predicted mass around the
+track's end point, weighted by ``exp(-distance / horizon length)``, so an AUV whose horizon
+holds no mass still heads for the nearest mass. The previous heading's score is raised by the
+factor ``1 + persistence`` (straight tracks sweep more new water than zig-zags; 0.3 was chosen
+on 200-400 episodes at 1-2 m/s, seeds 0 and 7, a gain within the noise). Headings whose first
+step would take the observed position closer than ``wall_margin_m`` to the edge are not allowed
+and the move is shortened at the walls, so position noise does not cause wall bumps.
 
-``synthetic`` and ``field`` drift
----------------------------------
-The planner builds its own drift model with :func:`~matsmi.sim.drift.make_drift` (episode ids
-far above any a world uses, so it never replays a real episode) and records ``bank_paths``
-sample paths of it as a private window library. ``synthetic`` drift is translation invariant and
-isotropic, so these windows are used like drifter windows (relocated and rotated). ``field``
-drift depends on position: each sample path starts at a uniform point of D, a prior particle
-takes a path with its start and no rotation (an exact prior sample); only jitter and re-drawn
-beliefs translate a path, an approximation.
+Cost: the defaults (2 000 particles, 64 plan particles, horizon segments of 3 steps, a new
+choice every 5 steps) run at about 20x the world's own step time
+(``benchmarks/bench_planners.py``, docs/benchmarks.md).
 """
 
 from __future__ import annotations
@@ -100,11 +95,8 @@ import math
 import numpy as np
 
 from matsmi.config import ScenarioConfig
-from matsmi.sim.drift import FieldDrift, LibraryDrift, make_drift
+from matsmi.sim.futures import FutureSampler
 from matsmi.sim.sonar import sweep_arc_rad
-
-PLANNER_EPISODE_BASE = 1 << 40
-"""Episode ids of the planner's private drift samples: far above any id a world reaches."""
 
 
 class Bayes:
@@ -121,20 +113,15 @@ class Bayes:
         num_particles: int = 2000,
         horizon_steps: int = 10,
         headings: int = 16,
-        plan_particles: int = 512,
-        segment_steps: int = 2,
+        plan_particles: int = 64,
+        segment_steps: int = 3,
+        replan_steps: int = 5,
         bin_m: float = 250.0,
         bearing_bins: int = 64,
         urgency: float = 1.0,
-        exit_stride_steps: int = 4,
-        fresh_fraction: float = 0.25,
-        history_steps: int = 60,
-        jitter_m: float = 100.0,
-        rotation_jitter_deg: float = 5.0,
         terminal_weight: float = 0.02,
         persistence: float = 0.3,
         wall_margin_m: float = 80.0,
-        bank_paths: int = 1024,
     ) -> None:
         for name, value in (
             ("num_particles", num_particles),
@@ -142,7 +129,7 @@ class Bayes:
             ("headings", headings),
             ("plan_particles", plan_particles),
             ("segment_steps", segment_steps),
-            ("exit_stride_steps", exit_stride_steps),
+            ("replan_steps", replan_steps),
         ):
             if not isinstance(value, int) or value < 1:
                 raise ValueError(f"{name}={value!r} is not allowed: must be an integer >= 1")
@@ -150,6 +137,8 @@ class Bayes:
         self.num_envs = num_envs
         self.num_agents = e.num_agents
         self.num_particles = num_particles
+        self.plan_particles = plan_particles
+        self.replan_steps = replan_steps
         self.area_m = e.area_m
         self.max_steps = e.max_steps
         self.range_m = e.sonar_range_m
@@ -157,11 +146,6 @@ class Bayes:
         self.move_m = e.max_speed_mps * e.step_s
         self.memory_steps = config.map.map_memory_steps
         self.segment_steps = segment_steps
-        self.exit_stride = exit_stride_steps
-        self.jitter_m = jitter_m
-        self.fresh_fraction = fresh_fraction
-        self.history_steps = history_steps
-        self.rotation_jitter_rad = math.radians(rotation_jitter_deg)
         self.terminal_weight = terminal_weight
         self.persistence = persistence
         self.wall_margin_m = wall_margin_m
@@ -169,64 +153,33 @@ class Bayes:
         sweep_m2 = self.num_agents * 2 * self.range_m * self.move_m  # swept per step
         self.urgency_per_step = urgency * sweep_m2 / self.area_m**2
         self.rng = np.random.default_rng(seed)
-        self._build_bank(config, seed, bank_paths)
+        futures = FutureSampler(config).planning_sample(seed, num_particles)
+        self.particle_ids = futures.episode_ids  # [P] episode ids the futures come from
+        track = futures.track_m  # [P, T+1, 2]
+        self.track_m = (track[..., 0] + 1j * track[..., 1]).astype(np.complex64).T.copy()
+        # [T+1, P] complex: particle positions by step, a row per step for the update
+        outside = ((track < 0.0) | (track > self.area_m)).any(axis=2)  # [P, T+1]
+        self.inside = ~outside.T.copy()  # [T+1, P]
+        outside[:, 0] = False
+        self.exit_step = np.where(outside.any(axis=1), outside.argmax(axis=1), self.max_steps + 1)
         self._build_kernels(horizon_steps, segment_steps, headings, bin_m, bearing_bins)
-        self.plan_index = np.linspace(
-            0, num_particles - 1, min(plan_particles, num_particles)
-        ).astype(np.int64)
         self.cell_m = config.map.cell_m
-        self.grid_cells = math.ceil(self.area_m / self.cell_m)
-        reach = math.ceil(self.range_m / self.cell_m + 0.5)
-        dy, dx = np.meshgrid(
-            np.arange(-reach, reach + 1), np.arange(-reach, reach + 1), indexing="ij"
-        )
-        self.disk_dx, self.disk_dy = dx.ravel(), dy.ravel()  # [K] cells around an AUV's cell
+        self._ring_dx = np.repeat(np.arange(-1, 2), 3)  # [9] the 3 x 3 cells around an AUV's
+        self._ring_dy = np.tile(np.arange(-1, 2), 3)
+        self.value_of = np.exp(-self.urgency_per_step * self.exit_step)  # [P] urgency (notes)
+        self._build_buckets()
 
-        b, p = num_envs, num_particles
-        self.origin_m = np.zeros((b, p), dtype=np.complex64)  # [B, P] x + iy at step 0
-        self.rot = np.ones((b, p), dtype=np.complex64)  # [B, P] e^{i angle}
-        self.window = np.zeros((b, p), dtype=np.int64)  # [B, P] index into the bank
-        self.exit_step = np.zeros((b, p), dtype=np.int64)  # [B, P] first step outside D
-        self.weight = np.full((b, p), 1.0 / p)  # [B, P], sums to one per env
+        b = num_envs
+        self.mass = np.full((b, num_particles), 1.0 / num_particles)  # [B, P] unnormalised
+        self.total = np.ones(b)  # [B] sum of mass, kept up to date by update()
         self.t = np.zeros(b, dtype=np.int64)  # [B] steps into the episode
         self.heading = np.zeros((b, self.num_agents), dtype=np.int64)  # [B, N] last choice
-        self.searched_step = np.zeros((b, self.grid_cells**2), dtype=np.int64)  # [B, G*G]
-        self.redraws = np.zeros(b, dtype=np.int64)  # [B] zero-belief re-draws (diagnostic)
         self.history_m = np.zeros((b, self.max_steps + 1, self.num_agents), dtype=np.complex64)
-        # [B, T+1, N] observed AUV positions of the episode so far
+        # [B, T+1, N] observed AUV positions of the episode so far (for a zero-belief re-draw)
+        self.redraws = np.zeros(b, dtype=np.int64)  # [B] zero-belief re-draws (diagnostic)
         self.reset(np.ones(b, dtype=bool))
 
     # ------------------------------------------------------------------ set-up
-    def _build_bank(self, config: ScenarioConfig, seed: int, bank_paths: int) -> None:
-        """The drift windows particles draw from, flat complex ``bank_m`` [W * (T+1)]."""
-        steps = self.max_steps
-        self.bank_start_m = None  # [W] complex, field drift only: where each path starts
-        if config.drift.drift == "library":
-            library = make_drift(config, 1, seed)
-            assert isinstance(library, LibraryDrift)
-            disp = library.windows.disp_m.astype(np.float64)  # [W, T+1, 2]
-        else:
-            model = make_drift(config, bank_paths, seed)
-            ids = PLANNER_EPISODE_BASE + np.arange(bank_paths)
-            env = np.arange(bank_paths)
-            field = isinstance(model, FieldDrift)
-            start = (
-                self.rng.uniform(0.0, self.area_m, (bank_paths, 2))
-                if field
-                else np.zeros((bank_paths, 2))
-            )
-            model.reset(env, ids, start)
-            path = np.empty((bank_paths, steps + 1, 2))  # [W, T+1, 2]
-            path[:, 0] = start
-            for k in range(1, steps + 1):
-                path[:, k] = model.step(np.full(bank_paths, k), path[:, k - 1], ids)
-            disp = path - start[:, None, :]
-            if field:
-                self.bank_start_m = (start[:, 0] + 1j * start[:, 1]).astype(np.complex64)
-        self.rotate = self.bank_start_m is None
-        self.bank_size, self.bank_len = disp.shape[0], disp.shape[1]
-        self.bank_m = (disp[..., 0] + 1j * disp[..., 1]).astype(np.complex64).ravel()
-
     def _build_kernels(
         self, horizon: int, seg: int, headings: int, bin_m: float, bearing_bins: int
     ) -> None:
@@ -290,70 +243,53 @@ class Bayes:
         )
         self.ring_of = np.minimum(ring, nr - 1).astype(np.int32)
 
+    def _build_buckets(self) -> None:
+        """Per step, the particles inside D sorted by cell of a grid ``range + 3 sigma`` wide,
+        so the update reads only the particles around each AUV; and per step the particles
+        that leave D at it (their weight drops to zero for good: a target outside D would have
+        ended the episode)."""
+        c = self.bucket_m = self.range_m + 3.0 * self.noise_m
+        g = self.bucket_cells = math.ceil(self.area_m / c) + 1
+        xy = self.track_m
+        cx = np.clip((xy.real // c).astype(np.int64), 0, g - 1)
+        cy = np.clip((xy.imag // c).astype(np.int64), 0, g - 1)
+        cell = np.where(self.inside, cx * g + cy, g * g)  # [T+1, P]; outside D: past the end
+        self.bucket_order = np.argsort(cell, axis=1, kind="stable")  # [T+1, P]
+        ordered = np.take_along_axis(cell, self.bucket_order, axis=1)
+        edges = np.arange(g * g + 1)
+        self.bucket_start = np.stack([np.searchsorted(row, edges) for row in ordered])
+        # [T+1, G*G + 1]: particles of cell k at step t are order[t, start[t, k]:start[t, k+1]]
+        order = np.argsort(self.exit_step, kind="stable")
+        self.exit_order = order  # particles by exit step
+        self.exit_start = np.searchsorted(self.exit_step[order], np.arange(self.max_steps + 3))
+
     # -------------------------------------------------------------- the belief
+    @property
+    def weight(self) -> np.ndarray:
+        """[B, P] the belief: the particles' weights, summing to one per environment."""
+        return self.mass / self.mass.sum(axis=1, keepdims=True)
+
     def reset(self, mask: np.ndarray) -> None:
-        """Re-draw the belief of environments ``mask`` [B] from the prior (a new episode)."""
+        """Restart the belief of environments ``mask`` [B] at the prior (a new episode)."""
         env = np.flatnonzero(mask)
-        k, p = len(env), self.num_particles
-        if k == 0:
-            return
-        window = self.rng.integers(0, self.bank_size, (k, p))
-        self.window[env] = window
-        if self.rotate:
-            xy = self.rng.uniform(0.0, self.area_m, (k, p, 2))
-            self.origin_m[env] = xy[..., 0] + 1j * xy[..., 1]
-            self.rot[env] = np.exp(1j * self.rng.uniform(0.0, 2 * np.pi, (k, p)))
-        else:
-            self.origin_m[env] = self.bank_start_m[window]
-            self.rot[env] = 1.0
-        self.weight[env] = 1.0 / p
-        self.t[env] = 0
-        self.heading[env] = 0
-        self.searched_step[env] = -(10**9)
-        self._find_exits(env)
-
-    def positions(self, steps: np.ndarray, env: np.ndarray | slice = slice(None)) -> np.ndarray:
-        """Particle positions (complex, metres) at steps ``steps`` ([K] or [K, S]) of envs ``env``.
-
-        Returns [K, P] or [K, P, S] complex64.
-        """
-        return self._path(self.origin_m[env], self.rot[env], self.window[env], steps)
-
-    def _path(
-        self, origin_m: np.ndarray, rot: np.ndarray, window: np.ndarray, steps: np.ndarray
-    ) -> np.ndarray:
-        """Positions of particles (origin, rotation, window [K, M]) at steps [K] or [K, S]."""
-        steps = np.minimum(np.asarray(steps), self.bank_len - 1)
-        start = window * self.bank_len  # [K, M]
-        if steps.ndim == 1:
-            return origin_m + rot * np.take(self.bank_m, start + steps[:, None])  # [K, M]
-        disp = np.take(self.bank_m, start[:, :, None] + steps[:, None, :])  # [K, M, S]
-        return origin_m[..., None] + rot[..., None] * disp
-
-    def _inside(self, z: np.ndarray) -> np.ndarray:
-        return (z.real >= 0) & (z.real <= self.area_m) & (z.imag >= 0) & (z.imag <= self.area_m)
-
-    def _find_exits(self, env: np.ndarray) -> None:
-        """Deadline of every particle of envs ``env`` [K]: the first step (on a grid of
-        ``exit_stride_steps``) at which its path is outside D; ``max_steps + 1`` if never."""
         if len(env) == 0:
             return
-        exit_step = np.full((len(env), self.num_particles), self.max_steps + 1)  # [K, P]
-        t0 = int(self.t[env].min())
-        for step in range(self.max_steps, t0 - 1, -self.exit_stride):  # latest first
-            steps = np.maximum(np.full(len(env), step), self.t[env])
-            out = ~self._inside(self.positions(steps, env))  # [K, P]
-            exit_step = np.where(out, steps[:, None], exit_step)
-        self.exit_step[env] = exit_step
+        self.mass[env] = 1.0 / self.num_particles
+        self.total[env] = 1.0
+        self.t[env] = 0
+        self.heading[env] = 0
+
+    def positions(self, steps: np.ndarray) -> np.ndarray:
+        """Particle positions (complex, metres) at steps ``steps`` [K] -> [K, P]."""
+        return self.track_m[np.minimum(np.asarray(steps), self.max_steps)]
 
     def miss_probability(self, particle_m: np.ndarray, auv_m: np.ndarray) -> np.ndarray:
-        """[B, P] probability that the sonar missed each particle (complex [B, P]) when the AUVs
-        were observed at ``auv_m`` (complex [B, N]); nearest AUV only (see module notes)."""
-        dist2 = np.full(particle_m.shape, np.inf, dtype=np.float32)  # [B, P]
-        for i in range(auv_m.shape[1]):
-            delta = particle_m - auv_m[:, i, None]
-            np.minimum(dist2, delta.real**2 + delta.imag**2, out=dist2)
-        dist_m = np.sqrt(dist2)
+        """Probability that every sonar missed particles (complex [..., P]) when the AUVs were
+        observed at ``auv_m`` (complex [..., N]); see the module notes."""
+        dist_m = np.abs(particle_m[..., :, None] - auv_m[..., None, :])  # [..., P, N]
+        return np.prod(self._miss(dist_m), axis=-1)
+
+    def _miss(self, dist_m: np.ndarray) -> np.ndarray:
         if self.noise_m > 0:
             p_range = np.clip(0.5 + 0.4 * (self.range_m - dist_m) / self.noise_m, 0.0, 1.0)
         else:
@@ -363,126 +299,82 @@ class Bayes:
     def update(self, auv_m: np.ndarray, active: np.ndarray) -> None:
         """Negative information of the step just taken, for environments ``active`` [B].
 
-        ``auv_m`` (complex [B, N]) are the AUVs' observed positions at step ``self.t``.
+        ``auv_m`` (complex [B, N]) are the AUVs' observed positions at step ``self.t``. Only
+        the weights of particles leaving D or near an AUV change; ``total`` follows them, and
+        is recomputed exactly whenever it nears zero and at every new choice of headings.
         """
-        here = self.positions(self.t)  # [B, P]
-        factor = self.miss_probability(here, auv_m) * self._inside(here)  # [B, P]
-        self.weight = np.where(active[:, None], self.weight * factor, self.weight)
-        self.history_m[active, np.minimum(self.t[active], self.max_steps)] = auv_m[active]
-        self._mark_searched(auv_m, active)
-        total = self.weight.sum(axis=1)  # [B], checked before any division
-        empty = ~(total > 0.0)
-        if empty.any():
-            self._redraw(empty)
-            total = self.weight.sum(axis=1)
-        self.weight /= total[:, None]
-        ess = 1.0 / np.einsum("bp,bp->b", self.weight, self.weight)  # [B]
-        low = ess < 0.5 * self.num_particles
-        if low.any():
-            self._resample(low)
+        env = np.flatnonzero(active)
+        if len(env):
+            t = np.minimum(self.t[env], self.max_steps)  # [K]
+            self.history_m[env, t] = auv_m[env]
+            lo, hi = self.exit_start[t], self.exit_start[t + 1]  # particles leaving D at t
+            rows = np.repeat(env, hi - lo)
+            pos = np.arange(len(rows)) - np.repeat(np.cumsum(hi - lo) - (hi - lo), hi - lo)
+            gone = self.exit_order[np.repeat(lo, hi - lo) + pos]
+            self.total -= np.bincount(rows, self.mass[rows, gone], minlength=self.num_envs)
+            self.mass[rows, gone] = 0.0
+            row, agent, ids, dist_m = self._near(auv_m[env], t)  # [C] each
+            ok = dist_m < self.range_m + max(1.25 * self.noise_m, 1e-6)  # the miss factor < 1
+            rows, agent, ids = env[row[ok]], agent[ok], ids[ok]
+            factor = self._miss(dist_m[ok])
+            self.total -= np.bincount(rows, self.mass[rows, ids] * (1 - factor), self.num_envs)
+            # A particle near two AUVs is listed once per AUV: both glimpses count (module
+            # notes). Within one AUV's list every (environment, particle) is listed once.
+            for i in range(self.num_agents):
+                mine = agent == i
+                self.mass[rows[mine], ids[mine]] *= factor[mine]
+        low = np.flatnonzero(self.total < 1e-9)
+        if len(low):
+            self.total[low] = self.mass[low].sum(axis=1)  # exact, before any division
+            empty = np.zeros(self.num_envs, dtype=bool)
+            empty[low[~(self.total[low] > 0.0)]] = True
+            if empty.any():
+                self._redraw(empty)
 
-    def _mark_searched(self, auv_m: np.ndarray, active: np.ndarray) -> None:
-        """Record, per ``cell_m`` cell of the map config, the last step an AUV's sonar disk
-        touched it (its centre within range + half a cell of the observed position)."""
-        g, c = self.grid_cells, self.cell_m
-        cx = np.clip((auv_m.real // c).astype(np.int64), 0, g - 1)[..., None] + self.disk_dx
-        cy = np.clip((auv_m.imag // c).astype(np.int64), 0, g - 1)[..., None] + self.disk_dy
-        gap = (cx + 0.5) * c - auv_m.real[..., None] + 1j * ((cy + 0.5) * c - auv_m.imag[..., None])
-        ok = (cx >= 0) & (cx < g) & (cy >= 0) & (cy < g) & active[:, None, None]  # [B, N, K]
-        ok &= np.abs(gap) <= self.range_m + 0.5 * c
-        env = np.broadcast_to(np.arange(self.num_envs)[:, None, None], cx.shape)
-        stamp = np.broadcast_to(self.t[:, None, None], cx.shape)
-        self.searched_step[env[ok], cy[ok] * g + cx[ok]] = stamp[ok]
+    def _near(self, auv_m: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, ...]:
+        """Particles in the 3 x 3 grid cells around each AUV at steps ``t`` [K], flat: (row
+        into the K environments, the AUV, particle id, distance to that AUV), each [C]."""
+        g, c = self.bucket_cells, self.bucket_m
+        n = auv_m.shape[1]
+        cx = np.clip((auv_m.real // c).astype(np.int64), 0, g - 1)[..., None] + self._ring_dx
+        cy = np.clip((auv_m.imag // c).astype(np.int64), 0, g - 1)[..., None] + self._ring_dy
+        valid = (cx >= 0) & (cx < g) & (cy >= 0) & (cy < g)  # [K, N, 9]
+        cell = np.where(valid, cx * g + cy, g * g)
+        tt = np.broadcast_to(t[:, None, None], cell.shape)
+        lo = self.bucket_start[tt, cell].ravel()  # [K * N * 9]
+        count = np.where(valid, self.bucket_start[tt, np.minimum(cell + 1, g * g)], 0).ravel()
+        count = np.maximum(count - lo, 0)
+        total = int(count.sum())
+        first = np.cumsum(count) - count  # where each cell's run starts in the flat output
+        owner = np.repeat(np.arange(len(count)), count)  # [C] which (env, AUV, cell) a slot is
+        slot = lo[owner] + np.arange(total) - first[owner]
+        step = t[owner // (n * 9)]
+        ids = self.bucket_order[step, slot]  # [C]
+        dist = np.abs(self.track_m[step, ids] - auv_m.ravel()[owner // 9])
+        return owner // (n * 9), (owner // 9) % n, ids, dist
 
     def _redraw(self, mask: np.ndarray) -> None:
-        """Fresh belief for the zero-belief environments ``mask`` [B]: uniform over the cells not
-        searched in the last ``map_memory_steps`` steps (all of D when every cell was)."""
+        """Fresh belief for the zero-belief environments ``mask`` [B]: uniform over the
+        particles inside D now whose cell (of the map config) no AUV's sonar disk touched in
+        the last ``map_memory_steps`` steps (module notes)."""
         env = np.flatnonzero(mask)
-        k, p, g = len(env), self.num_particles, self.grid_cells
         self.redraws[env] += 1
-        fresh = self.t[env, None] - self.searched_step[env] >= self.memory_steps  # [K, G*G]
-        fresh[~fresh.any(axis=1)] = True
-        cum = np.cumsum(fresh, axis=1) / fresh.sum(axis=1, keepdims=True)
-        cell = _batched_search(cum, self.rng.random((k, p)))  # [K, P]
-        xy = np.stack([cell % g, cell // g], -1) * self.cell_m
-        xy = np.minimum(xy + self.rng.uniform(0.0, self.cell_m, (k, p, 2)), self.area_m)
-        self.window[env] = self.rng.integers(0, self.bank_size, (k, p))
-        if self.rotate:
-            self.rot[env] = np.exp(1j * self.rng.uniform(0.0, 2 * np.pi, (k, p)))
-        self.origin_m[env] = 0.0
-        drift_m = self.positions(self.t[env], env)  # [K, P]: drift so far from a zero origin
-        self.origin_m[env] = xy[..., 0] + 1j * xy[..., 1] - drift_m
-        self.weight[env] = 1.0 / p
-        self._find_exits(env)
-
-    def _resample(self, mask: np.ndarray) -> None:
-        """Systematic resampling of environments ``mask`` [B], jitter, and fresh particles."""
-        env = np.flatnonzero(mask)
-        k, p = len(env), self.num_particles
-        n_fresh = min(p - 1, round(self.fresh_fraction * p))
-        n_copy = p - n_fresh
-        idx = _systematic(self.weight[env], self.rng.random((k, 1)), n_copy)  # [K, C]
-        rows = env[:, None]
-        now = self.positions(self.t[env], env)[np.arange(k)[:, None], idx]  # [K, C]
-        window = self.window[rows, idx]
-        rot = self.rot[rows, idx]
-        if self.rotate and self.rotation_jitter_rad > 0:
-            rot = rot * np.exp(1j * self.rng.normal(0.0, self.rotation_jitter_rad, (k, n_copy)))
-        jitter = self.rng.normal(0.0, self.jitter_m, (k, n_copy, 2))
-        now = now + (jitter[..., 0] + 1j * jitter[..., 1])
-        # Keep the copy's (jittered) position now: origin = now - rotated drift so far.
-        drift = self._path(np.zeros_like(rot), rot, window, self.t[env])  # [K, C]
-        origin = now - drift
-        if n_fresh:
-            f_origin, f_rot, f_window = self._fresh(env, n_fresh)
-            origin = np.concatenate([origin, f_origin], axis=1)
-            rot = np.concatenate([rot, f_rot], axis=1)
-            window = np.concatenate([window, f_window], axis=1)
-        self.origin_m[env] = origin
-        self.rot[env] = rot
-        self.window[env] = window
-        self.weight[env] = 1.0 / p
-        self._find_exits(env)
-
-    def _fresh(self, env: np.ndarray, count: int) -> tuple[np.ndarray, ...]:
-        """``count`` new particles per env of ``env`` [K] drawn from the posterior by importance
-        sampling: proposals uniform in D now with prior drift, weighted by the prior's own
-        condition (inside D at every past step, checked every ``exit_stride_steps``) and the miss
-        likelihood of the last ``history_steps`` steps of the AUVs' observed positions.
-
-        This is the prior-injection remedy for sample impoverishment (Thrun, Burgard & Fox,
-        *Probabilistic Robotics*, 2005, §4.3.4 and §8.3.5): resampled copies of survivors cover
-        an ever smaller part of the posterior, while these samples cover all of it.
-        """
-        k, m = len(env), 2 * count
-        t = self.t[env]
-        xy = self.rng.uniform(0.0, self.area_m, (k, m, 2))
-        window = self.rng.integers(0, self.bank_size, (k, m))
-        if self.rotate:
-            rot = np.exp(1j * self.rng.uniform(0.0, 2 * np.pi, (k, m))).astype(np.complex64)
-        else:
-            rot = np.ones((k, m), dtype=np.complex64)
-        origin = (xy[..., 0] + 1j * xy[..., 1]) - self._path(np.zeros_like(rot), rot, window, t)
-        weight = np.ones((k, m))  # [K, M]
-        for back in range(0, int(t.max()) + 1, self.exit_stride):
-            step = np.maximum(t - back, 0)
-            weight *= self._inside(self._path(origin, rot, window, step))
-        weight *= self._inside(origin)
-        for back in range(min(self.history_steps, int(t.max()))):
-            step = t - back  # [K]
-            used = step >= 1
-            if not used.any():
-                break
+        t = np.minimum(self.t[env], self.max_steps)
+        here = self.positions(t)  # [K, P]
+        inside = self.inside[t]  # [K, P]
+        c = self.cell_m
+        centre = ((here.real // c + 0.5) + 1j * (here.imag // c + 0.5)) * c  # [K, P] cell centres
+        searched = np.zeros(here.shape, dtype=bool)
+        for back in range(min(self.memory_steps, int(t.max()))):
+            step = t - back
             seen = self.history_m[env, np.maximum(step, 0)]  # [K, N]
-            miss = self.miss_probability(self._path(origin, rot, window, step), seen)
-            weight *= np.where(used[:, None], miss, 1.0)
-        total = weight.sum(axis=1, keepdims=True)  # [K, 1], checked before dividing
-        weight = np.where(total > 0.0, weight, 1.0)
-        pick = _systematic(
-            weight / weight.sum(axis=1, keepdims=True), self.rng.random((k, 1)), count
-        )
-        rows = np.arange(k)[:, None]
-        return origin[rows, pick].astype(np.complex64), rot[rows, pick], window[rows, pick]
+            gap = np.abs(centre[:, :, None] - seen[:, None, :]).min(axis=2)  # [K, P]
+            searched |= (gap <= self.range_m + 0.5 * c) & (step >= 1)[:, None]
+        fresh = inside & ~searched
+        fresh = np.where(fresh.any(axis=1, keepdims=True), fresh, inside)
+        fresh = np.where(fresh.any(axis=1, keepdims=True), fresh, True)
+        self.mass[env] = fresh / fresh.sum(axis=1, keepdims=True)
+        self.total[env] = 1.0
 
     # ------------------------------------------------------------------ acting
     def act(self, observations: np.ndarray) -> np.ndarray:
@@ -490,59 +382,76 @@ class Bayes:
         xy = observations[..., 0:2].astype(np.float64) * self.area_m  # [B, N, 2]
         auv_m = (xy[..., 0] + 1j * xy[..., 1]).astype(np.complex64)  # [B, N]
         self.update(auv_m, self.t > 0)
-        actions = self.plan(xy)
+        due = self.t % self.replan_steps == 0
+        if due.any():
+            self.heading[due] = self.plan(xy[due], np.flatnonzero(due))
+        self._turn_from_walls(xy)
         self.t += 1
-        return actions
+        return self._keep_inside(xy, self.unit[self.heading])
 
-    def plan(self, auv_xy_m: np.ndarray) -> np.ndarray:
-        """Greedy sequential heading choice, agent by agent: [B, N, 2] actions.
+    def _turn_from_walls(self, xy: np.ndarray) -> None:
+        """Between choices, an AUV whose kept heading would take it within ``wall_margin_m`` of
+        the edge on its next step turns to the nearest heading that does not (fewest bearing
+        steps away, the smaller turn anticlockwise on a tie)."""
+        h = len(self.unit)
+        lo, hi = self.wall_margin_m, self.area_m - self.wall_margin_m
+        nxt = xy[:, :, None, :] + self.unit * self.move_m  # [B, N, H, 2]
+        allowed = ((nxt >= lo) & (nxt <= hi)).all(axis=3)  # [B, N, H]
+        keep = np.take_along_axis(allowed, self.heading[..., None], axis=2)[..., 0]  # [B, N]
+        if keep.all():
+            return
+        turn = (np.arange(h)[None, None, :] - self.heading[..., None]) % h  # [B, N, H]
+        cost = np.minimum(turn, h - turn) * 2 + (turn > h // 2)
+        cost = np.where(allowed, cost, 10 * h)
+        self.heading = np.where(keep, self.heading, np.argmin(cost, axis=2))
 
-        ``auv_xy_m`` [B, N, 2] are the observed positions.
-        """
-        b, s = self.num_envs, self.num_seg
+    def plan(self, auv_xy_m: np.ndarray, env: np.ndarray) -> np.ndarray:
+        """Greedy sequential heading choice, agent by agent, for environments ``env`` [K]:
+        heading indices [K, N]. ``auv_xy_m`` [K, N, 2] are the observed positions."""
+        k, s = len(env), self.num_seg
         nr, nb = self.radial_bins, self.bearing_bins
-        sub = self.plan_index  # [Q] a fixed, evenly spread subset of the particles
-        weight = self.weight[:, sub]  # [B, Q]
-        steps = np.minimum(self.t[:, None] + self.seg_first, self.bank_len - 1)  # [B, S]
-        start = self.window[:, sub] * self.bank_len  # [B, Q]
-        disp = np.take(self.bank_m, start[:, :, None] + steps[:, None, :])  # [B, Q, S]
-        future = self.origin_m[:, sub, None] + self.rot[:, sub, None] * disp  # [B, Q, S]
-        deadline = self.exit_step[:, sub]  # [B, Q]
-        alive = steps[:, None, :] < deadline[..., None]  # [B, Q, S]
-        value = weight * np.exp(-self.urgency_per_step * (deadline - self.t[:, None]))
-        mass = (value / np.maximum(value.sum(axis=1, keepdims=True), 1e-300))[..., None] * alive
-        mass = mass.astype(np.float32)  # [B, Q, S]
-        auv_m = (auv_xy_m[..., 0] + 1j * auv_xy_m[..., 1]).astype(np.complex64)  # [B, N]
+        t = self.t[env]
+        deadline = self.exit_step  # [P]
+        # exp(-rate (deadline - t)) is exp(-rate deadline) up to a factor per environment,
+        # which resampling ignores.
+        mass = self.mass if k == self.num_envs else self.mass[env]
+        self.total[env] = mass.sum(axis=1)  # exact again (update keeps it incrementally)
+        pick = _systematic(mass * self.value_of, self.rng.random(k), self.plan_particles)
+        steps = np.minimum(t[:, None] + self.seg_first, self.max_steps)  # [K, S]
+        future = self.track_m[steps[:, None, :], pick[:, :, None]]  # [K, Q, S]
+        alive = steps[:, None, :] < deadline[pick][..., None]  # [K, Q, S]
+        mass = (alive / self.plan_particles).astype(np.float32)  # [K, Q, S]
+        auv_m = (auv_xy_m[..., 0] + 1j * auv_xy_m[..., 1]).astype(np.complex64)  # [K, N]
         seg_row = (np.arange(s, dtype=np.int32) * nr)[None, None, :]  # [1, 1, S]
 
-        first_m = auv_xy_m[:, :, None, :] + self.unit * self.move_m  # [B, N, H, 2]
+        first_m = auv_xy_m[:, :, None, :] + self.unit * self.move_m  # [K, N, H, 2]
         lo, hi = self.wall_margin_m, self.area_m - self.wall_margin_m
-        allowed = ((first_m >= lo) & (first_m <= hi)).all(axis=3)  # [B, N, H]
+        allowed = ((first_m >= lo) & (first_m <= hi)).all(axis=3)  # [K, N, H]
         allowed |= ~allowed.any(axis=2, keepdims=True)  # never leave an AUV without a choice
-        keep = np.arange(len(self.unit)) == self.heading[..., None]  # [B, N, H]
+        keep = np.arange(len(self.unit)) == self.heading[env][..., None]  # [K, N, H]
         p_seg = 1.0 - (1.0 - self.p_sweep) ** self.segment_steps  # detection in a segment
-        claim = np.ones(mass.shape[:2], dtype=np.float32)  # [B, Q] earlier AUVs miss it
-        choice = np.zeros((b, self.num_agents), dtype=np.int64)
+        claim = np.ones(mass.shape[:2], dtype=np.float32)  # [K, Q] earlier AUVs miss it
+        choice = np.zeros((k, self.num_agents), dtype=np.int64)
         to_bin = np.float32(nb / (2 * np.pi))
         last_bin = len(self.ring_of) - 1
         for i in range(self.num_agents):
-            rel = future - auv_m[:, i, None, None]  # [B, Q, S]
-            dist_bins = np.sqrt(rel.real**2 + rel.imag**2) * np.float32(1.0 / self.bin_m)
-            ring = self.ring_of[np.minimum(dist_bins.astype(np.int32), last_bin)]  # [B, Q, S]
-            sector = (np.arctan2(rel.imag, rel.real) * to_bin + nb).astype(np.int32)
-            sector -= nb * (sector >= nb)  # [B, Q, S] in [0, Phi)
-            local = (seg_row + ring) * nb + sector  # [B, Q, S] row of the kernels
-            rows = np.take(self.score_kernel, local.reshape(b, -1), axis=0)  # [B, Q * S, H]
-            weighted = (mass * claim[..., None]).reshape(b, 1, -1)  # [B, 1, Q * S]
-            score = np.matmul(weighted, rows)[:, 0]  # [B, H]
+            rel = future - auv_m[:, i, None, None]  # [K, Q, S]
+            dist_bins = np.abs(rel) * np.float32(1.0 / self.bin_m)
+            ring = self.ring_of[np.minimum(dist_bins.astype(np.int32), last_bin)]  # [K, Q, S]
+            sector = (np.angle(rel) * to_bin + nb).astype(np.int32)
+            sector -= nb * (sector >= nb)  # [K, Q, S] in [0, Phi)
+            local = (seg_row + ring) * nb + sector  # [K, Q, S] row of the kernels
+            rows = np.take(self.score_kernel, local.reshape(k, -1), axis=0)  # [K, Q * S, H]
+            weighted = (mass * claim[..., None]).reshape(k, 1, -1)  # [K, 1, Q * S]
+            score = np.matmul(weighted, rows)[:, 0]  # [K, H]
             score = score * (1.0 + self.persistence * keep[:, i])
-            h = np.argmax(np.where(allowed[:, i], score, -1.0), axis=1)  # [B]
+            h = np.argmax(np.where(allowed[:, i], score, -1.0), axis=1)  # [K]
             choice[:, i] = h
             if i + 1 < self.num_agents:
-                covered = self.cover_kernel[local, h[:, None, None]]  # [B, Q, S]
+                flat = local * len(self.unit) + h[:, None, None]
+                covered = np.take(self.cover_kernel.ravel(), flat)  # [K, Q, S]
                 claim = claim * np.prod(1.0 - p_seg * covered, axis=2)
-        self.heading = choice
-        return self._keep_inside(auv_xy_m, self.unit[choice])
+        return choice
 
     def _keep_inside(self, auv_xy_m: np.ndarray, direction: np.ndarray) -> np.ndarray:
         """Shorten each move so that the observed position stays ``wall_margin_m`` inside D."""
@@ -561,20 +470,14 @@ def _segment_distance(point_m: np.ndarray, a_m: np.ndarray, b_m: np.ndarray) -> 
     return np.hypot(*(point_m - (a_m + u[:, None] * ab)).T)
 
 
-def _batched_search(cum: np.ndarray, u: np.ndarray) -> np.ndarray:
-    """Row-wise ``searchsorted(cum[k], u[k], side="right")`` for [K, C] and [K, M], no loop.
-
-    Rows of ``cum`` end at 1; adding the row number makes all rows one sorted array.
-    """
-    k, c = cum.shape
-    row = np.arange(k)[:, None]
-    flat = np.searchsorted((cum + row).ravel(), (u + row).ravel(), side="right")
-    return np.clip(flat.reshape(u.shape) - row * c, 0, c - 1)
-
-
 def _systematic(weight: np.ndarray, u0: np.ndarray, count: int) -> np.ndarray:
     """Systematic resampling (Kitagawa 1996): [K, count] indices into the rows of ``weight``
-    [K, P] (rows sum to one), one uniform offset ``u0`` [K, 1] per row."""
-    cum = np.cumsum(weight, axis=1)
-    cum /= cum[:, -1:]
-    return _batched_search(cum, (u0 + np.arange(count)) / count)
+    [K, P] (non-negative, each row with a positive sum), one uniform offset ``u0`` [K] per row.
+    ``weight`` is overwritten (its running sums)."""
+    cum = np.cumsum(weight, axis=1, out=weight)
+    out = np.empty((len(cum), count), dtype=np.int64)
+    grid = np.arange(count)
+    last = cum.shape[1] - 1
+    for row in range(len(cum)):  # one search per row: cheaper than a batched copy of all rows
+        out[row] = np.searchsorted(cum[row], (u0[row] + grid) * (cum[row, -1] / count), "right")
+    return np.minimum(out, last)

@@ -34,11 +34,18 @@ def _bayes(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
     return Bayes(config, num_envs, seed)
 
 
+def _optimized(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
+    from matsmi.planning.policy import optimized_policy
+
+    return optimized_policy(config, num_envs, seed)
+
+
 PLANNERS: dict[str, Callable[[ScenarioConfig, int, int], Policy]] = {
     "random": _random,
     "spiral": _spiral,
     "sweep": _sweep,
     "bayes": _bayes,
+    "optimized": _optimized,
 }
 
 

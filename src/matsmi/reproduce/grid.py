@@ -47,7 +47,7 @@ class GridConfig:
     """Training seeds per learned setting."""
     train_episodes: int = 10_000
     """Training episodes per run (paper §4.2: 10 000)."""
-    planners: tuple[str, ...] = ("spiral", "sweep", "random", "bayes")
+    planners: tuple[str, ...] = ("spiral", "sweep", "random", "bayes", "optimized")
     """Planners evaluated on the same episode sets as the learned policies."""
     eval_episodes: int = 1_000
     """Episodes of the paired evaluation set."""

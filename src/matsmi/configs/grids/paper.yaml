@@ -7,6 +7,6 @@ algos: [matsmi, maddpg]
 target_speeds: [1.0, 2.0, 3.0]
 seeds: [0, 1, 2]
 train_episodes: 10000
-planners: [spiral, sweep, random, bayes]
+planners: [spiral, sweep, random, bayes, optimized]
 eval_episodes: 1000
 eval_seed: 0

@@ -1,5 +1,5 @@
 # A tiny grid for tests and a first look: the 6 km world, both algorithms, two speeds, two
-# seeds, two planners. Finishes in about a minute on two cores.
+# seeds, three planners. Finishes in about a minute on two cores.
 name: smoke
 scenario: tiny
 algos: [matsmi, maddpg]
@@ -15,6 +15,6 @@ train_set:
   eval_every: 30
   eval_episodes: 8
   checkpoint_every: 20
-planners: [spiral, bayes]
+planners: [spiral, bayes, optimized]
 eval_episodes: 50
 eval_seed: 0

@@ -1,0 +1,12 @@
+"""Optimal search plans: open-loop routes that maximise the probability of detection over the
+scenario's own prior (docs/design.md, "Optimal search plans").
+
+================ ==================================================================
+objective        the exact POD / search time of a plan on a sample of target futures
+routes           plans as timed waypoints, and the positions the world flies them to
+optimize         coordinate ascent over AUVs, each route a lattice dynamic programme
+plan_file        plan files (JSON, GeoJSON for geographic drift), checked on loading
+policy           the policy flying a plan (``--policy plan.json``, ``optimized``)
+cache            planning a scenario end to end, and the on-disk plan cache
+================ ==================================================================
+"""
