@@ -10,6 +10,7 @@ import pytest
 
 from matsmi import make_world
 from matsmi.config import load_scenario
+from matsmi.errors import ConfigError
 from matsmi.policies.bayes import Bayes
 from matsmi.policies.rollout import run_episodes
 from matsmi.sim.futures import PLANNING_EPISODE_OFFSET, FutureSampler
@@ -201,8 +202,8 @@ def test_update_reads_only_the_particles_near_the_auvs_and_misses_none(sonar):
 def test_bad_arguments_are_refused():
     config = load_scenario("paper")
     with pytest.raises(
-        ValueError, match=r"num_particles=0 is not allowed: must be an integer >= 1"
+        ConfigError, match=r"num_particles=0 is not allowed: must be an integer >= 1"
     ):
         Bayes(config, 1, num_particles=0)
-    with pytest.raises(ValueError, match="bearing_bins=64 must be a multiple of headings"):
+    with pytest.raises(ConfigError, match="bearing_bins=64 must be a multiple of headings"):
         Bayes(config, 1, headings=12, bearing_bins=64)

@@ -55,7 +55,10 @@ def test_a_track_crossing_a_route_is_found_at_the_step_it_comes_in_range():
     sample = prepare_sample(config, _futures([crossing, far]), 0)
     outcome = evaluate_plan(sample, route)
     assert outcome.detection_step.tolist() == [5, NEVER]
-    assert outcome.search_time.tolist() == [5, 20]  # a failure counts max_steps (DESIGN §1)
+    assert outcome.search_time.tolist() == [
+        5,
+        20,
+    ]  # a failure counts max_steps (docs/design.md, "The world")
     assert outcome.pod == 0.5 and outcome.expected_search_time == 12.5
     assert outcome.pod_curve()[[4, 5, 20]].tolist() == [0.0, 0.5, 0.5]
 

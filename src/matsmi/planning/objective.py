@@ -14,7 +14,7 @@ of K target tracks drawn from the scenario's own generator
 - a track outside D at step t and not detected at t ends its episode: a later pass over where
   it would have been does not count (detection wins when both happen in one step);
 - the search time is the detection step for a success and ``max_steps`` for every failure
-  (DESIGN §1), so the expected search time here is the AST the world reports.
+  (docs/design.md, "The world"), so the expected search time here is the AST the world reports.
 
 The work is vectorised over tracks and steps, and only tracks still running are tested: this is
 the optimiser's inner loop.
@@ -169,7 +169,7 @@ class Outcome:
 
     @property
     def search_time(self) -> np.ndarray:
-        """[K] steps: the detection step, or ``max_steps`` for every failure (DESIGN §1)."""
+        """[K] steps: the detection step, or ``max_steps`` for every failure (docs/design.md, "The world")."""
         return np.where(self.found, self.detection_step, self.max_steps)
 
     @property

@@ -7,7 +7,7 @@ waypoint, arriving exactly at its step, and holds at the last one. A leg faster 
 
 The plan is open-loop: it is flown as a fixed sequence of commanded velocities, one per step,
 whatever the observations say. In this world the AUVs move exactly as commanded (position noise
-is on the observed coordinates only, DESIGN §1), so the true positions are the planned ones to
+is on the observed coordinates only, docs/design.md, "The world"), so the true positions are the planned ones to
 the last bit: :func:`fly` steps them with the world's own arithmetic (matsmi.sim.world, step 2:
 the action scaled back to length 1, the move, the clip to D), and the plan's predicted POD on a
 sample is then exactly what the world reports on those episodes. A closed-loop follower of the

@@ -42,7 +42,7 @@ particles in the grid cells (``range + 3 sigma`` wide) around each AUV, not at a
 
 Zero belief
 -----------
-The total weight is checked *before* normalising (DESIGN §6): when it is zero (every particle
+The total weight is checked *before* normalising (a known pitfall of particle filters): when it is zero (every particle
 explained away or gone out of D) the environment's belief is re-drawn uniformly over the
 particles now inside D whose cell of the map config was not searched in the last
 ``map_memory_steps`` steps (all particles inside D when every cell was; all particles when
@@ -50,7 +50,7 @@ none is inside D).
 
 Urgency: a target that is about to leave D
 ------------------------------------------
-Most failures in this world are targets drifting out of D unfound (DESIGN §1). A particle's
+Most failures in this world are targets drifting out of D unfound (docs/design.md, "The world"). A particle's
 path is known, so is the step it leaves D (its deadline). Searching a particle now is worth
 more the sooner it leaves: if left alone it would still be found later with probability about
 ``1 - exp(-rate (deadline - t))`` (Koopman's random-search law at the team's sweep rate,
@@ -94,7 +94,8 @@ import math
 
 import numpy as np
 
-from matsmi.config import ScenarioConfig
+from matsmi.config import ScenarioConfig, check_int
+from matsmi.errors import ConfigError
 from matsmi.sim.futures import FutureSampler
 from matsmi.sim.sonar import sweep_arc_rad
 
@@ -131,8 +132,7 @@ class Bayes:
             ("segment_steps", segment_steps),
             ("replan_steps", replan_steps),
         ):
-            if not isinstance(value, int) or value < 1:
-                raise ValueError(f"{name}={value!r} is not allowed: must be an integer >= 1")
+            check_int(name, value)
         e = config.env
         self.num_envs = num_envs
         self.num_agents = e.num_agents
@@ -186,7 +186,7 @@ class Bayes:
         """Polar scoring kernels: how much of each (distance, bearing) bin around an AUV each
         candidate heading's swath covers, per horizon segment."""
         if bearing_bins % headings:
-            raise ValueError(f"bearing_bins={bearing_bins} must be a multiple of headings")
+            raise ConfigError(f"bearing_bins={bearing_bins} must be a multiple of headings")
         # Segment k holds the detection points of steps first[k]..last[k] after now; its
         # particles are placed at step first[k].
         first = np.arange(1, horizon + 1, seg)

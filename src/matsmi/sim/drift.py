@@ -1,4 +1,4 @@
-"""Target drift models (paper §3.1, §4.1; DESIGN §2).
+"""Target drift models (paper §3.1, §4.1; docs/design.md, "Drift").
 
 The paper drifts the target along historical trajectories, augmented by rotation and
 translation. Three models, all batched over environments:
@@ -247,7 +247,7 @@ class LibraryDrift(_Stateful):
 
 
 class SyntheticDrift(_Stateful):
-    """Residual + M2 tidal ellipse + Ornstein-Uhlenbeck noise (DESIGN §2)."""
+    """Residual + M2 tidal ellipse + Ornstein-Uhlenbeck noise (docs/design.md, "Drift")."""
 
     uniform_current = True
     STATE = ("residual", "tide_cos", "tide_sin", "tide_phase", "ou_mps")
@@ -296,7 +296,7 @@ class SyntheticDrift(_Stateful):
 
 
 class FieldDrift(_Stateful):
-    """Advection through a gridded current field (DESIGN §2)."""
+    """Advection through a gridded current field (docs/design.md, "Drift")."""
 
     uniform_current = False
 

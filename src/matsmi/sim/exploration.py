@@ -1,4 +1,4 @@
-"""The MATSMI exploration map and its 8-direction features (paper §3.2.1; DESIGN §3).
+"""The MATSMI exploration map and its 8-direction features (paper §3.2.1; docs/design.md, "Exploration map and features").
 
 The paper adds to MADDPG's coordinates a map of where the team has searched: a grid over D whose
 cells count explorations, forget them after the map memory time t_m, are pre-allocated among the
@@ -18,7 +18,7 @@ Exploration (§3.2.1 "when the agent explores the grid, the value is added by on
     position (distance <= range, inclusive). Each step a cell explored by one or more AUVs is
     incremented by ONE, not once per AUV: if it is still remembered (``t - last_visit < t_m``)
     ``count += 1``, else ``count = 1``; then ``last_visit = t``. We keep last-visit times and
-    never decay the whole map (DESIGN §3).
+    never decay the whole map (docs/design.md, "Exploration map and features").
 
 Memory (§3.2.1 "the values in the map change back to zero after exceeding t_m")
     A cell's value is ``count`` while ``t - last_visit < t_m`` and 0 afterwards: at exactly

@@ -10,7 +10,7 @@ Layout of agent i's observation vector (float32):
 | last | (``observe_step_fraction``) t / max_steps | in [0, 1] |
 
 Positions are clipped into D because an AUV knows it is inside the area; the noise is the
-position sensor's (DESIGN §1), one estimate per AUV per step, shared with the team.
+position sensor's (docs/design.md, "The world"), one estimate per AUV per step, shared with the team.
 """
 
 from __future__ import annotations

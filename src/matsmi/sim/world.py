@@ -13,7 +13,7 @@ environment at once:
 3. the sonar tests the true positions (see :mod:`matsmi.sim.sonar`);
 4. endings: success (termination) when an AUV detects the target; failure (termination) when
    the target is outside D and was not detected; failure (truncation) at ``max_steps``. The
-   search time is the detection step for a success and ``max_steps`` for every failure (DESIGN §1).
+   search time is the detection step for a success and ``max_steps`` for every failure (docs/design.md, "The world").
 
 Finished episodes reset themselves inside ``step`` ("same-step autoreset"): the observation
 returned for a finished environment is the first observation of its next episode, and the last
@@ -345,7 +345,7 @@ class World:
         return cand, cancelled
 
     def _current_at_auvs(self, old_target_m: np.ndarray, t_next: np.ndarray) -> np.ndarray:
-        """Current carrying the AUVs this step, [B, N, 2] m/s (DESIGN §2, ``auv_in_current``)."""
+        """Current carrying the AUVs this step, [B, N, 2] m/s (docs/design.md, "Drift", ``auv_in_current``)."""
         if self.drift.uniform_current:
             flow = (self.target_m - old_target_m) / self.config.env.step_s  # [B, 2]
             return np.broadcast_to(flow[:, None, :], self.pos_m.shape)
