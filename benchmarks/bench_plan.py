@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from matsmi.bench import append_markdown_section, machine
+from matsmi.bench import Counted, append_markdown_section, machine
 from matsmi.config import load_scenario
 from matsmi.planning.cache import DEFAULT_SAMPLES, draw_sample, plan_scenario
 from matsmi.planning.objective import evaluate_plan, prepare_sample
@@ -35,20 +35,6 @@ from matsmi.sim.world import World
 
 HELD_OUT = 20_000
 """Held-out episodes the quality table scores plans on (ids 0.. of seed 0)."""
-
-
-class Counted:
-    """Counts the batch steps a policy acts in."""
-
-    def __init__(self, policy) -> None:
-        self.policy, self.calls = policy, 0
-
-    def reset(self, mask: np.ndarray) -> None:
-        self.policy.reset(mask)
-
-    def act(self, observations: np.ndarray) -> np.ndarray:
-        self.calls += 1
-        return self.policy.act(observations)
 
 
 def per_step(config, policy, episodes: int) -> tuple[float, float]:

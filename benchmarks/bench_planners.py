@@ -19,25 +19,11 @@ from pathlib import Path
 
 import numpy as np
 
-from matsmi.bench import append_markdown_section, machine
+from matsmi.bench import Counted, append_markdown_section, machine
 from matsmi.config import load_scenario
 from matsmi.policies.registry import make_policy, planner_names
 from matsmi.policies.rollout import run_episodes
 from matsmi.sim.world import World
-
-
-class Counted:
-    """Counts the batch steps a policy acts in."""
-
-    def __init__(self, policy) -> None:
-        self.policy, self.calls = policy, 0
-
-    def reset(self, mask: np.ndarray) -> None:
-        self.policy.reset(mask)
-
-    def act(self, observations: np.ndarray) -> np.ndarray:
-        self.calls += 1
-        return self.policy.act(observations)
 
 
 class Still:

@@ -22,6 +22,20 @@ import numpy as np
 from matsmi import __version__, make_env, make_world
 
 
+class Counted:
+    """A policy that counts the batch steps it acts in (the planner benchmarks' denominator)."""
+
+    def __init__(self, policy) -> None:
+        self.policy, self.calls = policy, 0
+
+    def reset(self, mask: np.ndarray) -> None:
+        self.policy.reset(mask)
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        self.calls += 1
+        return self.policy.act(observations)
+
+
 def _best_rate(run: Callable[[], int], repeats: int) -> float:
     """Best env-steps/s over ``repeats`` calls of ``run`` (which returns env-steps done)."""
     best = 0.0
