@@ -86,7 +86,11 @@ Loader.add_implicit_resolver(
 def parse_yaml(data: str | bytes, where: str) -> Any:
     """The plain data in one YAML document; ``where`` names it in every error message."""
     try:
-        return yaml.load(data, Loader=Loader)  # Loader derives from SafeLoader: plain data only
+        loader = Loader(data)  # derives from SafeLoader: plain data only, never objects
+        try:
+            return loader.get_single_data()
+        finally:
+            loader.dispose()
     except _DuplicateKey as exc:
         raise ConfigError(
             f"{where}: key {exc.key!r} is given twice (lines {exc.first_line} and "
