@@ -313,9 +313,10 @@ def plan_cmd(
         ),
     ] = 0,
 ) -> None:
-    """Optimise an open-loop search plan for the scenario: N routes of timed waypoints that
-    maximise the probability of detection over target futures drawn from the scenario's own
-    generator. Writes JSON (routes in metres, lon/lat GeoJSON for a geographic current field,
+    """Optimise an open-loop search plan (N routes) against sampled target futures.
+
+    The routes of timed waypoints maximise the probability of detection over target futures
+    drawn from the scenario's own generator. Writes JSON (routes in metres, lon/lat GeoJSON for a geographic current field,
     the predicted POD curve); fly it with `matsmi evaluate --policy FILE.json`. The plan is
     kept in the plan cache too ($MATSMI_CACHE_DIR, else ~/.cache/matsmi), so planning the same
     scenario and settings again, or `--policy optimized` with the defaults, reads it."""
@@ -407,8 +408,7 @@ def train_cmd(
         ),
     ] = None,
 ) -> None:
-    """Train MADDPG or MATSMI (paper Algorithm 1), or MAPPO / IPPO, with a resumable run
-    directory."""
+    """Train MADDPG or MATSMI (paper Algorithm 1), or MAPPO / IPPO, in a resumable run dir."""
     from matsmi.config import make_train_config
     from matsmi.rl.maddpg import NonFiniteLoss
     from matsmi.rl.train import train
@@ -513,8 +513,9 @@ def reproduce_cmd(
         ),
     ] = None,
 ) -> None:
-    """Reproduce the paper: train and evaluate a grid of trials, then write results.csv,
-    table1.md and the figures. Rerunning the same command skips finished trials and resumes
+    """Reproduce the paper: train and evaluate a grid of trials; results, Table 1, figures.
+
+    Writes results.csv, table1.md, the figures and a web report. Rerunning the same command skips finished trials and resumes
     interrupted training."""
     from tqdm import tqdm
 
@@ -574,8 +575,10 @@ def report_cmd(
         Path, typer.Option(help="Folder for the site: index.html, plotly.min.js, report.json.")
     ],
 ) -> None:
-    """Write one self-contained web page of results: Table 1 (sortable), detection and learning
-    curves, and episode replays of two methods side by side. Opens from the file system."""
+    """Write one self-contained web page of results, with episode replays.
+
+    Table 1 (sortable), detection and learning curves, and episode replays of two methods side
+    by side; it opens from the file system, with no server and no network."""
     from matsmi.webreport import write_report
 
     paths = write_report(dirs, out, echo=typer.echo)
