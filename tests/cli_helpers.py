@@ -4,9 +4,14 @@ a fresh process (``fresh=True``) where a test needs a process of its own (signal
 
 from __future__ import annotations
 
+import csv
+import os
+import signal
 import subprocess
 import sys
+import time
 from dataclasses import dataclass
+from pathlib import Path
 
 from typer.testing import CliRunner
 
@@ -43,3 +48,28 @@ def run(*args: str, check: bool = True, fresh: bool = False) -> Completed:
     if check:
         assert done.returncode == 0, done.stderr
     return done
+
+
+def _metrics_rows(path: Path) -> list[dict]:
+    if not path.exists():
+        return []
+    with path.open() as fh:
+        return list(csv.DictReader(fh))
+
+
+def kill_and_resume(cmd: list[str], run_dir: Path, episodes: int, rows_before_kill: int) -> None:
+    """Start a training command, SIGKILL it once it has a checkpoint and ``rows_before_kill``
+    episodes in metrics.csv, then rerun it with ``--resume`` to the end."""
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    while time.time() < deadline:  # wait for a checkpoint and some episodes past it
+        rows = _metrics_rows(run_dir / "metrics.csv")
+        if (run_dir / "checkpoint.pt").exists() and len(rows) >= rows_before_kill:
+            break
+        time.sleep(0.02)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    killed_at = len(_metrics_rows(run_dir / "metrics.csv"))
+    assert killed_at < episodes, "the run finished before it could be killed"
+    done = subprocess.run([*cmd, "--resume"], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr

@@ -3,15 +3,12 @@
 from __future__ import annotations
 
 import csv
-import os
-import signal
-import subprocess
 import sys
-import time
 
 import numpy as np
 import pytest
 import torch
+from cli_helpers import kill_and_resume
 from typer.testing import CliRunner
 
 from matsmi.cli import app
@@ -279,18 +276,7 @@ def test_resume_after_sigkill_continues_exactly(tmp_path):
     sets = [f"--train-set={k}={v}" for k, v in values.items() if k not in ("algo", "episodes")]
     cmd = [sys.executable, "-m", "matsmi", "train", "--algo", "mappo", "--scenario", "tiny"]
     cmd += ["--episodes", "240", "--run-dir", str(killed), *sets]
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 120
-    while time.time() < deadline:  # wait for a checkpoint and some episodes past it
-        rows = _rows(killed / "metrics.csv") if (killed / "metrics.csv").exists() else []
-        if (killed / "checkpoint.pt").exists() and len(rows) >= 60:
-            break
-        time.sleep(0.02)
-    os.kill(proc.pid, signal.SIGKILL)
-    proc.wait()
-    assert len(_rows(killed / "metrics.csv")) < 240, "the run finished before it could be killed"
-    proc = subprocess.run([*cmd, "--resume"], capture_output=True, text=True, timeout=300)
-    assert proc.returncode == 0, proc.stderr
+    kill_and_resume(cmd, killed, episodes=240, rows_before_kill=60)
     assert _rows(killed / "metrics.csv") == _rows(full / "metrics.csv")
     assert _rows(killed / "evals.csv") == _rows(full / "evals.csv")
 

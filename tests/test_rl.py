@@ -4,15 +4,14 @@ from __future__ import annotations
 
 import csv
 import os
-import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
 import pytest
 import torch
+from cli_helpers import kill_and_resume
 
 from matsmi.config import TrainConfig, load_scenario, make_train_config
 from matsmi.errors import ConfigError, DataError
@@ -163,18 +162,7 @@ def test_resume_after_a_kill_reproduces_the_uninterrupted_run(tmp_path):
         str(killed),
         *sets,
     ]
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 120
-    while time.time() < deadline:  # wait for a checkpoint and some episodes past it
-        rows = _rows(killed / "metrics.csv") if (killed / "metrics.csv").exists() else []
-        if (killed / "checkpoint.pt").exists() and len(rows) >= 25:
-            break
-        time.sleep(0.05)
-    os.kill(proc.pid, signal.SIGKILL)
-    proc.wait()
-    assert len(_rows(killed / "metrics.csv")) < 60, "the run finished before it could be killed"
-    proc = subprocess.run([*cmd, "--resume"], capture_output=True, text=True, timeout=300)
-    assert proc.returncode == 0, proc.stderr
+    kill_and_resume(cmd, killed, episodes=60, rows_before_kill=25)
     assert _rows(killed / "metrics.csv") == _rows(full / "metrics.csv")
     assert _rows(killed / "evals.csv") == _rows(full / "evals.csv")
 
@@ -207,7 +195,6 @@ class _Payload:
     """Unpickling this runs code: what a crafted checkpoint or policy file would carry."""
 
     def __reduce__(self):
-        import os
 
         return (os.system, ("touch " + str(self.marker),))
 

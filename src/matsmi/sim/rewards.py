@@ -41,23 +41,6 @@ from matsmi.sim import sonar
 TERMS = ("target", "wall", "new_cells", "revisits", "step", "exit")
 
 
-def reward_terms(
-    config: ScenarioConfig,
-    t: np.ndarray,
-    detected_by: np.ndarray,
-    wall_bump: np.ndarray,
-    new_cells: np.ndarray | None,
-    revisits: np.ndarray | None,
-    left_area: np.ndarray,
-    belief_mass: np.ndarray | None = None,
-) -> dict[str, np.ndarray]:
-    """Reward terms as paid to each agent: name -> [B, N] float64 (:func:`reward_table`)."""
-    table = reward_table(
-        config, t, detected_by, wall_bump, new_cells, revisits, left_area, belief_mass
-    )
-    return dict(zip(TERMS, table, strict=True))
-
-
 def reward_table(
     config: ScenarioConfig,
     t: np.ndarray,
