@@ -185,6 +185,14 @@ def test_planning_refuses_what_it_cannot_fly():
         plan_scenario(load_scenario("tiny", auv_in_current=True), samples=10, settings=SMALL)
     with pytest.raises(ConfigError, match=r"rounds=0 is not allowed: must be an integer >= 1"):
         OptimizerSettings(rounds=0)
+    with pytest.raises(ConfigError, match=r"rounds=True is not allowed: must be an integer >= 1"):
+        OptimizerSettings(rounds=True)
+    with pytest.raises(ConfigError, match=r"turn_penalty=nan is not allowed: must be a finite"):
+        OptimizerSettings(turn_penalty=float("nan"))
+    with pytest.raises(ConfigError, match=r"min_speed_fraction=1.5 is not allowed: in \(0, 1\]"):
+        OptimizerSettings(min_speed_fraction=1.5)
+    with pytest.raises(ConfigError, match=r"samples=0 is not allowed: must be an integer >= 1"):
+        plan_scenario(load_scenario("tiny"), samples=0, settings=SMALL)
 
 
 # ------------------------------------------------------------------ plan files

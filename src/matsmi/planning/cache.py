@@ -22,8 +22,8 @@ from pathlib import Path
 import numpy as np
 
 from matsmi import __version__
-from matsmi.config import ScenarioConfig
-from matsmi.errors import ConfigError, DataError
+from matsmi.config import ScenarioConfig, check_int
+from matsmi.errors import DataError
 from matsmi.planning.objective import PlanningSample, evaluate_plan, prepare_sample
 from matsmi.planning.optimize import OptimizerSettings, optimize_plan, spiral_positions
 from matsmi.planning.plan_file import PlanFile, read_plan, routes_geojson, save_plan
@@ -87,8 +87,7 @@ def plan_scenario(
     """Optimise a plan for ``config`` on ``samples`` futures of ``seed``, and predict its POD
     on ``samples`` other futures (the validation sample, disjoint; no cache)."""
     check_plannable(config)
-    if not isinstance(samples, int) or isinstance(samples, bool) or samples < 1:
-        raise ConfigError(f"samples={samples!r} is not allowed: must be an integer >= 1")
+    check_int("samples", samples)
     settings = settings or OptimizerSettings()
     sample = draw_sample(config, seed, 0, samples)
     result = optimize_plan(config, sample, settings, on_step=on_step)

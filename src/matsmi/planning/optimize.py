@@ -49,7 +49,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 import scipy.fft as sf
 
-from matsmi.config import ScenarioConfig
+from matsmi.config import ScenarioConfig, check_int, check_non_negative, is_number, require
 from matsmi.errors import ConfigError
 from matsmi.planning.objective import (
     Outcome,
@@ -97,18 +97,14 @@ class OptimizerSettings:
 
     def __post_init__(self) -> None:
         for name in ("rounds", "turn_steps", "drift_classes", "ascents"):
-            value = getattr(self, name)
-            if not isinstance(value, int) or isinstance(value, bool) or value < 1:
-                raise ConfigError(f"{name}={value!r} is not allowed: must be an integer >= 1")
+            check_int(name, getattr(self, name))
         object.__setattr__(self, "patrol_insets_m", tuple(float(v) for v in self.patrol_insets_m))
         for name in ("turn_penalty", "accept_z"):
-            value = getattr(self, name)
-            if not isinstance(value, (int, float)) or not math.isfinite(value) or value < 0:
-                raise ConfigError(f"{name}={value!r} is not allowed: must be a number >= 0")
-        if not 0 < self.min_speed_fraction <= 1:
-            raise ConfigError(
-                f"min_speed_fraction={self.min_speed_fraction!r} is not allowed: in (0, 1]"
-            )
+            check_non_negative(name, getattr(self, name))
+        fraction = self.min_speed_fraction
+        require(
+            is_number(fraction) and 0 < fraction <= 1, "min_speed_fraction", fraction, "in (0, 1]"
+        )
 
     def to_dict(self) -> dict:
         return asdict(self)
