@@ -15,7 +15,7 @@ from typer.testing import CliRunner
 from matsmi.cli import app
 from matsmi.config import load_scenario
 from matsmi.errors import ConfigError, DataError
-from matsmi.planning.cache import cache_dir, cached_plan, draw_sample, plan_scenario
+from matsmi.planning.cache import cache_dir, cached_plan, draw_sample, plan_key, plan_scenario
 from matsmi.planning.objective import NEVER, evaluate_plan, prepare_sample
 from matsmi.planning.optimize import (
     OptimizerSettings,
@@ -277,6 +277,20 @@ def test_the_cache_follows_the_environment(monkeypatch, tmp_path):
     monkeypatch.delenv("MATSMI_CACHE_DIR")
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
     assert cache_dir() == tmp_path / "xdg" / "matsmi"
+
+
+def test_one_plan_serves_every_observation_and_reward_of_a_scenario():
+    """The cache key leaves out what cannot change the plan, and keeps what can."""
+    settings = OptimizerSettings()
+    base = plan_key(load_scenario("tiny"), 100, 0, settings)
+    for variant in (
+        {"observation": "matsmi", "observe_step_fraction": True},
+        {"position_noise_m": 0.0},
+        {"reward": "belief"},
+    ):
+        assert plan_key(load_scenario("tiny", **variant), 100, 0, settings) == base, variant
+    assert plan_key(load_scenario("tiny", target_speed=2.0), 100, 0, settings) != base
+    assert plan_key(load_scenario("tiny", sonar_range_m=900.0), 100, 0, settings) != base
 
 
 def test_cli_plan_then_fly_the_file(tmp_path):

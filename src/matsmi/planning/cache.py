@@ -26,7 +26,13 @@ from matsmi.config import ScenarioConfig, check_int
 from matsmi.errors import DataError
 from matsmi.planning.objective import PlanningSample, evaluate_plan, prepare_sample
 from matsmi.planning.optimize import OptimizerSettings, optimize_plan, spiral_positions
-from matsmi.planning.plan_file import PlanFile, read_plan, routes_geojson, save_plan
+from matsmi.planning.plan_file import (
+    FLIGHT_FREE_FIELDS,
+    PlanFile,
+    read_plan,
+    routes_geojson,
+    save_plan,
+)
 from matsmi.planning.routes import check_plannable
 
 DEFAULT_SAMPLES = 20_000
@@ -45,8 +51,11 @@ def cache_dir() -> Path:
 
 
 def plan_key(config: ScenarioConfig, samples: int, seed: int, settings: OptimizerSettings) -> str:
-    """SHA-256 of what a plan depends on (the scenario's name aside)."""
-    scenario = {k: v for k, v in config.to_dict().items() if k != "name"}
+    """SHA-256 of what a plan depends on: the scenario without its name, its reward (a plan
+    maximises detection, whatever the learners are paid) and the fields that do not change how
+    a plan flies (what the AUVs observe), so every variant of a scenario shares one plan."""
+    scenario = {k: v for k, v in config.to_dict().items() if k not in ("name", "reward")}
+    scenario["env"] = {k: v for k, v in scenario["env"].items() if k not in FLIGHT_FREE_FIELDS}
     body = {
         "scenario": scenario,
         "samples": int(samples),
