@@ -13,7 +13,7 @@ is never a sequence of numbers. Sizes past the ``MAX_*`` limits below are refuse
 memory they would need. YAML files and ``--set`` values are read by :func:`matsmi.files.parse_yaml`
 (duplicate keys refused, ``1e9`` a number).
 
-Defaults follow the paper (Sensors 2022, 22, 8562, §4.1) and ``DESIGN.md`` §1-§3.
+Defaults follow the paper (Sensors 2022, 22, 8562, §4.1) and docs/design.md ("The world", "Drift", "Exploration map and features").
 """
 
 from __future__ import annotations
@@ -632,6 +632,8 @@ PPO_ALGOS = ("mappo", "ippo")
 """Multi-agent PPO with a centralised or independent critics."""
 TRAIN_ALGOS = ALGOS + PPO_ALGOS
 """Every algorithm ``matsmi train`` takes."""
+WARM_STARTS = ("none", "spiral", "optimized")
+"""Warm starts of the PPO actor: none, or the planner whose route is cloned first."""
 DEVICES = ("cpu", "cuda")
 ACTOR_OTHER_ACTIONS = ("buffer", "current")
 
@@ -718,6 +720,15 @@ class TrainConfig:
     """Initial std of the PPO Gaussian actor (a learned, state-independent log-std; ours)."""
     device: str = "cpu"
     """Torch device of the PPO learner, ``cpu`` or ``cuda`` (MADDPG runs on the CPU)."""
+    warm_start: str = "none"
+    """PPO only: behaviour-clone the actor from a planner's route first, ``spiral`` or
+    ``optimized``, or ``none`` (ours; :mod:`matsmi.rl.warm_start`; needs observe_step_fraction)."""
+    warm_rounds: int = 4
+    """DAgger rounds of the warm start: the teacher's rollout, then the student's (ours)."""
+    warm_epochs: int = 5
+    """Passes over the labels gathered so far in each warm-start round (ours)."""
+    warm_value_updates: int = 10
+    """PPO updates after a warm start that train the critic alone, the actor held (ours)."""
 
     def __post_init__(self) -> None:
         check_choice("algo", self.algo, TRAIN_ALGOS)
@@ -778,6 +789,16 @@ class TrainConfig:
             check_positive(name, getattr(self, name))
         for name in ("entropy_coef", "value_coef"):
             check_non_negative(name, getattr(self, name))
+        check_choice("warm_start", self.warm_start, WARM_STARTS)
+        require(
+            self.warm_start == "none" or self.algo in PPO_ALGOS,
+            "warm_start",
+            self.warm_start,
+            f"only {' and '.join(PPO_ALGOS)} warm-start; algo={self.algo} starts from scratch",
+        )
+        check_int("warm_rounds", self.warm_rounds, 1, 100)
+        check_int("warm_epochs", self.warm_epochs, 1, 1000)
+        check_int("warm_value_updates", self.warm_value_updates, 0)
 
     def observation(self) -> str:
         """The world observation this algorithm needs (MAPPO / IPPO: the paper's map features)."""

@@ -279,8 +279,10 @@ class PPO:
         )
         return adv, adv + r.values
 
-    def update(self) -> dict[str, float]:
-        """PPO epochs over the full rollout, then an empty rollout."""
+    def update(self, train_actor: bool = True) -> dict[str, float]:
+        """PPO epochs over the full rollout, then an empty rollout. With ``train_actor`` False
+        only the critic learns (the value loss alone): a warm-started actor waits for a critic
+        of its own policy (:mod:`matsmi.rl.warm_start`)."""
         cfg, r = self.cfg, self.rollout
         adv, targets = self.returns()
         self.value_norm.update(targets)
@@ -304,7 +306,9 @@ class PPO:
                 policy_loss = -torch.min(ratio * a, clipped * a).mean()
                 value_loss = (self.critic(obs[idx]) - norm_targets[idx]).pow(2).mean()
                 entropy = self.actor.entropy()
-                loss = policy_loss + cfg.value_coef * value_loss - cfg.entropy_coef * entropy
+                loss = cfg.value_coef * value_loss
+                if train_actor:
+                    loss = loss + policy_loss - cfg.entropy_coef * entropy
                 if not torch.isfinite(loss):
                     raise NonFiniteLoss(f"the PPO loss is {float(loss.detach())}: training stopped")
                 self.opt.zero_grad(set_to_none=True)

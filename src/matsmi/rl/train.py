@@ -15,7 +15,8 @@ Run directory:
 | --- | --- |
 | ``config.yaml`` | resolved scenario and training config, matsmi version |
 | ``metrics.csv`` | one row per episode: success, search time, return, reward terms, noise |
-| ``evals.csv`` | periodic evaluations of the noise-free policy on a fixed episode set |
+| ``evals.csv`` | periodic evaluations of the noise-free policy on a fixed episode set (with a warm start, a first row at episode 0: the cloned actor) |
+| ``warm_start.csv`` | with ``warm_start``: one row per behaviour-cloning round (:mod:`matsmi.rl.warm_start`) |
 | ``tb/`` | TensorBoard events (``charts/``, ``losses/``, ``eval/``) |
 | ``checkpoint.pt`` | everything needed to continue: networks, optimisers, replay buffer or rollout, world state (plain arrays, ``World.state_dict``), RNG states, episode counter; written to a temporary file, then renamed |
 | ``policy.pt`` | the actors alone, for evaluation |
@@ -67,6 +68,7 @@ from matsmi.rl.maddpg import MADDPG
 from matsmi.rl.policy import ActorPolicy
 from matsmi.rl.ppo import PPO
 from matsmi.rl.replay import ReplayBuffer
+from matsmi.rl.warm_start import check_warm_start
 from matsmi.sim.rewards import TERMS
 from matsmi.sim.world import World
 
@@ -83,6 +85,8 @@ METRICS_COLUMNS = (
     "env_steps",
 )
 EVAL_COLUMNS = ("episode", "assr", "ast", "ast_success_only", "left_area")
+WARM_COLUMNS = ("round", "agent_steps", "mse", "off_route_m")
+RUN_CSVS = ("metrics.csv", "evals.csv", "warm_start.csv")
 CHECKPOINT_KEYS = frozenset({"world", "obs", "episode", "env_steps"})
 """Keys of every checkpoint; each algorithm adds its own (:attr:`Algorithm.STATE_KEYS`)."""
 
@@ -280,6 +284,8 @@ class PPOAlgorithm:
     def __init__(self, cfg: TrainConfig, num_agents: int, obs_dim: int) -> None:
         self.learner = PPO(cfg, num_agents, obs_dim, cfg.num_envs)
         self.updates = 0
+        # after a warm start, the first updates fit the critic to the cloned actor alone
+        self.value_only_updates = cfg.warm_value_updates if cfg.warm_start != "none" else 0
 
     def act(self, obs: np.ndarray, episode: int) -> np.ndarray:
         return self.learner.act(obs)
@@ -294,7 +300,7 @@ class PPOAlgorithm:
         if not self.learner.rollout_full:
             return None
         self.updates += 1
-        return self.learner.update()
+        return self.learner.update(train_actor=self.updates > self.value_only_updates)
 
     def at_boundary(self) -> bool:
         return self.learner.rollout.t == 0
@@ -322,6 +328,7 @@ class Trainer:
     def __init__(self, train: TrainConfig, scenario: ScenarioConfig, run_dir: Path) -> None:
         self.cfg = train
         self.scenario = training_scenario(train, scenario)
+        check_warm_start(train, self.scenario)
         self.run_dir = Path(run_dir)
         torch.manual_seed(train.seed)
         self.world = World(self.scenario, num_envs=train.num_envs, seed=train.seed)
@@ -443,6 +450,14 @@ class Trainer:
             "left_area": float(records.left_area.mean()),
         }
 
+    def warm_start(self) -> list[dict[str, float]]:
+        """Behaviour-clone the PPO actor from the configured planner's route, before the first
+        step (:mod:`matsmi.rl.warm_start`); returns its per-round statistics."""
+        from matsmi.rl.warm_start import behaviour_clone, teacher_route
+
+        route_m = teacher_route(self.cfg.warm_start, self.scenario, self.cfg.seed)
+        return behaviour_clone(self.learner, self.cfg, self.scenario, route_m)
+
     def rolling(self) -> tuple[float, float]:
         if not self.recent:
             return (float("nan"), float("nan"))
@@ -487,7 +502,7 @@ def _clear_unsaved_run(run_dir: Path) -> None:
     files of that run alone, so it can start again from episode 0."""
     import shutil
 
-    for name in ("metrics.csv", "evals.csv", POLICY, CHECKPOINT + ".tmp", POLICY + ".tmp"):
+    for name in (*RUN_CSVS, POLICY, CHECKPOINT + ".tmp", POLICY + ".tmp"):
         (run_dir / name).unlink(missing_ok=True)
     shutil.rmtree(run_dir / "tb", ignore_errors=True)
 
@@ -539,7 +554,7 @@ def train(
             raise ConfigError(
                 f"run directory {str(run_dir)!r} already holds a run: pass --resume to continue it, or choose another directory"
             )
-        if (run_dir / "metrics.csv").exists() or (resume and config_path.exists()):
+        if any((run_dir / name).exists() for name in RUN_CSVS) or (resume and config_path.exists()):
             # Killed (or stopped) before its first checkpoint: nothing of it can be resumed.
             _clear_unsaved_run(run_dir)
             tqdm.write(
@@ -548,6 +563,10 @@ def train(
             )
         run_dir.mkdir(parents=True, exist_ok=True)
         atomic_write_text(config_path, yaml.safe_dump(config, sort_keys=False))
+        if train_cfg.warm_start != "none":
+            for row in trainer.warm_start():
+                _append_row(run_dir / "warm_start.csv", WARM_COLUMNS, row)
+            _append_row(run_dir / "evals.csv", EVAL_COLUMNS, trainer.evaluate())
     writer = SummaryWriter(
         log_dir=str(run_dir / "tb"), purge_step=trainer.episode if resume else None
     )

@@ -1,0 +1,167 @@
+"""Warm start of the PPO actor: behaviour cloning of a search route, by DAgger.
+
+A planner's route (the paper's spiral, or the optimised plan of :mod:`matsmi.planning`) is a
+fixed position per AUV per step, ``route_m`` [T + 1, N, 2]. The teacher that labels a state is
+the route's *tracking* controller: from the AUV's true position at step t, head for the route's
+position at step t + 1, at most full speed (:func:`tracking_actions`). On the route itself this
+is exactly the plan's commanded action, so a student that imitates it perfectly flies the plan;
+off the route it steers back, which is what a student needs to learn after its own mistakes.
+
+Plain behaviour cloning fits the teacher on the teacher's own states only, and a student's
+small errors carry it into states it never saw (Ross, Gordon & Bagnell 2011). DAgger fixes
+that: round 0 rolls the teacher, every later round rolls the student (its Gaussian policy, the
+exploration PPO will start from) with the teacher labelling the states the student reaches,
+and each round fits the actor's mean to all the labels gathered so far (mean squared error).
+The critic is then fitted by PPO's own value loss while the actor is held for
+``warm_value_updates`` updates (:meth:`matsmi.rl.ppo.PPO.update`), so the first policy
+gradients use a critic of this policy rather than a random one.
+
+The actor observes its own noisy position and, with ``observe_step_fraction``, the step: a
+route is a function of time, so warm starts require that observation. Rollouts run in their own
+world on episode ids no training or evaluation episode uses (:data:`WARM_EPISODE_OFFSET`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from matsmi.config import ScenarioConfig, TrainConfig
+from matsmi.errors import ConfigError
+from matsmi.rl.ppo import PPO
+from matsmi.sim.world import World
+
+WARM_EPISODE_OFFSET = 1 << 41
+"""First episode id of the warm-start rollouts: above training's ids and below none that an
+evaluation set or the planning sample (from 2**40 + its size, far below this) uses."""
+_MINIBATCH = 4096  # agent-steps per behaviour-cloning gradient step
+_BC_LR = 1e-3
+
+
+def teacher_route(teacher: str, scenario: ScenarioConfig, seed: int) -> np.ndarray:
+    """[max_steps + 1, N, 2] the positions the teacher's route visits at every step.
+
+    ``optimized`` is the scenario's cached plan (planned now if absent, which takes about a
+    minute, :func:`matsmi.planning.cache.cached_plan`)."""
+    steps = scenario.env.max_steps
+    if teacher == "spiral":
+        from matsmi.planning.optimize import spiral_positions
+
+        return spiral_positions(scenario)
+    if teacher == "optimized":
+        from matsmi.planning.cache import cached_plan
+
+        plan_file, _, _ = cached_plan(scenario, seed=seed)
+        return plan_file.plan.positions_m(steps)
+    raise ConfigError(f"warm_start={teacher!r} names no teacher: use spiral or optimized")
+
+
+def tracking_actions(
+    route_m: np.ndarray, pos_m: np.ndarray, t: np.ndarray, max_move_m: float
+) -> np.ndarray:
+    """The teacher's actions [B, N, 2] in [-1, 1]^2 (length at most 1).
+
+    route_m [T + 1, N, 2]; pos_m [B, N, 2] true positions at step t [B] (before the move of
+    step t + 1). The action flies toward ``route_m[t + 1]`` (the last row past the route's end),
+    scaled back to full speed when it is farther than one step.
+    """
+    target = route_m[np.minimum(t + 1, len(route_m) - 1)]  # [B, N, 2]
+    action = (target - pos_m) / max_move_m
+    length = np.sqrt((action * action).sum(-1, keepdims=True))
+    return action / np.maximum(length, 1.0)
+
+
+def check_warm_start(train: TrainConfig, scenario: ScenarioConfig) -> None:
+    """Refuse a warm start the run cannot use, before anything is trained or planned."""
+    if train.warm_start == "none":
+        return
+    if not scenario.env.observe_step_fraction:
+        raise ConfigError(
+            f"warm_start={train.warm_start} needs --set observe_step_fraction=true: a route is a "
+            "function of time, and the actor must see the step to follow it"
+        )
+
+
+def behaviour_clone(
+    learner: PPO, train: TrainConfig, scenario: ScenarioConfig, route_m: np.ndarray
+) -> list[dict[str, float]]:
+    """Fit ``learner.actor``'s mean to the tracking teacher by DAgger (module docstring).
+
+    Returns one row per round: the round, the agent-steps gathered so far, the fit's mean
+    squared error, and the distance of the driven AUVs from the route (metres, mean over the
+    round's steps), which falls as the student learns to fly the route.
+    """
+    e = scenario.env
+    num_envs = min(train.num_envs, 256)
+    world = World(scenario, num_envs=num_envs, seed=train.seed)
+    ids = WARM_EPISODE_OFFSET + np.arange(num_envs, dtype=np.int64)
+    max_move_m = e.max_speed_mps * e.step_s
+    generator = torch.Generator().manual_seed(train.seed + 1)
+    actor = learner.actor
+    device = learner.device
+    optimizer = torch.optim.Adam(actor.net.parameters(), lr=_BC_LR)
+    inputs: list[torch.Tensor] = []  # per round [T B N, D] observations
+    labels: list[torch.Tensor] = []  # per round [T B N, 2] teacher actions
+    rows = []
+    for round_ in range(train.warm_rounds):
+        obs = world.reset(train.seed, episode_ids=ids + round_ * num_envs)
+        round_obs, round_labels, off_route_m = [], [], 0.0
+        for _ in range(e.max_steps):
+            label = tracking_actions(route_m, world.pos_m, world.t, max_move_m)
+            gap = world.pos_m - route_m[np.minimum(world.t, len(route_m) - 1)]
+            off_route_m += float(np.sqrt((gap * gap).sum(-1)).mean())
+            round_obs.append(obs)
+            round_labels.append(label)
+            if round_ == 0:
+                action = label
+            else:
+                with torch.no_grad():
+                    x = torch.from_numpy(obs).to(device).transpose(0, 1)
+                    mean = actor.mean(x).transpose(0, 1)
+                    noise = torch.randn(mean.shape, generator=generator).to(device)
+                    sample = mean + torch.exp(actor.log_std) * noise
+                action = sample.clamp(-1.0, 1.0).cpu().numpy().astype(np.float64)
+            obs = world.step(action)[0]
+        d = obs.shape[-1]
+        inputs.append(torch.from_numpy(np.stack(round_obs)).to(device).reshape(-1, d))
+        labels.append(torch.from_numpy(np.stack(round_labels)).float().to(device).reshape(-1, 2))
+        loss = _fit(actor, optimizer, torch.cat(inputs), torch.cat(labels), train, generator)
+        rows.append(
+            {
+                "round": round_,
+                "agent_steps": sum(len(x) for x in inputs),
+                "mse": loss,
+                "off_route_m": off_route_m / e.max_steps,
+            }
+        )
+    return rows
+
+
+def _fit(
+    actor,
+    optimizer: torch.optim.Optimizer,
+    obs: torch.Tensor,
+    labels: torch.Tensor,
+    train: TrainConfig,
+    generator: torch.Generator,
+) -> float:
+    """``warm_epochs`` passes of MSE on (obs [M, D] with each row's agent index, labels [M, 2]);
+    returns the last pass's mean loss. Rows are agent-steps in (t, env, agent) order."""
+    n = actor.num_agents
+    agent = torch.arange(len(obs), device=obs.device) % n
+    one_hot = torch.nn.functional.one_hot(agent, n).to(obs.dtype)
+    x = torch.cat([obs, one_hot], dim=1)  # what GaussianActor.mean feeds its network
+    total, batches = 0.0, 0
+    for _ in range(train.warm_epochs):
+        order = torch.randperm(len(x), generator=generator).to(obs.device)
+        total, batches = 0.0, 0
+        for lo in range(0, len(x), _MINIBATCH):
+            idx = order[lo : lo + _MINIBATCH]
+            mean = actor.net(x[idx].unsqueeze(0)).squeeze(0)
+            loss = (mean - labels[idx]).pow(2).sum(-1).mean()
+            optimizer.zero_grad(set_to_none=True)
+            loss.backward()
+            optimizer.step()
+            total += loss.item()
+            batches += 1
+    return total / max(batches, 1)
