@@ -1,5 +1,6 @@
 # The paper's scenario (Sensors 2022, 22, 8562, §4.1-§4.2), with our reading of its open points
-# (DESIGN.md §1-§3). Every field not named here takes its documented default.
+# (docs/design.md: "The world", "Drift", "Exploration map and features"). Every field not
+# named here takes its documented default.
 name: paper
 env:
   area_m: 20000.0          # 20 km x 20 km

@@ -4,7 +4,7 @@
 style and data inline), ``SITE/plotly.min.js`` (Plotly, read by the page from beside it) and
 ``SITE/report.json`` (the page's data alone). The page opens from the file system with no
 server and no network. It shows the paper's Table 1 layout with intervals (sortable), the
-detection-over-time curves per speed with the bounds (DESIGN "Metrics"), the learning curves
+detection-over-time curves per speed with the bounds (docs/design.md, "Metrics"), the learning curves
 of trained runs (paper Figures 3-4) and a replay of chosen episodes, two methods side by side
 (paper Figures 5-7, animated). Replay episodes are re-simulated from (scenario, policy, seed,
 episode id) when the report is written (:mod:`matsmi.webreport.replay`); the page stores only
