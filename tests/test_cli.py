@@ -254,12 +254,16 @@ def test_render_refuses_other_formats(tmp_path):
 
 
 def test_shipped_pretrained_policies_evaluate_at_each_speed(tmp_path):
-    for speed in ("1", "2", "3"):
+    for speed, name in (
+        ("1", "matsmi-pretrained"),
+        ("2", "mappo-pretrained"),
+        ("3", "mappo-pretrained"),
+    ):
         js = tmp_path / f"p{speed}.json"
         run(
             "evaluate",
             "--policy",
-            "matsmi-pretrained",
+            name,
             "--target-speed",
             speed,
             "--episodes",
@@ -268,10 +272,11 @@ def test_shipped_pretrained_policies_evaluate_at_each_speed(tmp_path):
             str(js),
         )
         payload = json.loads(js.read_text())
-        assert payload["policy"] == "matsmi-pretrained" and payload["episodes"] == 16
+        assert payload["policy"] == name and payload["episodes"] == 16
         assert payload["target_speed"] == float(speed)
     proc = run("evaluate", "--policy", "all", "--scenario", "tiny", "--episodes", "4")
-    assert "| matsmi-pretrained |" in proc.stdout and "| maddpg-pretrained |" in proc.stdout
+    for name in ("matsmi-pretrained", "maddpg-pretrained", "mappo-pretrained"):
+        assert f"| {name} |" in proc.stdout
 
 
 def test_pretrained_policy_for_an_unshipped_speed_is_refused():

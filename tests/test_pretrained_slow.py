@@ -1,8 +1,9 @@
 """Slow: the shipped pretrained policies are what ``matsmi train`` makes with their seed.
 
-Run with ``./scripts/test-slow`` (about 3.5 minutes here): retrains MADDPG and MATSMI at
-3 m/s (the quickest of the six settings, 10 000 episodes each) and compares every actor weight
-with the shipped file bit for bit.
+Run with ``./scripts/test-slow``: retrains MADDPG and MATSMI at 3 m/s (the quickest speed,
+10 000 episodes each, about 3.5 minutes here) and the warm-started MAPPO at 3 m/s (planning,
+cloning and 50 000 episodes, about 5 minutes), and compares every actor weight with the
+shipped file bit for bit.
 """
 
 from __future__ import annotations
@@ -31,8 +32,36 @@ def test_shipped_3mps_policies_are_reproduced_by_training(tmp_path, algo):
         "--run-dir",
         str(run_dir),
     )
-    trained = torch.load(run_dir / "policy.pt", weights_only=False)["actors"]
-    shipped = torch.load(pretrained_path(f"{algo}-pretrained", 3.0), weights_only=False)["actors"]
+    trained = torch.load(run_dir / "policy.pt", weights_only=True)["actors"]
+    shipped = torch.load(pretrained_path(f"{algo}-pretrained", 3.0), weights_only=True)["actors"]
+    assert trained.keys() == shipped.keys()
+    for key in trained:
+        assert torch.equal(trained[key], shipped[key]), key
+
+
+@pytest.mark.slow
+def test_shipped_3mps_mappo_is_reproduced_by_training(tmp_path, monkeypatch):
+    """The recipe of docs/results.md, "A learned searcher from the optimised plan" (plans the
+    3 m/s scenario into a fresh cache first)."""
+    monkeypatch.setenv("MATSMI_CACHE_DIR", str(tmp_path / "cache"))
+    run_dir = tmp_path / "mappo-3"
+    train_sets = {
+        "hidden": 128,
+        "init_action_std": 0.2,
+        "warm_start": "optimized",
+        "eval_every": 10000,
+        "checkpoint_every": 2000,
+    }
+    run(
+        "train",
+        *("--algo", "mappo", "--target-speed", "3", "--num-envs", "1024"),
+        *("--episodes", "50000", "--seed", "0", "--run-dir", str(run_dir)),
+        *("--set", "reward=belief", "--set", "observe_step_fraction=true"),
+        *(arg for k, v in train_sets.items() for arg in ("--train-set", f"{k}={v}")),
+        fresh=True,
+    )
+    trained = torch.load(run_dir / "policy.pt", weights_only=True)["actors"]
+    shipped = torch.load(pretrained_path("mappo-pretrained", 3.0), weights_only=True)["actors"]
     assert trained.keys() == shipped.keys()
     for key in trained:
         assert torch.equal(trained[key], shipped[key]), key

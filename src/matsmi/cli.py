@@ -189,7 +189,8 @@ def evaluate_cmd(
             help="A planner (random, spiral, sweep, bayes, optimized: the scenario's optimised "
             "search plan, planned once and cached), a plan file written by `matsmi plan` "
             "(.json), 'oracle' (privileged intercept bound), a trained run directory, "
-            "'matsmi-pretrained' or 'maddpg-pretrained' (shipped policies for 1, 2, 3 m/s), or "
+            "'matsmi-pretrained', 'maddpg-pretrained' or 'mappo-pretrained' (shipped policies "
+            "for 1, 2, 3 m/s), or "
             "'all' (the pretrained policies for this speed, every planner and the oracle)."
         ),
     ],

@@ -2,8 +2,9 @@
 
 A run directory holds ``policy.pt`` (the actors and the run's full config). The shipped
 policies live in ``matsmi/pretrained/{algo}-{speed}mps.pt`` and are named
-``matsmi-pretrained`` / ``maddpg-pretrained``: the file matching the scenario's target speed is
-used. A MAPPO / IPPO run's ``actors`` are its shared Gaussian actor
+``matsmi-pretrained`` / ``maddpg-pretrained`` (the paper's learners) and ``mappo-pretrained``
+(MAPPO warm-started from the optimised plan, docs/results.md): the file matching the
+scenario's target speed is used. A MAPPO / IPPO run's ``actors`` are its shared Gaussian actor
 (:class:`matsmi.rl.ppo.GaussianActor`), evaluated deterministically (the clipped mean); the
 algorithm in the run's config says which network the weights fill. The evaluation world must
 give the actors the observation they were trained on, so
@@ -28,7 +29,7 @@ from matsmi.errors import ConfigError, DataError
 from matsmi.policies.mlp import MLPPolicy, is_mlp_state, load_mlp_policy
 from matsmi.rl.networks import Actors
 
-PRETRAINED = ("matsmi-pretrained", "maddpg-pretrained")
+PRETRAINED = ("matsmi-pretrained", "maddpg-pretrained", "mappo-pretrained")
 
 
 def _speed_text(target_speed: float | None) -> str:
