@@ -4,7 +4,9 @@ reruns that skip finished work, a kill mid-training, failing trials and bad grid
 from __future__ import annotations
 
 import csv
+import dataclasses
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -176,14 +178,22 @@ def test_ray_address_without_ray_is_refused(tmp_path):
 @pytest.mark.parametrize(
     ("values", "message"),
     [
-        ({"algos": ["ppo"]}, "algos holds 'ppo': allowed: matsmi, maddpg"),
+        ({"algos": ["ppo"]}, "algos holds 'ppo': allowed: matsmi, maddpg, mappo, ippo"),
+        (
+            {"algo_set": {"mappo": {"train_set": {"hidden": 128}}}},
+            "algo_set names 'mappo', which is not in algos (matsmi, maddpg)",
+        ),
+        (
+            {"algos": ["mappo"], "algo_set": {"mappo": {"train": {}}}},
+            "algo_set must map algorithm names to {train_set: {...}, scenario_set: {...}}",
+        ),
         (
             {"planners": ["lawnmower"]},
             "planners holds 'lawnmower': allowed: random, spiral, sweep, bayes, optimized",
         ),
         ({"seeds": []}, "seeds is empty: list at least one"),
         ({"train_episodes": 0}, "train_episodes=0 is not allowed: must be an integer >= 1"),
-        ({"speed": 2}, "unknown key 'speed'; known keys: algos, eval_episodes"),
+        ({"speed": 2}, "unknown key 'speed'; known keys: algo_set, algos, eval_episodes"),
         (
             {"render_episode": 50},
             "render_episode=50 is not allowed: must be below eval_episodes=50",
@@ -191,8 +201,51 @@ def test_ray_address_without_ray_is_refused(tmp_path):
     ],
 )
 def test_bad_grids_are_refused(tmp_path, values, message):
-    with pytest.raises(ConfigError, match=message.replace("(", r"\(")):
+    with pytest.raises(ConfigError, match=re.escape(message)):
         load_grid(_grid_file(tmp_path, **values))
+
+
+def test_an_algorithm_recipe_reaches_its_own_trials_only():
+    grid = load_grid("mappo")
+    assert grid.algos == ("mappo",)
+    mixed = dataclasses.replace(grid, algos=("matsmi", "mappo"), seeds=(0,))
+    by_id = {s["id"]: s for s in trial_specs(mixed)}
+    mappo, matsmi = by_id["mappo-1mps-seed0"], by_id["matsmi-1mps-seed0"]
+    assert mappo["train"]["warm_start"] == "optimized" and mappo["train"]["episodes"] == 50000
+    assert mappo["train_scenario_set"] == {"reward": "belief", "observe_step_fraction": True}
+    assert "warm_start" not in matsmi["train"] and matsmi["train_scenario_set"] == {}
+    # every method is scored on the grid's own scenario: the comparison stays paired
+    assert {s["scenario_set"] == {} for s in by_id.values()} == {True}
+
+
+def test_a_tiny_mappo_grid_with_a_warm_start_runs_end_to_end(tmp_path):
+    grid = _grid_file(
+        tmp_path,
+        algos=["mappo"],
+        target_speeds=[1.0],
+        seeds=[0],
+        train_episodes=24,
+        planners=["spiral"],
+        eval_episodes=20,
+        algo_set={
+            "mappo": {
+                "train_set": {
+                    "warm_start": "spiral",
+                    "warm_epochs": 1,
+                    "rollout_steps": 8,
+                    "minibatches": 2,
+                    "hidden": 16,
+                },
+                "scenario_set": {"observe_step_fraction": True},
+            }
+        },
+    )
+    out = tmp_path / "out"
+    proc = run("reproduce", "--preset", str(grid), "--out", str(out))
+    assert "2 of 2 trials finished" in proc.stdout
+    table = (out / "table1.md").read_text()
+    assert "| MAPPO |" in table and "MAPPO - planner" in table
+    assert (out / "trials" / "mappo-1mps-seed0" / "run" / "warm_start.csv").is_file()
 
 
 def test_unknown_preset_and_a_directory_holding_another_grid(tmp_path, smoke_local):

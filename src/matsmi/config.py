@@ -632,6 +632,8 @@ PPO_ALGOS = ("mappo", "ippo")
 """Multi-agent PPO with a centralised or independent critics."""
 TRAIN_ALGOS = ALGOS + PPO_ALGOS
 """Every algorithm ``matsmi train`` takes."""
+ALGO_LABELS = {"matsmi": "MATSMI", "maddpg": "MADDPG", "mappo": "MAPPO", "ippo": "IPPO"}
+"""How tables and reports name each algorithm."""
 WARM_STARTS = ("none", "spiral", "optimized")
 """Warm starts of the PPO actor: none, or the planner whose route is cloned first."""
 DEVICES = ("cpu", "cuda")

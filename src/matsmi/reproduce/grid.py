@@ -15,6 +15,7 @@ from typing import Any
 
 from matsmi.config import (
     ALGOS,
+    TRAIN_ALGOS,
     check_episodes,
     check_int,
     coerce,
@@ -40,7 +41,12 @@ class GridConfig:
     train_set: dict[str, Any] = field(default_factory=dict)
     """Training hyperparameter overrides (as ``--train-set``) for every training trial."""
     algos: tuple[str, ...] = ALGOS
-    """Learned algorithms to train: ``matsmi`` and/or ``maddpg``."""
+    """Learned algorithms to train: the paper's ``matsmi`` and ``maddpg`` by default; ``mappo``
+    and ``ippo`` when listed."""
+    algo_set: dict[str, dict[str, dict[str, Any]]] = field(default_factory=dict)
+    """Per-algorithm overrides, ``{algo: {train_set: {...}, scenario_set: {...}}}``, applied
+    over ``train_set`` / ``scenario_set`` in that algorithm's trials only (a recipe such as
+    MAPPO's warm start, which the other algorithms and the planners must not get)."""
     target_speeds: tuple[float, ...] = (1.0, 2.0, 3.0)
     """Target speed classes in m/s (paper Table 1: 1, 2, 3)."""
     seeds: tuple[int, ...] = (0, 1, 2)
@@ -80,6 +86,22 @@ def _as_tuple(key: str, value: Any, kind: type, where: str) -> tuple:
             )
         out.append(item)
     return tuple(out)
+
+
+def _algo_set(value: Any, where: str) -> dict[str, dict[str, dict[str, Any]]]:
+    """``algo_set`` checked for shape: algorithm -> {train_set, scenario_set} -> overrides."""
+    shape = "algo_set must map algorithm names to {train_set: {...}, scenario_set: {...}}"
+    if not isinstance(value, dict):
+        raise ConfigError(f"{where}: {shape}")
+    out = {}
+    for algo, parts in value.items():
+        if not isinstance(parts, dict) or set(parts) - {"train_set", "scenario_set"}:
+            raise ConfigError(f"{where}: {shape}; {algo!r} has {parts!r}")
+        for key, overrides in parts.items():
+            if not isinstance(overrides, dict) or not all(isinstance(k, str) for k in overrides):
+                raise ConfigError(f"{where}: algo_set.{algo}.{key} must be a mapping of overrides")
+        out[str(algo)] = {k: dict(v) for k, v in parts.items()}
+    return out
 
 
 def load_grid(preset: str | Path) -> GridConfig:
@@ -135,10 +157,17 @@ def load_grid(preset: str | Path) -> GridConfig:
             if not isinstance(doc[key], dict) or not all(isinstance(k, str) for k in doc[key]):
                 raise ConfigError(f"{where}: {key} must be a mapping of key: value overrides")
             values[key] = dict(doc[key])
+    if "algo_set" in doc:
+        values["algo_set"] = _algo_set(doc["algo_set"], where)
     grid = GridConfig(**values)
     for algo in grid.algos:
-        if algo not in ALGOS:
-            raise ConfigError(f"{where}: algos holds {algo!r}: allowed: {', '.join(ALGOS)}")
+        if algo not in TRAIN_ALGOS:
+            raise ConfigError(f"{where}: algos holds {algo!r}: allowed: {', '.join(TRAIN_ALGOS)}")
+    for algo in grid.algo_set:
+        if algo not in grid.algos:
+            raise ConfigError(
+                f"{where}: algo_set names {algo!r}, which is not in algos ({', '.join(grid.algos)})"
+            )
     for name in grid.planners:
         if name not in planner_names():
             raise ConfigError(

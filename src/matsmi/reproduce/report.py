@@ -21,6 +21,7 @@ from typing import Any
 import numpy as np
 from scipy import stats as sps
 
+from matsmi.config import ALGO_LABELS
 from matsmi.evaluation.paper import paper_rows
 from matsmi.evaluation.stats import paired_difference
 from matsmi.reproduce.grid import GridConfig
@@ -36,7 +37,6 @@ METRICS = (
     "ast_success_only",
     "failures_left_area",
 )
-LABELS = {"matsmi": "MATSMI", "maddpg": "MADDPG"}
 
 
 def _metrics(result: dict[str, Any]) -> dict[str, float | None]:
@@ -137,7 +137,7 @@ def table1_markdown(grid: GridConfig, results: Sequence[dict[str, Any]]) -> str:
         rule += " --- | --- | --- | --- |"
     lines += [header, rule]
     for method in _methods(grid):
-        row = f"| {LABELS.get(method, method)} |"
+        row = f"| {ALGO_LABELS.get(method, method)} |"
         for v in grid.target_speeds:
             paper = paper_rows(v).get(method, ("-", "-")) if paper_world else ("-", "-")
             runs = by.get((method, v), [])
@@ -173,7 +173,7 @@ def _convergence(grid: GridConfig, by: dict) -> list[str]:
             )
             known = [h for h in hits if h is not None]
             mean = f"{np.mean(known):.0f}" if known else "-"
-            lines.append(f"| {LABELS[algo]} | {v:g} | {per} | {mean} |")
+            lines.append(f"| {ALGO_LABELS[algo]} | {v:g} | {per} | {mean} |")
     return lines
 
 
@@ -185,23 +185,25 @@ def _difference(a: dict[str, Any], b: dict[str, Any]) -> str:
 
 
 def _paired(grid: GridConfig, by: dict) -> list[str]:
-    """MATSMI minus each planner, and each planner minus spiral, on the same episodes."""
+    """Each learned algorithm minus each planner, and each planner minus spiral, on the same
+    episodes."""
     lines = []
-    if "matsmi" in grid.algos and grid.planners:
+    for algo in grid.algos if grid.planners else ():
+        label = ALGO_LABELS[algo]
         lines += [
             "",
-            "## Does MATSMI beat the planners? (paired, same episodes)",
+            f"## Does {label} beat the planners? (paired, same episodes)",
             "",
-            "ASSR of MATSMI minus the planner's, percentage points, with the 95 % bootstrap "
+            f"ASSR of {label} minus the planner's, percentage points, with the 95 % bootstrap "
             "interval of the paired difference over episodes, per training seed.",
             "",
-            "| planner | target speed (m/s) | MATSMI - planner, per seed |",
+            f"| planner | target speed (m/s) | {label} - planner, per seed |",
             "| --- | ---: | --- |",
         ]
         for name in grid.planners:
             for v in grid.target_speeds:
                 base = by.get((name, v))
-                runs = sorted(by.get(("matsmi", v), []), key=lambda r: r["seed"])
+                runs = sorted(by.get((algo, v), []), key=lambda r: r["seed"])
                 if base and runs:
                     parts = [f"seed {r['seed']}: {_difference(r, base[0])}" for r in runs]
                     lines.append(f"| {name} | {v:g} | {'; '.join(parts)} |")
@@ -249,7 +251,7 @@ def write_figures(grid: GridConfig, results: Sequence[dict[str, Any]], out: Path
         for method in _methods(grid):
             runs = [r for r in here if r["policy"] == method]
             if runs:
-                label = LABELS.get(method, method)
+                label = ALGO_LABELS.get(method, method)
                 if len(runs) > 1:
                     label += f" (mean of {len(runs)} seeds)"
                 curves[label] = np.mean([r["detection_curve"] for r in runs], axis=0)

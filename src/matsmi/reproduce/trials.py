@@ -52,12 +52,19 @@ def trial_specs(grid: GridConfig) -> list[dict[str, Any]]:
 
     specs = []
     for algo in grid.algos:
+        recipe = grid.algo_set.get(algo, {})
         for speed in grid.target_speeds:
             for seed in grid.seeds:
-                train = {**grid.train_set, "algo": algo, "seed": seed}
-                train["episodes"] = grid.train_episodes
+                train = {**grid.train_set, **recipe.get("train_set", {}), "algo": algo}
+                train.update(seed=seed, episodes=grid.train_episodes)
                 trial_id = f"{algo}-{speed_tag(speed)}-seed{seed}"
-                specs.append(spec(trial_id, "learned", algo, speed, seed, train=train))
+                # trained in its own scenario variant, evaluated on the grid's (paired) one
+                own = {**grid.scenario_set, **recipe.get("scenario_set", {})}
+                specs.append(
+                    spec(
+                        trial_id, "learned", algo, speed, seed, train=train, train_scenario_set=own
+                    )
+                )
     for name in grid.planners:
         for speed in grid.target_speeds:
             specs.append(spec(f"{name}-{speed_tag(speed)}", "planner", name, speed, None))
@@ -85,9 +92,8 @@ def _train(spec: dict[str, Any], run_dir: Path) -> int | None:
     resume = (run_dir / CHECKPOINT).is_file()
     if not resume and run_dir.exists():
         shutil.rmtree(run_dir)  # killed before its first checkpoint: nothing to keep
-    train(
-        make_train_config(**spec["train"]), _scenario(spec), run_dir, resume=resume, progress=False
-    )
+    scenario = scenario_at(spec["scenario"], spec["train_scenario_set"], spec["target_speed"])
+    train(make_train_config(**spec["train"]), scenario, run_dir, resume=resume, progress=False)
     _, columns = read_run(run_dir)
     return episodes_to_fraction(columns["success"])
 

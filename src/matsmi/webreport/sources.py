@@ -24,13 +24,12 @@ import numpy as np
 import yaml
 
 from matsmi import __version__
-from matsmi.config import ScenarioConfig, load_scenario
+from matsmi.config import ALGO_LABELS, ScenarioConfig, load_scenario
 from matsmi.errors import ConfigError, DataError
 from matsmi.webreport.episodes import EPISODES_CSV, read_episodes_csv
 
 GRID_FILE = "grid.yaml"
 RESULTS_JSON = "results.json"
-LABELS = {"matsmi": "MATSMI", "maddpg": "MADDPG"}
 
 
 @dataclass
@@ -180,11 +179,12 @@ def _csv_summaries(path: Path) -> dict[str, dict[str, Any]]:
     return out
 
 
-def _pretrained_twin(spec: dict[str, Any], config: ScenarioConfig) -> str | None:
+def _pretrained_twin(spec: dict[str, Any]) -> str | None:
     """The shipped pretrained policy name when its saved training run is this trial's: the
     same training config and the same training scenario (missing keys read as defaults)."""
     from matsmi import tensorfile
     from matsmi.config import make_train_config
+    from matsmi.reproduce.trials import scenario_at
     from matsmi.rl.policy import PRETRAINED, policy_file, shipped_for
     from matsmi.rl.train import run_configs_from_dict, training_scenario
 
@@ -196,6 +196,7 @@ def _pretrained_twin(spec: dict[str, Any], config: ScenarioConfig) -> str | None
         tensorfile.load(path, "policy file")["config"], str(path)
     )
     train = make_train_config(**spec["train"])
+    config = scenario_at(spec["scenario"], spec["train_scenario_set"], spec["target_speed"])
     same = saved_train == train and (
         saved_scenario.to_dict() == training_scenario(train, config).to_dict()
     )
@@ -266,7 +267,7 @@ def read_reproduce(out: Path) -> Source:
             first, first_spec = runs[0], here[0]
             data = MethodData(
                 key=method,
-                label=LABELS.get(method, method),
+                label=ALGO_LABELS.get(method, method),
                 privileged=False,
                 summaries=[r["summary"] for r in runs],
                 curve=np.mean(curves, axis=0) if len(curves) == len(runs) else None,
@@ -282,7 +283,7 @@ def read_reproduce(out: Path) -> Source:
                 if (run / "policy.pt").is_file():
                     data.spec, data.replay_note = str(run), f"trained run, {seed_text}"
                 else:
-                    twin = _pretrained_twin(first_spec, config)
+                    twin = _pretrained_twin(first_spec)
                     data.spec = twin
                     data.replay_note = (
                         f"shipped {twin} (its saved training config equals trial "
