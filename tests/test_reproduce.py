@@ -252,7 +252,7 @@ def test_unknown_preset_and_a_directory_holding_another_grid(tmp_path, smoke_loc
     proc = run("reproduce", "--preset", "atlantis", "--out", str(tmp_path), check=False)
     assert proc.returncode == 2
     assert proc.stderr.strip() == (
-        "error: unknown grid preset 'atlantis'; presets: paper, smoke (or give a YAML file)"
+        "error: unknown grid preset 'atlantis'; presets: mappo, paper, smoke (or give a YAML file)"
     )
     other = _grid_file(tmp_path, seeds=[0])
     proc = run("reproduce", "--preset", str(other), "--out", str(smoke_local), check=False)

@@ -11,7 +11,8 @@ with ``python tests/test_world_regression.py`` and say why in the commit.
 
 The digests also depend on how numpy rounds its transcendental functions (sin, cos, log1p,
 arctan2), which can differ between CPUs and numpy builds; ``PROBE`` hashes those functions on
-fixed inputs, and a platform where it differs skips the fixtures rather than failing them.
+fixed inputs. Digests are kept for each platform recorded (``PROBE`` and ``OTHER_PLATFORMS``);
+on a platform recorded under neither the fixtures are skipped rather than failed.
 """
 
 from __future__ import annotations
@@ -126,6 +127,27 @@ def _rng_digest() -> str:
 
 
 PROBE = "6d912a70cce679d4543f78ba969cb0e10187fd009f9191d81c0bccc6a2dd46e4"
+"""The platform the digests in ``CASES`` were recorded on (an Intel Xeon)."""
+
+OTHER_PLATFORMS: dict[str, dict[str, str]] = {
+    # An AMD EPYC with numpy 2.4.6: recorded from the same code, which the PettingZoo cases (no
+    # transcendental functions on their path) confirm by matching the first platform's digests.
+    "e9a230f4890d2512643f36c61299195f72121cc05b366ef5b8421a42e5c0d15c": {
+        "comm_range_64": "f23f22dd23d1a529c72055feb6daaf0b7d07352ade66a4003de9c2be7570f0a7",
+        "crowded_16": "b6e773ab726b575f7b2621b6a537ec18f66e086c2009d3d743879eb9e04b11b3",
+        "field_current_16": "21729425651cf9762443c52dbaa9d4a402c10a2f4bf5aa03ab96699fdcdfc4a6",
+        "paper_coords_1": "c9b115c085a104af0311c5df363d099004c1b710e2b6484c78d1ef5faa081a1b",
+        "paper_coords_64": "bfcc54b81dec4c952cb577f1a93e20099da7a383f2159b0dff3316eba3360600",
+        "paper_matsmi_1": "c2c1a17d7fdb1c9aae0d386ba03929f1680eaaa4b16a34f8e4f7d76d49a978c5",
+        "paper_matsmi_64": "bf183af43f440cd803d6014646f7f5b191dfa921c469c76830f24fc2e9138e4c",
+        "pettingzoo_coords": "1e260d7037c459f703063adc806c703da673c5af009452fc6bcd7c86a4b4f6e0",
+        "pettingzoo_matsmi": "4b3735830f6c76872b7b52c08da29db9accb94484100ecdd6ca5c55ca04c755c",
+        "rng": "c0d02f9b42ace191ca31adf5e90b389b80696ade733f1b964ab282523e9b74e8",
+        "sector_scan_64": "7fc9bdfd925e28431cca52426502a3a14ed405da7d9ea9ccb5b297f3f8bfea64",
+        "sectors_unshared_1": "27657887b18c0102063d04c8e80d199f53a067d38abfa35ed0289d7ca087d82c",
+        "synthetic_drift_64": "a508b2eddde82e3f99ab3230b238ab3a89852a55627588d912a9d9fc7bfe21af",
+    },
+}
 
 CASES: dict[str, tuple[Callable[[], str], str]] = {
     "rng": (_rng_digest, "705d4d8d51242c8a63d3a9182bea124c1fc1d65488b2a0c2639990494790a1e0"),
@@ -206,9 +228,12 @@ CASES: dict[str, tuple[Callable[[], str], str]] = {
 
 @pytest.mark.parametrize("case", sorted(CASES))
 def test_outputs_are_bit_identical_to_the_recorded_ones(case):
-    if _probe() != PROBE:
+    probe = _probe()
+    if probe != PROBE and probe not in OTHER_PLATFORMS:
         pytest.skip("numpy rounds sin/cos/log1p/arctan2 differently here: digests not comparable")
     run, expected = CASES[case]
+    if probe != PROBE:
+        expected = OTHER_PLATFORMS[probe][case]
     assert run() == expected
 
 
