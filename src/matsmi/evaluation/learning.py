@@ -50,6 +50,8 @@ def read_run(run_dir: Path) -> tuple[str, dict[str, np.ndarray]]:
     try:
         rows = list(csv.DictReader(lines))
         columns = {k: np.array([float(r[k]) for r in rows], dtype=np.float64) for k in keys}
+        if rows and rows[0].get("env_steps") is not None:  # runs made before it had no column
+            columns["env_steps"] = np.array([float(r["env_steps"]) for r in rows])
     except (csv.Error, KeyError, TypeError, ValueError) as exc:
         raise ConfigError(
             f"{str(path)!r} is damaged ({type(exc).__name__}: {exc}): it needs the columns "
