@@ -20,6 +20,7 @@ import sys
 import time
 from pathlib import Path
 
+from matsmi.config import parse_override
 from matsmi.envs.benchmarl_task import ALGORITHMS, train
 from matsmi.errors import ConfigError
 
@@ -33,10 +34,19 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=None, help="default runs/benchmarl-ALGO-Vmps")
     parser.add_argument("--num-envs", type=int, default=32, help="environments stepped together")
     parser.add_argument("--scenario", default="paper", help="preset name or YAML file")
+    parser.add_argument(
+        "--algorithm-set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a field of BenchMARL's algorithm config (value read as YAML), e.g. "
+        "share_param_critic=false; repeatable",
+    )
     args = parser.parse_args(argv)
     out = args.out or Path(f"runs/benchmarl-{args.algorithm}-{args.target_speed:g}mps")
     started = time.perf_counter()
     try:
+        overrides = dict(parse_override(text) for text in args.algorithm_set)
         path = train(
             args.algorithm,
             args.target_speed,
@@ -45,6 +55,7 @@ def main(argv: list[str] | None = None) -> int:
             seed=args.seed,
             num_envs=args.num_envs,
             scenario=args.scenario,
+            algorithm_set=overrides,
         )
     except ConfigError as exc:
         print(f"error: {exc}", file=sys.stderr)

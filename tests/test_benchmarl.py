@@ -180,6 +180,18 @@ def test_benchmarl_task_specs_and_bad_input(tmp_path):
         train("qmix", 1.0, 100, tmp_path)
     with pytest.raises(ConfigError, match="frames=0 is not allowed: must be an integer >= 1"):
         train("mappo", 1.0, 0, tmp_path)
+    from matsmi.envs.benchmarl_task import _algorithm_config
+
+    assert _algorithm_config("maddpg", {"share_param_critic": False}).share_param_critic is False
+    with pytest.raises(
+        ConfigError, match=r"maddpg has no setting 'nope'; its settings: .*delay_value"
+    ):
+        _algorithm_config("maddpg", {"nope": 1})
+    with pytest.raises(
+        ConfigError,
+        match=r"maddpg setting share_param_critic='no' is not allowed: must be a bool like its default True",
+    ):
+        _algorithm_config("maddpg", {"share_param_critic": "no"})
 
 
 def test_an_actor_without_one_activation_cannot_be_exported():

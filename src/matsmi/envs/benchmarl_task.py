@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import copy
 from collections.abc import Callable
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
@@ -168,12 +168,29 @@ ON_POLICY_SETTINGS = {"lr": 3e-4, "on_policy_n_minibatch_iters": 10}
 REWARD_SCALE = 0.1  # matsmi's own reward_scale
 
 
-def _algorithm_config(algorithm: str):
+def _algorithm_config(algorithm: str, overrides: dict[str, Any] | None = None):
+    """BenchMARL's config of ``algorithm`` (its YAML defaults), with ``overrides`` of its own
+    fields (``share_param_critic=False`` for MADDPG, say); an unknown field is refused with the
+    list of the algorithm's fields."""
     from benchmarl.algorithms import IppoConfig, MaddpgConfig, MappoConfig, MasacConfig
 
     configs = {"mappo": MappoConfig, "ippo": IppoConfig, "maddpg": MaddpgConfig}
     configs["masac"] = MasacConfig
-    return configs[algorithm].get_from_yaml()
+    config = configs[algorithm].get_from_yaml()
+    known = {f.name: f for f in fields(config)}
+    for key, value in (overrides or {}).items():
+        if key not in known:
+            raise ConfigError(
+                f"{algorithm} has no setting {key!r}; its settings: {', '.join(sorted(known))}"
+            )
+        current = getattr(config, key)
+        if type(value) is not type(current):
+            raise ConfigError(
+                f"{algorithm} setting {key}={value!r} is not allowed: must be a "
+                f"{type(current).__name__} like its default {current!r}"
+            )
+        setattr(config, key, value)
+    return config
 
 
 def experiment_config(algorithm: str, frames: int, num_envs: int, folder: str):
@@ -243,10 +260,12 @@ def train(
     seed: int = 0,
     num_envs: int = 32,
     scenario: str = "paper",
+    algorithm_set: dict[str, Any] | None = None,
 ) -> Path:
     """Train one BenchMARL experiment on matsmi and write ``out/policy.pt`` (the exported
     deterministic actor, :mod:`matsmi.policies.mlp`); BenchMARL's own files go to
-    ``out/benchmarl/``. Returns the policy file."""
+    ``out/benchmarl/``. ``algorithm_set`` overrides fields of BenchMARL's algorithm config.
+    Returns the policy file."""
     import benchmarl
     import torch
     import torchrl
@@ -264,6 +283,7 @@ def train(
             raise ConfigError(f"{name}={value!r} is not allowed: must be an integer >= 1")
     config = load_scenario(scenario, target_speed=target_speed)
     task = matsmi_task(scenario, REWARD_SCALE, target_speed=target_speed)
+    algorithm_config = _algorithm_config(algorithm, algorithm_set)
     folder = Path(out) / "benchmarl"
     folder.mkdir(parents=True, exist_ok=True)
     exp_config = experiment_config(algorithm, frames, num_envs, str(folder))
@@ -271,7 +291,7 @@ def train(
     torch.set_num_threads(1)  # as matsmi's trainer: one process per core (docs/benchmarks.md)
     experiment = Experiment(
         task=task,
-        algorithm_config=_algorithm_config(algorithm),
+        algorithm_config=algorithm_config,
         model_config=model,
         critic_model_config=copy.deepcopy(model),
         seed=seed,
@@ -289,6 +309,7 @@ def train(
             "frames": int(experiment.total_frames),
             "seed": seed,
             "num_envs": num_envs,
+            "algorithm_set": dict(algorithm_set or {}),
         },
     }
     path = Path(out) / "policy.pt"
