@@ -42,6 +42,12 @@ def main(argv: list[str] | None = None) -> int:
         help="override a field of BenchMARL's algorithm config (value read as YAML), e.g. "
         "share_param_critic=false; repeatable",
     )
+    parser.add_argument(
+        "--target-actor",
+        action="store_true",
+        help="maddpg only: a target actor in the TD target, as the original MADDPG and matsmi "
+        "have (BenchMARL's loss has none by default)",
+    )
     args = parser.parse_args(argv)
     out = args.out or Path(f"runs/benchmarl-{args.algorithm}-{args.target_speed:g}mps")
     started = time.perf_counter()
@@ -56,6 +62,7 @@ def main(argv: list[str] | None = None) -> int:
             num_envs=args.num_envs,
             scenario=args.scenario,
             algorithm_set=overrides,
+            target_actor=args.target_actor,
         )
     except ConfigError as exc:
         print(f"error: {exc}", file=sys.stderr)

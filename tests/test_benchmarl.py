@@ -121,8 +121,10 @@ def test_unknown_distribution_cannot_be_exported():
 
 
 # ----------------------------------------------------------- with the benchmarl extra only
-@pytest.mark.parametrize("algorithm", ["mappo", "maddpg"])
-def test_benchmarl_trains_exports_and_evaluates(tmp_path, monkeypatch, algorithm):
+@pytest.mark.parametrize(
+    ("algorithm", "target_actor"), [("mappo", False), ("maddpg", False), ("maddpg", True)]
+)
+def test_benchmarl_trains_exports_and_evaluates(tmp_path, monkeypatch, algorithm, target_actor):
     pytest.importorskip("benchmarl")
     from tensordict import TensorDict
     from torchrl.envs.utils import ExplorationType, set_exploration_type
@@ -138,8 +140,18 @@ def test_benchmarl_trains_exports_and_evaluates(tmp_path, monkeypatch, algorithm
 
     monkeypatch.setattr(benchmarl_task, "export_actor", keep)
     path = benchmarl_task.train(
-        algorithm, 1.0, frames=256, out=tmp_path, seed=0, num_envs=8, scenario="tiny"
+        algorithm,
+        1.0,
+        frames=256,
+        out=tmp_path,
+        seed=0,
+        num_envs=8,
+        scenario="tiny",
+        target_actor=target_actor,
     )
+    loss = trained["experiment"].losses["agents"]
+    assert getattr(loss, "delay_actor", False) is target_actor
+    assert state_source(path)["target_actor"] is target_actor
     state = torch.load(path, weights_only=True)
     assert state["config"]["source"]["algorithm"] == algorithm
     assert state["config"]["source"]["frames"] >= 256
@@ -153,6 +165,10 @@ def test_benchmarl_trains_exports_and_evaluates(tmp_path, monkeypatch, algorithm
     np.testing.assert_allclose(policy.act(obs), td["agents", "action"].numpy(), atol=1e-5)
     records = run_episodes(matsmi.make_world(8, "tiny", seed=0), policy, 16, seed=0)
     assert records.found.shape == (16,)
+
+
+def state_source(path):
+    return torch.load(path, weights_only=True)["config"]["source"]
 
 
 def test_benchmarl_task_specs_and_bad_input(tmp_path):
@@ -192,6 +208,8 @@ def test_benchmarl_task_specs_and_bad_input(tmp_path):
         match=r"maddpg setting share_param_critic='no' is not allowed: must be a bool like its default True",
     ):
         _algorithm_config("maddpg", {"share_param_critic": "no"})
+    with pytest.raises(ConfigError, match="target_actor applies to maddpg only, not mappo"):
+        _algorithm_config("mappo", target_actor=True)
 
 
 def test_an_actor_without_one_activation_cannot_be_exported():

@@ -24,11 +24,14 @@ seed, which becomes the world's seed.
 from __future__ import annotations
 
 import copy
+import functools
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
+import benchmarl.algorithms.maddpg as maddpg_module
+from benchmarl.algorithms import Maddpg, MaddpgConfig
 from benchmarl.environments import Task, TaskClass
 from torchrl.data import Composite
 from torchrl.envs import EnvBase, RewardScaling, Transform
@@ -168,10 +171,36 @@ ON_POLICY_SETTINGS = {"lr": 3e-4, "on_policy_n_minibatch_iters": 10}
 REWARD_SCALE = 0.1  # matsmi's own reward_scale
 
 
-def _algorithm_config(algorithm: str, overrides: dict[str, Any] | None = None):
+class MaddpgTargetActor(Maddpg):
+    """BenchMARL's MADDPG with a target actor in its TD target, as the original MADDPG (Lowe
+    et al. 2017) and matsmi's learner have. TorchRL's ``DDPGLoss`` keeps none unless
+    ``delay_actor=True``, and BenchMARL does not set it; without it BenchMARL's MADDPG drives its
+    actors to the bounds here (docs/results.md, BenchMARL check)."""
+
+    def _get_loss(self, group, policy_for_loss, continuous):
+        plain = maddpg_module.DDPGLoss
+        maddpg_module.DDPGLoss = functools.partial(plain, delay_actor=True)
+        try:  # BenchMARL's own loss set-up, with the target actor on
+            return super()._get_loss(group, policy_for_loss, continuous)
+        finally:
+            maddpg_module.DDPGLoss = plain
+
+
+class MaddpgTargetActorConfig(MaddpgConfig):
+    """BenchMARL's MADDPG settings, for :class:`MaddpgTargetActor`."""
+
+    @staticmethod
+    def associated_class():
+        return MaddpgTargetActor
+
+
+def _algorithm_config(
+    algorithm: str, overrides: dict[str, Any] | None = None, target_actor: bool = False
+):
     """BenchMARL's config of ``algorithm`` (its YAML defaults), with ``overrides`` of its own
     fields (``share_param_critic=False`` for MADDPG, say); an unknown field is refused with the
-    list of the algorithm's fields."""
+    list of the algorithm's fields. ``target_actor`` (MADDPG only) adds the target actor that
+    BenchMARL's MADDPG lacks."""
     from benchmarl.algorithms import IppoConfig, MaddpgConfig, MappoConfig, MasacConfig
 
     configs = {"mappo": MappoConfig, "ippo": IppoConfig, "maddpg": MaddpgConfig}
@@ -190,6 +219,10 @@ def _algorithm_config(algorithm: str, overrides: dict[str, Any] | None = None):
                 f"{type(current).__name__} like its default {current!r}"
             )
         setattr(config, key, value)
+    if target_actor:
+        if algorithm != "maddpg":
+            raise ConfigError(f"target_actor applies to maddpg only, not {algorithm}")
+        return MaddpgTargetActorConfig(**vars(config))
     return config
 
 
@@ -261,10 +294,12 @@ def train(
     num_envs: int = 32,
     scenario: str = "paper",
     algorithm_set: dict[str, Any] | None = None,
+    target_actor: bool = False,
 ) -> Path:
     """Train one BenchMARL experiment on matsmi and write ``out/policy.pt`` (the exported
     deterministic actor, :mod:`matsmi.policies.mlp`); BenchMARL's own files go to
-    ``out/benchmarl/``. ``algorithm_set`` overrides fields of BenchMARL's algorithm config.
+    ``out/benchmarl/``. ``algorithm_set`` overrides fields of BenchMARL's algorithm config;
+    ``target_actor`` gives MADDPG a target actor (:class:`MaddpgTargetActor`).
     Returns the policy file."""
     import benchmarl
     import torch
@@ -283,7 +318,7 @@ def train(
             raise ConfigError(f"{name}={value!r} is not allowed: must be an integer >= 1")
     config = load_scenario(scenario, target_speed=target_speed)
     task = matsmi_task(scenario, REWARD_SCALE, target_speed=target_speed)
-    algorithm_config = _algorithm_config(algorithm, algorithm_set)
+    algorithm_config = _algorithm_config(algorithm, algorithm_set, target_actor)
     folder = Path(out) / "benchmarl"
     folder.mkdir(parents=True, exist_ok=True)
     exp_config = experiment_config(algorithm, frames, num_envs, str(folder))
@@ -310,6 +345,7 @@ def train(
             "seed": seed,
             "num_envs": num_envs,
             "algorithm_set": dict(algorithm_set or {}),
+            "target_actor": target_actor,
         },
     }
     path = Path(out) / "policy.pt"
