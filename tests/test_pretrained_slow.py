@@ -4,6 +4,11 @@ Run with ``./scripts/test-slow``: retrains MADDPG and MATSMI at 3 m/s (the quick
 10 000 episodes each, about 3.5 minutes here) and the warm-started MAPPO at 3 m/s (planning,
 cloning and 50 000 episodes, about 5 minutes), and compares every actor weight with the
 shipped file bit for bit.
+
+Bit for bit holds on the platform a file was trained on: elsewhere numpy's transcendental
+functions round differently (``tests/test_world_regression.py``), the episodes differ in their
+last bits, and so do the weights. Each file's platform is recorded below by the probe digest of
+that test; on another platform its test is skipped, not failed.
 """
 
 from __future__ import annotations
@@ -11,13 +16,24 @@ from __future__ import annotations
 import pytest
 import torch
 from cli_helpers import run
+from test_world_regression import AMD_EPYC, PROBE, _probe
 
 from matsmi.rl.policy import pretrained_path
+
+TRAINED_ON = {"maddpg": PROBE, "matsmi": PROBE, "mappo": AMD_EPYC}
+"""The platform (probe digest) each shipped 3 m/s file was trained on: an Intel Xeon for the
+paper's learners, an AMD EPYC for MAPPO."""
+
+
+def _same_platform(algo: str) -> None:
+    if _probe() != TRAINED_ON[algo]:
+        pytest.skip(f"the shipped {algo} file was trained on a platform that rounds differently")
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("algo", ["maddpg", "matsmi"])
 def test_shipped_3mps_policies_are_reproduced_by_training(tmp_path, algo):
+    _same_platform(algo)
     run_dir = tmp_path / f"{algo}-3"
     run(
         "train",
@@ -43,6 +59,7 @@ def test_shipped_3mps_policies_are_reproduced_by_training(tmp_path, algo):
 def test_shipped_3mps_mappo_is_reproduced_by_training(tmp_path, monkeypatch):
     """The recipe of docs/results.md, "A learned searcher from the optimised plan" (plans the
     3 m/s scenario into a fresh cache first)."""
+    _same_platform("mappo")
     monkeypatch.setenv("MATSMI_CACHE_DIR", str(tmp_path / "cache"))
     run_dir = tmp_path / "mappo-3"
     train_sets = {

@@ -129,10 +129,13 @@ def _rng_digest() -> str:
 PROBE = "6d912a70cce679d4543f78ba969cb0e10187fd009f9191d81c0bccc6a2dd46e4"
 """The platform the digests in ``CASES`` were recorded on (an Intel Xeon)."""
 
+AMD_EPYC = "e9a230f4890d2512643f36c61299195f72121cc05b366ef5b8421a42e5c0d15c"
+"""The probe of an AMD EPYC with numpy 2.4.6."""
+
 OTHER_PLATFORMS: dict[str, dict[str, str]] = {
     # An AMD EPYC with numpy 2.4.6: recorded from the same code, which the PettingZoo cases (no
     # transcendental functions on their path) confirm by matching the first platform's digests.
-    "e9a230f4890d2512643f36c61299195f72121cc05b366ef5b8421a42e5c0d15c": {
+    AMD_EPYC: {
         "comm_range_64": "f23f22dd23d1a529c72055feb6daaf0b7d07352ade66a4003de9c2be7570f0a7",
         "crowded_16": "b6e773ab726b575f7b2621b6a537ec18f66e086c2009d3d743879eb9e04b11b3",
         "field_current_16": "21729425651cf9762443c52dbaa9d4a402c10a2f4bf5aa03ab96699fdcdfc4a6",
