@@ -240,8 +240,12 @@ def test_play_advances_the_step_and_changes_the_frame(browser, site, report, tmp
     while replay_state(browser)[1] < 3:
         assert time.monotonic() < deadline, "play did not advance the step"
         time.sleep(0.05)
-    browser.find_element("id", "replay-play").click()  # pause
-    time.sleep(0.3)
+    button = browser.find_element("id", "replay-play")
+    button.click()  # pause
+    deadline = time.monotonic() + 5
+    while button.text != "play":  # the click handled (a busy page can queue it behind frames)
+        assert time.monotonic() < deadline, "pause did not stop the replay"
+        time.sleep(0.05)
     shown, step, points = replay_state(browser)
     steps_a = report["replay"]["1"]["episodes"]["spiral"]["0"]["steps"]
     assert shown == step >= 3 and points == min(step, steps_a) + 1
