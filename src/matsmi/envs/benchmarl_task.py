@@ -206,7 +206,7 @@ def _algorithm_config(
     configs = {"mappo": MappoConfig, "ippo": IppoConfig, "maddpg": MaddpgConfig}
     configs["masac"] = MasacConfig
     config = configs[algorithm].get_from_yaml()
-    known = {f.name: f for f in fields(config)}
+    known = {f.name for f in fields(config)}
     for key, value in (overrides or {}).items():
         if key not in known:
             raise ConfigError(

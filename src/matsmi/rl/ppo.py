@@ -47,7 +47,7 @@ from matsmi.rl.networks import StackedMLP
 _LOG_SQRT_2PI = 0.5 * math.log(2.0 * math.pi)
 
 
-def _one_hot_inputs(obs: torch.Tensor) -> torch.Tensor:
+def one_hot_inputs(obs: torch.Tensor) -> torch.Tensor:
     """obs [N, B, D] -> [N, B, D + N]: each agent's observation with its one-hot index."""
     n, b, _ = obs.shape
     eye = torch.eye(n, dtype=obs.dtype, device=obs.device).view(n, 1, n).expand(n, b, n)
@@ -73,12 +73,17 @@ class GaussianActor(nn.Module):
     def mean(self, obs: torch.Tensor) -> torch.Tensor:
         """obs [N, B, D] -> action means [N, B, 2]."""
         n, b, _ = obs.shape
-        x = _one_hot_inputs(obs).reshape(1, n * b, -1)
+        x = one_hot_inputs(obs).reshape(1, n * b, -1)
         return self.net(x).reshape(n, b, 2)
 
     def forward(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         mean = self.mean(obs)
         return mean.clamp(-1.0, 1.0), mean
+
+    def sample(self, mean: torch.Tensor, generator: torch.Generator) -> torch.Tensor:
+        """A draw of Normal(mean, std) (unclipped), its noise from the CPU ``generator``."""
+        noise = torch.randn(mean.shape, generator=generator).to(mean.device)
+        return mean + torch.exp(self.log_std) * noise
 
     def log_prob(self, mean: torch.Tensor, sample: torch.Tensor) -> torch.Tensor:
         """Log-density of ``sample`` [..., 2] under Normal(mean, std), summed over the 2 axes."""
@@ -113,7 +118,7 @@ class IndependentCritic(nn.Module):
     def forward(self, obs: torch.Tensor) -> torch.Tensor:
         """obs [B, N, D] -> normalised values [B, N]."""
         b, n, _ = obs.shape
-        x = _one_hot_inputs(obs.transpose(0, 1)).reshape(1, n * b, -1)
+        x = one_hot_inputs(obs.transpose(0, 1)).reshape(1, n * b, -1)
         return self.net(x).reshape(n, b).T
 
 
@@ -244,8 +249,7 @@ class PPO:
         r = self.rollout
         x = torch.from_numpy(obs).to(self.device)
         mean = self.actor.mean(x.transpose(0, 1)).transpose(0, 1)  # [B, N, 2]
-        noise = torch.randn(mean.shape, generator=self.generator).to(self.device)
-        sample = mean + torch.exp(self.actor.log_std) * noise
+        sample = self.actor.sample(mean, self.generator)
         r.obs[r.t] = x
         r.samples[r.t] = sample
         r.log_probs[r.t] = self.actor.log_prob(mean, sample)

@@ -28,7 +28,7 @@ import torch
 
 from matsmi.config import ScenarioConfig, TrainConfig
 from matsmi.errors import ConfigError
-from matsmi.rl.ppo import PPO
+from matsmi.rl.ppo import PPO, one_hot_inputs
 from matsmi.sim.world import World
 
 WARM_EPISODE_OFFSET = 1 << 41
@@ -93,7 +93,8 @@ def behaviour_clone(
     """
     e = scenario.env
     num_envs = min(train.num_envs, 256)
-    world = World(scenario, num_envs=num_envs, seed=train.seed)
+    # the rollouts need states, not rewards: the paper's reward spares a belief sample
+    world = World(scenario.replace(reward="paper"), num_envs=num_envs, seed=train.seed)
     ids = WARM_EPISODE_OFFSET + np.arange(num_envs, dtype=np.int64)
     max_move_m = e.max_speed_mps * e.step_s
     generator = torch.Generator().manual_seed(train.seed + 1)
@@ -117,9 +118,7 @@ def behaviour_clone(
             else:
                 with torch.no_grad():
                     x = torch.from_numpy(obs).to(device).transpose(0, 1)
-                    mean = actor.mean(x).transpose(0, 1)
-                    noise = torch.randn(mean.shape, generator=generator).to(device)
-                    sample = mean + torch.exp(actor.log_std) * noise
+                    sample = actor.sample(actor.mean(x).transpose(0, 1), generator)
                 action = sample.clamp(-1.0, 1.0).cpu().numpy().astype(np.float64)
             obs = world.step(action)[0]
         d = obs.shape[-1]
@@ -145,13 +144,12 @@ def _fit(
     train: TrainConfig,
     generator: torch.Generator,
 ) -> float:
-    """``warm_epochs`` passes of MSE on (obs [M, D] with each row's agent index, labels [M, 2]);
-    returns the last pass's mean loss. Rows are agent-steps in (t, env, agent) order."""
-    n = actor.num_agents
-    agent = torch.arange(len(obs), device=obs.device) % n
-    one_hot = torch.nn.functional.one_hot(agent, n).to(obs.dtype)
-    x = torch.cat([obs, one_hot], dim=1)  # what GaussianActor.mean feeds its network
-    total, batches = 0.0, 0
+    """``warm_epochs`` passes of MSE on (obs [M, D], labels [M, 2]); returns the last pass's
+    mean loss. Rows are agent-steps in (t, env, agent) order; each is fed to the network as
+    GaussianActor.mean feeds it, with its agent's one-hot."""
+    n, d = actor.num_agents, obs.shape[1]
+    team = obs.reshape(-1, n, d).transpose(0, 1)  # [N, T B, D]
+    x = one_hot_inputs(team).transpose(0, 1).reshape(len(obs), d + n)  # back to row order
     for _ in range(train.warm_epochs):
         order = torch.randperm(len(x), generator=generator).to(obs.device)
         total, batches = 0.0, 0
@@ -164,4 +162,4 @@ def _fit(
             optimizer.step()
             total += loss.item()
             batches += 1
-    return total / max(batches, 1)
+    return total / batches
