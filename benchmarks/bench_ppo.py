@@ -8,8 +8,10 @@ algorithm's training defaults, and counts env-steps (environments x world steps)
 wall clock, collection and updates together. MAPPO / IPPO use 1 024 environments; the MADDPG
 row is the MATSMI learner at its defaults (32 environments, 0.5 updates per world step), timed
 after its replay buffer passed ``learning_starts``. The belief row adds the belief reward
-(K = 256 futures). The world alone (zero actions, 1 024 environments, map features, with and
-without the belief reward) is the reference. All rows are measured in the same run, round-robin ``--repeats`` times (so a busy
+(K = 256 futures); the recipe row is docs/results.md's MAPPO recipe after its warm start
+(belief reward, step fraction, 128 hidden units). The world alone (zero actions, 1 024
+environments, map features, with and without the belief reward, and with the belief features
+of ``observe_belief``) is the reference. All rows are measured in the same run, round-robin ``--repeats`` times (so a busy
 spell on a shared machine hits every row); each row is its best round.
 """
 
@@ -82,6 +84,7 @@ def main() -> None:
     rollout = make_train_config(algo="mappo").rollout_steps
     steps, warmup = args.rollouts * rollout, rollout
     belief = scenario.replace(reward="belief")
+    recipe = belief.replace(observe_step_fraction=True)
     maddpg = make_train_config(algo="matsmi")
     fill = -(-maddpg.learning_starts // maddpg.num_envs)  # steps until updates start
     measures = {  # label -> (envs, () -> (env-steps/s, share in updates or None))
@@ -93,11 +96,19 @@ def main() -> None:
             1024,
             lambda: (world_alone(belief, 1024, steps), None),
         ),
+        "world alone, belief reward and belief features": (
+            1024,
+            lambda: (world_alone(belief.replace(observe_belief=True), 1024, steps), None),
+        ),
         "MAPPO": (1024, lambda: trainer_rate({"algo": "mappo", **ppo}, scenario, steps, warmup)),
         "IPPO": (1024, lambda: trainer_rate({"algo": "ippo", **ppo}, scenario, steps, warmup)),
         "MAPPO, belief reward K=256": (
             1024,
             lambda: trainer_rate({"algo": "mappo", **ppo}, belief, steps, warmup),
+        ),
+        "MAPPO, the recipe (belief reward, step fraction, hidden 128)": (
+            1024,
+            lambda: trainer_rate({"algo": "mappo", "hidden": 128, **ppo}, recipe, steps, warmup),
         ),
         "MADDPG loop (MATSMI, defaults)": (
             maddpg.num_envs,

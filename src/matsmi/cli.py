@@ -87,7 +87,14 @@ def resolve(
         overrides["target_speed"] = _speed(target_speed)
     if tracks is not None:
         overrides["tracks"] = str(tracks)
-    return load_scenario(scenario, **overrides)
+    config = load_scenario(scenario, **overrides)
+    if target_speed is not None and config.drift.target_speed_choices is not None:
+        raise ConfigError(
+            f"--target-speed {target_speed} and target_speed_choices="
+            f"{list(config.drift.target_speed_choices)} disagree: the choices draw a speed class "
+            "per episode; give one or the other"
+        )
+    return config
 
 
 @app.command("config")
@@ -170,15 +177,16 @@ def simulate_cmd(
     typer.echo(f"wrote {png} and {out / 'summary.json'}")
 
 
-def _policy_specs(policy: str, target_speed: float | None) -> list[str]:
-    """``all``: the shipped pretrained policies for this speed, every planner, the oracle."""
+def _policy_specs(policy: str, config: Any) -> list[str]:
+    """``all``: the shipped pretrained policies for this speed, every planner that differs in
+    this scenario, the oracle."""
     from matsmi.evaluation.evaluate import ORACLE
     from matsmi.policies.registry import planner_names
     from matsmi.rl.policy import shipped_for
 
     if policy != "all":
         return [policy]
-    return [*shipped_for(target_speed), *planner_names(), ORACLE]
+    return [*shipped_for(config.drift.target_speed), *planner_names(config), ORACLE]
 
 
 @app.command("evaluate")
@@ -187,7 +195,8 @@ def evaluate_cmd(
         str,
         typer.Option(
             help="A planner (random, spiral, sweep, bayes, optimized: the scenario's optimised "
-            "search plan, planned once and cached), a plan file written by `matsmi plan` "
+            "search plan, planned once and cached; optimized-per-speed: one such plan per speed "
+            "class, flown by the episode's observed class), a plan file written by `matsmi plan` "
             "(.json), 'oracle' (privileged intercept bound), a trained run directory, "
             "'matsmi-pretrained', 'maddpg-pretrained' or 'mappo-pretrained' (shipped policies "
             "for 1, 2, 3 m/s), or "
@@ -234,7 +243,7 @@ def evaluate_cmd(
         check_output_file(json_path, "--json")
     if out is not None:
         check_output_dir(out)
-    specs = _policy_specs(policy, config.drift.target_speed)
+    specs = _policy_specs(policy, config)
     for spec in specs:  # refuse a missing run or pretrained file before any work starts
         scenario_for(spec, config)
         if policy_kind(spec) == "run":

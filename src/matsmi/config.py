@@ -199,6 +199,15 @@ class EnvConfig:
     """Append t / max_steps to every observation."""
     auv_in_current: bool = False
     """Let the current carry the AUVs too (default: AUVs are commanded over ground)."""
+    start_spread_m: float = 0.0
+    """Each episode moves every AUV's start by a uniform offset in [-s, s]^2 (reflected into D);
+    0 starts every episode from the same positions."""
+    observe_target_speed: bool = False
+    """Append the episode's speed class / max_speed_mps to every observation (what a search
+    planner knows of the drift; useful with ``target_speed_choices``)."""
+    observe_belief: bool = False
+    """Append 6 features of the undetected mass of a sample of ``belief_samples`` target
+    futures (its centroid's offset, alive fraction, share about to leave D, spread; ours)."""
 
     def __post_init__(self) -> None:
         check_positive("area_m", self.area_m)
@@ -218,9 +227,34 @@ class EnvConfig:
         check_non_negative("position_noise_m", self.position_noise_m)
         check_steps("max_steps", self.max_steps)
         check_choice("observation", self.observation, OBSERVATIONS)
-        for name in ("observe_step_fraction", "auv_in_current"):
+        for name in (
+            "observe_step_fraction",
+            "auv_in_current",
+            "observe_target_speed",
+            "observe_belief",
+        ):
             check_bool(name, getattr(self, name))
+        check_non_negative("start_spread_m", self.start_spread_m)
         self._check_starts()
+        self._check_spread()
+
+    def _check_spread(self) -> None:
+        """Spread starts never conflict: each moves at most sqrt(2) s (reflection into D only
+        shortens a move), so every pair keeps its gap minus 2 sqrt(2) s."""
+        if not self.start_spread_m:
+            return
+        starts = self.starts()
+        gaps = [math.dist(a, b) for k, a in enumerate(starts) for b in starts[k + 1 :]]
+        if not gaps:
+            return
+        largest = (min(gaps) - self.min_separation_m) / (2.0 * math.sqrt(2.0))
+        require(
+            self.start_spread_m <= largest,
+            "start_spread_m",
+            self.start_spread_m,
+            f"at most {largest:g} m here: two starts {min(gaps):g} m apart, each moved up to "
+            f"sqrt(2) * start_spread_m, must stay min_separation_m={self.min_separation_m:g} apart",
+        )
 
     def _check_starts(self) -> None:
         if self.start_positions_m is None:
@@ -282,6 +316,9 @@ class DriftConfig:
     """Drift model: ``library`` (real drifter windows), ``field`` (a current field), ``synthetic``."""
     target_speed: float | None = 1.0
     """Speed class, m/s: mean speed the drift is scaled to (paper §4.2: 1, 2, 3); None = native."""
+    target_speed_choices: tuple[float, ...] | None = None
+    """Speed classes, m/s, one drawn uniformly per episode (``library`` drift); when given, it
+    replaces ``target_speed``, which becomes null."""
     tracks: str | None = None
     """CSV of the user's own tracks (track_id,time_s,x_m,y_m or track_id,time_s,lon,lat)."""
     library: str | None = None
@@ -321,6 +358,7 @@ class DriftConfig:
 
     def __post_init__(self) -> None:
         check_choice("drift", self.drift, DRIFT_MODELS)
+        self._check_speed_choices()
         if self.target_speed is not None:
             check_positive("target_speed", self.target_speed)
         for name in ("tracks", "library", "field_path"):
@@ -359,6 +397,34 @@ class DriftConfig:
         ):
             check_non_negative(name, getattr(self, name))
         check_positive("ou_tau_s", self.ou_tau_s)
+
+    def _check_speed_choices(self) -> None:
+        choices = self.target_speed_choices
+        if choices is None:
+            return
+        require(
+            isinstance(choices, (list, tuple))
+            and len(choices) >= 1
+            and all(is_number(c) and c > 0 for c in choices),
+            "target_speed_choices",
+            choices,
+            "must be a list of positive speeds in m/s, like [1, 2, 3]",
+        )
+        require(
+            self.drift == "library",
+            "target_speed_choices",
+            choices,
+            f"needs drift=library (drift={self.drift} has no per-episode speed class)",
+        )
+        object.__setattr__(self, "target_speed_choices", tuple(float(c) for c in choices))
+        object.__setattr__(self, "target_speed", None)
+
+    def speed_classes(self) -> tuple[float, ...] | None:
+        """The speed classes an episode may have: the choices, or the one ``target_speed``
+        (None for native speed)."""
+        if self.target_speed_choices is not None:
+            return self.target_speed_choices
+        return None if self.target_speed is None else (self.target_speed,)
 
 
 @dataclass(frozen=True)

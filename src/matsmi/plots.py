@@ -71,12 +71,19 @@ def results_table(
         ref = "-"
         if paper and s["policy"] in paper:
             ref = " / ".join(paper[s["policy"]])
-        speed = "native" if s["target_speed"] is None else f"{s['target_speed']:g}"
         lines.append(
-            f"| {name} | {speed} | {s['episodes']} | {_pct(s['assr'])} [{_pct(lo)}, {_pct(hi)}] | "
+            f"| {name} | {_speed_cell(s)} | {s['episodes']} | {_pct(s['assr'])} [{_pct(lo)}, {_pct(hi)}] | "
             f"{s['ast']:.1f} [{alo:.1f}, {ahi:.1f}] | {success} | {_pct(s['failures_left_area'])} | {ref} |"
         )
     return "\n".join(lines) + "\n"
+
+
+def _speed_cell(summary: dict) -> str:
+    """The table's speed: the class, its per-episode choices ("1/2/3"), or native."""
+    choices = summary.get("target_speed_choices")
+    if choices:
+        return "/".join(f"{c:g}" for c in choices)
+    return "native" if summary["target_speed"] is None else f"{summary['target_speed']:g}"
 
 
 def _group(run_dirs: Sequence[Path], window: int) -> dict[str, dict[str, np.ndarray]]:

@@ -135,6 +135,7 @@ def evaluate(
             "privileged": bool(getattr(policy, "privileged", False)),
             "seed": seed,
             "target_speed": config.drift.target_speed,
+            "target_speed_choices": config.drift.target_speed_choices,
             "scenario": config.name,
             "matsmi_version": __version__,
         }

@@ -5,6 +5,14 @@ t's actions for every environment at step t of its episode (holding still past t
 end) and never reads the observations: before a detection they carry no information about the
 target (docs/design.md, "Optimal search plans"), and the AUVs move exactly as commanded, so
 flying the plan open-loop puts them exactly where the plan says, whatever the position noise.
+With ``start_spread_m`` an episode's AUVs start away from the plan's starts and the same
+commands fly the plan's routes shifted by the start offset (clipped at the walls of D).
+
+In a scenario whose speed class varies per episode (``target_speed_choices``), ``optimized``
+is the one plan for the scenario's whole prior (every class mixed), and
+``optimized-per-speed`` flies, in each episode, the plan made for that episode's class, read
+from the observation (``observe_target_speed``): what a search planner with a library of
+plans, one per drift estimate, would do.
 """
 
 from __future__ import annotations
@@ -77,6 +85,77 @@ def optimized_policy(config: ScenarioConfig, num_envs: int, seed: int) -> PlanPo
     with tqdm(total=total, desc="planning optimized", unit="route", leave=False) as bar:
         plan_file, _, _ = cached_plan(config, seed=seed, settings=settings, on_step=_tick(bar))
     return PlanPolicy(plan_file.plan, num_envs, config.env.max_steps)
+
+
+class PlanLibraryPolicy:
+    """Flies, in every environment, the plan of the running episode's speed class.
+
+    ``plans[c]`` is the plan of class c of ``speed_classes_mps``; the class is decoded from the
+    last observation entry (``observe_target_speed``: speed / max_speed_mps) at each episode's
+    first step, and held for the episode.
+    """
+
+    privileged = False
+
+    def __init__(
+        self,
+        plans: list[SearchPlan],
+        speed_classes_mps: tuple[float, ...],
+        max_speed_mps: float,
+        num_envs: int,
+        max_steps: int,
+        name: str = "optimized-per-speed",
+    ) -> None:
+        self.name = name
+        self.members = [PlanPolicy(p, num_envs, max_steps) for p in plans]
+        width = max(len(m.actions) for m in self.members)
+        rows = []
+        for m in self.members:  # pad every plan's actions with hold rows to one length
+            hold = np.zeros((width - len(m.actions), m.plan.num_agents, 2))
+            rows.append(np.concatenate([m.actions, hold]))
+        self.actions = np.stack(rows)  # [C, T + 1, N, 2]
+        self.classes_mps = np.asarray(speed_classes_mps)  # [C]
+        self.max_speed_mps = float(max_speed_mps)
+        self.steps = np.zeros(num_envs, dtype=np.int64)  # [B]
+        self.speed_class = np.zeros(num_envs, dtype=np.int64)  # [B]
+
+    def reset(self, mask: np.ndarray) -> None:
+        self.steps[np.asarray(mask, dtype=bool)] = 0
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        """Observations [B, N, obs_dim] (only the speed entry read) -> actions [B, N, 2]."""
+        if len(observations) != len(self.steps):
+            raise ValueError(
+                f"the plan policy was built for {len(self.steps)} environments, "
+                f"got observations of {len(observations)}"
+            )
+        first = self.steps == 0
+        if np.count_nonzero(first):
+            speed = observations[first, 0, -1].astype(np.float64) * self.max_speed_mps  # [K]
+            gap = np.abs(speed[:, None] - self.classes_mps[None])  # [K, C]
+            self.speed_class[first] = gap.argmin(axis=1)
+        step = np.minimum(self.steps, self.actions.shape[1] - 1)
+        self.steps += 1
+        return self.actions[self.speed_class, step]
+
+
+def optimized_per_speed_policy(
+    config: ScenarioConfig, num_envs: int, seed: int
+) -> PlanLibraryPolicy:
+    """``--policy optimized-per-speed``: one cached plan per speed class of the scenario (each
+    planned for that class alone), flown by the episode's observed class."""
+    from matsmi.errors import ConfigError
+    from matsmi.sim.world import speed_class_scenarios
+
+    classes = config.drift.speed_classes()
+    if not config.env.observe_target_speed or classes is None:
+        raise ConfigError(
+            "optimized-per-speed picks a plan by the episode's speed class: it needs "
+            "--set observe_target_speed=true and a target speed (or target_speed_choices)"
+        )
+    plans = [optimized_policy(c, 1, seed).plan for c in speed_class_scenarios(config)]
+    e = config.env
+    return PlanLibraryPolicy(plans, classes, e.max_speed_mps, num_envs, e.max_steps)
 
 
 def _tick(bar):

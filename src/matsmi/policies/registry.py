@@ -40,17 +40,31 @@ def _optimized(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
     return optimized_policy(config, num_envs, seed)
 
 
+def _optimized_per_speed(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
+    from matsmi.planning.policy import optimized_per_speed_policy
+
+    return optimized_per_speed_policy(config, num_envs, seed)
+
+
 PLANNERS: dict[str, Callable[[ScenarioConfig, int, int], Policy]] = {
     "random": _random,
     "spiral": _spiral,
     "sweep": _sweep,
     "bayes": _bayes,
     "optimized": _optimized,
+    "optimized-per-speed": _optimized_per_speed,
 }
+VARYING_ONLY = ("optimized-per-speed",)
+"""Planners that differ from the others only in a scenario whose speed class varies."""
 
 
-def planner_names() -> list[str]:
-    return list(PLANNERS)
+def planner_names(config: ScenarioConfig | None = None) -> list[str]:
+    """Every planner; given a scenario, those ``--policy all`` flies in it (the per-speed plans
+    only where the speed class varies per episode and is observed)."""
+    if config is None:
+        return list(PLANNERS)
+    varying = config.drift.target_speed_choices is not None and config.env.observe_target_speed
+    return [name for name in PLANNERS if varying or name not in VARYING_ONLY]
 
 
 def make_policy(name: str, config: ScenarioConfig, num_envs: int, seed: int = 0) -> Policy:

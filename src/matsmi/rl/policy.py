@@ -107,9 +107,15 @@ def policy_scenario(spec: str, config: ScenarioConfig) -> ScenarioConfig:
             f"policy {spec!r} was trained for num_agents={env['num_agents']}, "
             f"the scenario has {config.env.num_agents}"
         )
+    extra: dict = {}
+    if env.get("observe_belief", False):  # the features' sample size as trained
+        extra["belief_samples"] = saved.get("reward", {}).get("belief_samples", 256)
     return config.replace(
         observation=env["observation"],
         observe_step_fraction=env["observe_step_fraction"],
+        observe_target_speed=env.get("observe_target_speed", False),
+        observe_belief=env.get("observe_belief", False),
+        **extra,
         **{f"map.{k}": v for k, v in cmap.items()},
     )
 

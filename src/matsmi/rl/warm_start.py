@@ -17,7 +17,11 @@ The critic is then fitted by PPO's own value loss while the actor is held for
 gradients use a critic of this policy rather than a random one.
 
 The actor observes its own noisy position and, with ``observe_step_fraction``, the step: a
-route is a function of time, so warm starts require that observation. Rollouts run in their own
+route is a function of time, so warm starts require that observation. In a scenario whose speed
+class varies per episode (``target_speed_choices``) the teacher flies the route of the
+episode's class (``optimized``: the plan made for that class), and the student must observe the
+class (``observe_target_speed``); with ``start_spread_m`` the teacher's route is shifted by the
+episode's start offset (clipped into D), as the plan's own commands would shift it. Rollouts run in their own
 world on episode ids no training or evaluation episode uses (:data:`WARM_EPISODE_OFFSET`).
 """
 
@@ -39,21 +43,37 @@ _BC_LR = 1e-3
 
 
 def teacher_route(teacher: str, scenario: ScenarioConfig, seed: int) -> np.ndarray:
-    """[max_steps + 1, N, 2] the positions the teacher's route visits at every step.
+    """[C, max_steps + 1, N, 2] the positions the teacher's route visits at every step, one
+    route per speed class of the scenario (C = 1 unless ``target_speed_choices``).
 
-    ``optimized`` is the scenario's cached plan (planned now if absent, which takes about a
+    ``optimized`` is the cached plan of each class (planned now if absent, which takes about a
     minute, :func:`matsmi.planning.cache.cached_plan`)."""
+    from matsmi.sim.world import speed_class_scenarios
+
     steps = scenario.env.max_steps
-    if teacher == "spiral":
-        from matsmi.planning.optimize import spiral_positions
+    routes = []
+    for config in speed_class_scenarios(scenario):
+        if teacher == "spiral":
+            from matsmi.planning.optimize import spiral_positions
 
-        return spiral_positions(scenario)
-    if teacher == "optimized":
-        from matsmi.planning.cache import cached_plan
+            routes.append(spiral_positions(config))
+        elif teacher == "optimized":
+            from matsmi.planning.cache import cached_plan
 
-        plan_file, _, _ = cached_plan(scenario, seed=seed)
-        return plan_file.plan.positions_m(steps)
-    raise ConfigError(f"warm_start={teacher!r} names no teacher: use spiral or optimized")
+            plan_file, _, _ = cached_plan(config, seed=seed)
+            routes.append(plan_file.plan.positions_m(steps))
+        else:
+            raise ConfigError(f"warm_start={teacher!r} names no teacher: use spiral or optimized")
+    return np.stack(routes)
+
+
+def episode_routes(
+    route_m: np.ndarray, speed_class: np.ndarray, offset_m: np.ndarray, area_m: float
+) -> np.ndarray:
+    """[B, T + 1, N, 2] each environment's teacher route: ``route_m[speed_class[b]]`` ([C, T+1,
+    N, 2]) shifted by its episode's start offset ``offset_m`` [B, N, 2] and clipped into D."""
+    shifted = route_m[speed_class] + offset_m[:, None]
+    return np.clip(shifted, 0.0, area_m)
 
 
 def tracking_actions(
@@ -61,11 +81,15 @@ def tracking_actions(
 ) -> np.ndarray:
     """The teacher's actions [B, N, 2] in [-1, 1]^2 (length at most 1).
 
-    route_m [T + 1, N, 2]; pos_m [B, N, 2] true positions at step t [B] (before the move of
-    step t + 1). The action flies toward ``route_m[t + 1]`` (the last row past the route's end),
-    scaled back to full speed when it is farther than one step.
+    route_m [T + 1, N, 2], or [B, T + 1, N, 2] one per environment; pos_m [B, N, 2] true
+    positions at step t [B] (before the move of step t + 1). The action flies toward
+    ``route_m[t + 1]`` (the last row past the route's end), scaled back to full speed when it
+    is farther than one step.
     """
-    target = route_m[np.minimum(t + 1, len(route_m) - 1)]  # [B, N, 2]
+    if route_m.ndim == 4:
+        target = route_m[np.arange(len(t)), np.minimum(t + 1, route_m.shape[1] - 1)]
+    else:
+        target = route_m[np.minimum(t + 1, len(route_m) - 1)]  # [B, N, 2]
     action = (target - pos_m) / max_move_m
     length = np.sqrt((action * action).sum(-1, keepdims=True))
     return action / np.maximum(length, 1.0)
@@ -80,12 +104,19 @@ def check_warm_start(train: TrainConfig, scenario: ScenarioConfig) -> None:
             f"warm_start={train.warm_start} needs --set observe_step_fraction=true: a route is a "
             "function of time, and the actor must see the step to follow it"
         )
+    if scenario.drift.target_speed_choices is not None and not scenario.env.observe_target_speed:
+        raise ConfigError(
+            f"warm_start={train.warm_start} with target_speed_choices needs --set "
+            "observe_target_speed=true: each speed class has its own route, and the actor must "
+            "see the class to follow it"
+        )
 
 
 def behaviour_clone(
     learner: PPO, train: TrainConfig, scenario: ScenarioConfig, route_m: np.ndarray
 ) -> list[dict[str, float]]:
-    """Fit ``learner.actor``'s mean to the tracking teacher by DAgger (module docstring).
+    """Fit ``learner.actor``'s mean to the tracking teacher by DAgger (module docstring);
+    ``route_m`` [C, T + 1, N, 2] from :func:`teacher_route`.
 
     Returns one row per round: the round, the agent-steps gathered so far, the fit's mean
     squared error, and the distance of the driven AUVs from the route (metres, mean over the
@@ -97,6 +128,7 @@ def behaviour_clone(
     world = World(scenario.replace(reward="paper"), num_envs=num_envs, seed=train.seed)
     ids = WARM_EPISODE_OFFSET + np.arange(num_envs, dtype=np.int64)
     max_move_m = e.max_speed_mps * e.step_s
+    nominal_m = np.asarray(e.starts(), dtype=np.float64)  # [N, 2]
     generator = torch.Generator().manual_seed(train.seed + 1)
     actor = learner.actor
     device = learner.device
@@ -106,10 +138,20 @@ def behaviour_clone(
     rows = []
     for round_ in range(train.warm_rounds):
         obs = world.reset(train.seed, episode_ids=ids + round_ * num_envs)
+        routes = episode_routes(route_m, world.speed_class, world.pos_m - nominal_m, e.area_m)
         round_obs, round_labels, off_route_m = [], [], 0.0
         for _ in range(e.max_steps):
-            label = tracking_actions(route_m, world.pos_m, world.t, max_move_m)
-            gap = world.pos_m - route_m[np.minimum(world.t, len(route_m) - 1)]
+            started = np.flatnonzero(world.t == 0)
+            if started.size:  # new episodes (autoreset): their class and start offset
+                routes[started] = episode_routes(
+                    route_m,
+                    world.speed_class[started],
+                    world.pos_m[started] - nominal_m,
+                    e.area_m,
+                )
+            label = tracking_actions(routes, world.pos_m, world.t, max_move_m)
+            now = routes[np.arange(num_envs), np.minimum(world.t, routes.shape[1] - 1)]
+            gap = world.pos_m - now
             off_route_m += float(np.sqrt((gap * gap).sum(-1)).mean())
             round_obs.append(obs)
             round_labels.append(label)

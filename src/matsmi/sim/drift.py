@@ -12,7 +12,8 @@ translation. Three models, all batched over environments:
   window uniformly, rotates it by a uniform angle and places its start at the target's start. A track shorter than one window yields one
   window that continues past the track's end at the track's mean (net) velocity. Windows
   slower than ``min_window_speed_mps`` on average are skipped (stationary stretches cannot be
-  scaled to a speed class).
+  scaled to a speed class). With ``target_speed_choices`` each episode also draws its speed
+  class uniformly from the choices; the windows are then scaled to 1 m/s and multiplied by it.
 - ``field``: the target is advected through a CF NetCDF current field (midpoint rule), scaled so
   that the field's mean speed over its measured cells equals ``target_speed``, plus a leeway term
   ``leeway_frac * wind_mps`` and a random walk of diffusivity ``diffusivity_m2ps``. The centre of
@@ -219,7 +220,7 @@ class LibraryDrift(_Stateful):
             num_steps=max(d.window_steps, e.max_steps),
             scaled_steps=d.window_steps,
             stride_s=d.window_stride_s,
-            target_speed=d.target_speed,
+            target_speed=1.0 if d.target_speed_choices else d.target_speed,
             min_speed_mps=d.min_window_speed_mps,
         )
         self.seed = seed
@@ -228,21 +229,38 @@ class LibraryDrift(_Stateful):
         self.cos = np.ones(num_envs)  # [B]
         self.sin = np.zeros(num_envs)  # [B]
         self.origin_m = np.zeros((num_envs, 2))  # [B, 2]
+        self.choices_mps = None
+        if d.target_speed_choices is not None:
+            self.choices_mps = np.asarray(d.target_speed_choices)  # [C]
+            self.speed_class = np.zeros(num_envs, dtype=np.int64)  # [B] index into the choices
+            self.STATE = (*LibraryDrift.STATE, "speed_class")
 
     def reset(self, env: np.ndarray, episode_ids: np.ndarray, start_m: np.ndarray) -> None:
         """Draw a window and a rotation for the episodes starting in ``env`` ([K] indices)."""
-        u = rng.uniform(self.seed, episode_ids, rng.EPISODE, 0, 8)[:, 4:6]  # [K, 2]
+        u = rng.uniform(self.seed, episode_ids, rng.EPISODE, 0, 8)  # [K, 8]
         n = len(self.windows.disp_m)
-        self.window[env] = np.minimum((u[:, 0] * n).astype(np.int64), n - 1)
-        angle = 2.0 * math.pi * u[:, 1]
+        self.window[env] = np.minimum((u[:, 4] * n).astype(np.int64), n - 1)
+        angle = 2.0 * math.pi * u[:, 5]
         self.cos[env] = np.cos(angle)
         self.sin[env] = np.sin(angle)
         self.origin_m[env] = start_m
+        if self.choices_mps is not None:
+            c = len(self.choices_mps)
+            self.speed_class[env] = np.minimum((u[:, 7] * c).astype(np.int64), c - 1)
+
+    def speed_class_of(self, env: np.ndarray | slice) -> np.ndarray:
+        """[K] index into ``target_speed_choices`` of the episodes running in ``env`` (0 when
+        the scenario has one speed class)."""
+        if self.choices_mps is None:
+            return np.zeros(len(self.window[env]), dtype=np.int64)
+        return self.speed_class[env]
 
     def step(self, t_next: np.ndarray, target_m: np.ndarray, episode_ids: np.ndarray) -> np.ndarray:
         """Target positions at step ``t_next`` ([B]), [B, 2]."""
         idx = np.minimum(t_next, self.num_steps)
         disp = self.windows.disp_m[self.window, idx].astype(np.float64)  # [B, 2]
+        if self.choices_mps is not None:
+            disp *= self.choices_mps[self.speed_class][:, None]
         return self.origin_m + _rotate(disp, self.cos, self.sin)
 
 

@@ -7,7 +7,9 @@ Layout of agent i's observation vector (float32):
 | 0, 1 | agent i's own observed (noisy) x, y | metres / area_m, clipped to [0, 1] |
 | 2 .. 2N-1 | the other agents' observed x, y, in agent order (i skipped) | metres / area_m, clipped to [0, 1] |
 | 2N .. 2N+7 | (``observation=matsmi``) the 8 map features at 0°, 45°, ..., 315° | in [0, 1] (see exploration) |
-| last | (``observe_step_fraction``) t / max_steps | in [0, 1] |
+| next 6 | (``observe_belief``) offset to the undetected mass's centroid (x, y), its alive fraction, the fraction about to leave D, its spread (x, y) | metres / area_m, fractions (see :meth:`matsmi.sim.rewards.BeliefMass.features`) |
+| next | (``observe_step_fraction``) t / max_steps | in [0, 1] |
+| last | (``observe_target_speed``) the episode's speed class / max_speed_mps | >= 0 |
 
 Positions are clipped into D because an AUV knows it is inside the area; the noise is the
 position sensor's (docs/design.md, "The world"), one estimate per AUV per step, shared with the team.
@@ -18,6 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from matsmi.config import ScenarioConfig
+from matsmi.sim.rewards import NUM_BELIEF_FEATURES
 
 NUM_FEATURES = 8
 
@@ -32,24 +35,45 @@ class ObservationBuilder:
         self.max_steps = e.max_steps
         self.with_features = e.observation == "matsmi"
         self.with_time = e.observe_step_fraction
+        self.with_speed = e.observe_target_speed
+        self.with_belief = e.observe_belief
+        self.max_speed_mps = e.max_speed_mps
         # order[i] = [i, the others in agent order]: agent i sees itself first.
         self.order = np.array([[i, *[j for j in range(n) if j != i]] for i in range(n)])
         self.coord_dim = 2 * n
-        self.obs_dim = self.coord_dim + NUM_FEATURES * self.with_features + self.with_time
+        self.obs_dim = (
+            self.coord_dim
+            + NUM_FEATURES * self.with_features
+            + NUM_BELIEF_FEATURES * self.with_belief
+            + self.with_time
+            + self.with_speed
+        )
 
     def build(
-        self, observed_m: np.ndarray, t: np.ndarray, features: np.ndarray | None
+        self,
+        observed_m: np.ndarray,
+        t: np.ndarray,
+        features: np.ndarray | None,
+        speed_mps: np.ndarray | None = None,
+        belief: np.ndarray | None = None,
     ) -> np.ndarray:
-        """observed_m [B, N, 2], t [B], features [B, N, 8] or None -> [B, N, obs_dim] float32."""
+        """observed_m [B, N, 2], t [B], features [B, N, 8] or None, speed_mps [B] (with
+        ``observe_target_speed``), belief [B, N, 6] (with ``observe_belief``) -> [B, N,
+        obs_dim] float32."""
         b, n, _ = observed_m.shape
         unit = np.minimum(np.maximum(observed_m * (1.0 / self.area_m), 0.0), 1.0)
         coords = unit.take(self.order, axis=1)  # [B, N, N, 2] (faster than unit[:, order])
         parts = [coords.reshape(b, n, self.coord_dim)]
         if self.with_features:
             parts.append(features)
+        if self.with_belief:
+            parts.append(belief)
         if self.with_time:
             frac = np.minimum(t / self.max_steps, 1.0)
             parts.append(np.broadcast_to(frac[:, None, None], (b, n, 1)))
+        if self.with_speed:
+            unit_speed = np.nan_to_num(speed_mps / self.max_speed_mps)  # native speed: 0
+            parts.append(np.broadcast_to(unit_speed[:, None, None], (b, n, 1)))
         if len(parts) == 1:
             return parts[0].astype(np.float32)
         return np.concatenate(parts, axis=2, dtype=np.float32)
@@ -62,6 +86,17 @@ class ObservationBuilder:
             names += [f"other{k}_x", f"other{k}_y"]
         if self.with_features:
             names += [f"map_{45 * d}deg" for d in range(NUM_FEATURES)]
+        if self.with_belief:
+            names += [
+                "belief_centroid_dx",
+                "belief_centroid_dy",
+                "belief_alive",
+                "belief_leaving",
+                "belief_spread_x",
+                "belief_spread_y",
+            ]
         if self.with_time:
             names.append("step_fraction")
+        if self.with_speed:
+            names.append("target_speed")
         return names

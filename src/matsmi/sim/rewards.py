@@ -39,6 +39,9 @@ from matsmi.errors import DataError
 from matsmi.sim import sonar
 
 TERMS = ("target", "wall", "new_cells", "revisits", "step", "exit")
+LEAVE_STEPS = 20
+"""Look-ahead of the belief features' "about to leave D" fraction, steps (40 min at 2 min)."""
+NUM_BELIEF_FEATURES = 6
 
 
 def reward_table(
@@ -84,7 +87,7 @@ class BeliefMass:
     """Which of K fixed target futures are still undetected and inside D, per environment.
 
     ``track_m`` [K, T+1, 2] (row t = the futures' positions after step t) is shared by every
-    environment and episode; the mask ``alive`` [B, K] bool is B * K bytes (256 kB at
+    environment and episode (or [C, K, T+1, 2], one set per speed class); the mask ``alive`` [B, K] bool is B * K bytes (256 kB at
     B = 1 024, K = 256), the step's scratch arrays 9 * N * B * K bytes (9.4 MB at N = 4),
     allocated once. Detection uses the world's sonar model on the true AUV positions.
     """
@@ -92,11 +95,16 @@ class BeliefMass:
     def __init__(
         self, track_m: np.ndarray, num_envs: int, area_m: float, sonar_range_m: float
     ) -> None:
-        # float32 coordinate planes [T+1, K]: metres to 1 mm in a 20 km square, and half the
-        # memory traffic of the [N, B, K] distance test, the whole cost of this reward.
-        self.x_m = np.ascontiguousarray(track_m[:, :, 0].T, dtype=np.float32)
-        self.y_m = np.ascontiguousarray(track_m[:, :, 1].T, dtype=np.float32)
-        self.num_tracks = track_m.shape[0]
+        # track_m [K, T+1, 2], or [C, K, T+1, 2]: K futures per speed class (an episode of
+        # class c is paid on the c-th set). float32 coordinate planes [C, T+1, K]: metres to 1 mm
+        # in a 20 km square, and half the memory traffic of the [N, B, K] distance test, the
+        # whole cost of this reward.
+        track_m = np.asarray(track_m)
+        if track_m.ndim == 3:
+            track_m = track_m[None]
+        self.x_m = np.ascontiguousarray(np.swapaxes(track_m[..., 0], 1, 2), dtype=np.float32)
+        self.y_m = np.ascontiguousarray(np.swapaxes(track_m[..., 1], 1, 2), dtype=np.float32)
+        self.num_tracks = track_m.shape[1]
         self.area_m = float(area_m)
         self._range2 = np.float32(float(sonar_range_m) ** 2)
         self.alive = np.ones((num_envs, self.num_tracks), dtype=bool)  # [B, K]
@@ -121,11 +129,16 @@ class BeliefMass:
         auv_m: np.ndarray,
         beam_start_rad: np.ndarray | None = None,
         arc_rad: float = sonar.TWO_PI,
+        speed_class: np.ndarray | None = None,
     ) -> np.ndarray:
         """The fraction [B] of the K futures detected for the first time at step ``t`` [B] by
         AUVs at ``auv_m`` [B, N, 2]; those detected or outside D leave the mask. With a sector
-        scan, ``beam_start_rad`` [B, N] is each beam's bearing at the step's start."""
-        fx, fy = self.x_m[t], self.y_m[t]  # [B, K]
+        scan, ``beam_start_rad`` [B, N] is each beam's bearing at the step's start;
+        ``speed_class`` [B] picks each episode's set of futures (default the first)."""
+        if speed_class is None or len(self.x_m) == 1:
+            fx, fy = self.x_m[0][t], self.y_m[0][t]  # [B, K]
+        else:
+            fx, fy = self.x_m[speed_class, t], self.y_m[speed_class, t]
         auv = np.moveaxis(auv_m.astype(np.float32), 1, 0)  # [N, B, 2]
         dx, dy, seen = self._buffers(auv.shape[0])  # [N, B, K] each
         np.subtract(fx, auv[..., 0, None], out=dx)
@@ -145,6 +158,49 @@ class BeliefMass:
         outside = (fx < 0.0) | (fx > self.area_m) | (fy < 0.0) | (fy > self.area_m)  # [B, K]
         self.alive &= ~(detected | outside)
         return np.count_nonzero(detected, axis=1) / self.num_tracks
+
+    def features(
+        self,
+        env: np.ndarray | slice,
+        t: np.ndarray,
+        auv_m: np.ndarray,
+        speed_class: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """[E, N, 6] a summary of the undetected mass for the environments ``env`` at step
+        ``t`` [E], AUVs at ``auv_m`` [E, N, 2] (``observe_belief``; docs/design.md, "Belief
+        features"): per agent the offset from it to the centroid of the futures still alive
+        (x, y, / area_m); for the team the alive fraction, the fraction alive now but outside D
+        :data:`LEAVE_STEPS` steps later, and the alive futures' spread (std of x and y /
+        area_m). Every value is a sum over the K futures: O(E K), no [N, E, K] array."""
+        t = np.asarray(t)
+        last = self.x_m.shape[1] - 1
+        cls = 0 if speed_class is None or len(self.x_m) == 1 else speed_class
+        fx, fy = self.x_m[cls, t], self.y_m[cls, t]  # [E, K]
+        ahead = np.minimum(t + LEAVE_STEPS, last)
+        hx, hy = self.x_m[cls, ahead], self.y_m[cls, ahead]  # [E, K]
+        mask = self.alive[env]  # [E, K] bool
+        alive = mask.astype(np.float32)
+        count = np.count_nonzero(mask, axis=1).astype(np.float64)  # [E]
+        safe = np.maximum(count, 1.0)
+
+        # sums over K as float32 row dot products (einsum: one pass, no [E, K] temporaries);
+        # the spread from E[x^2] - E[x]^2 is good to a few metres in a 20 km square
+        def mean(*planes: np.ndarray) -> np.ndarray:
+            subscripts = ",".join(["ek"] * (len(planes) + 1)) + "->e"
+            return np.einsum(subscripts, alive, *planes).astype(np.float64) / safe
+
+        cx, cy = mean(fx), mean(fy)
+        sx = np.sqrt(np.maximum(mean(fx, fx) - cx * cx, 0.0))
+        sy = np.sqrt(np.maximum(mean(fy, fy) - cy * cy, 0.0))
+        leaving = (hx < 0.0) | (hx > self.area_m) | (hy < 0.0) | (hy > self.area_m)
+        leave = np.count_nonzero(leaving & mask, axis=1)
+        unit = 1.0 / self.area_m
+        centroid = np.stack([cx, cy], axis=1)[:, None, :]  # [E, 1, 2]
+        offset = (centroid - auv_m) * unit  # [E, N, 2]
+        k = 1.0 / self.num_tracks
+        team = np.stack([count * k, leave * k, sx * unit, sy * unit], axis=1)  # [E, 4]
+        team = np.broadcast_to(team[:, None, :], (*offset.shape[:2], 4))
+        return np.concatenate([offset, team], axis=2)
 
     def state_dict(self) -> dict[str, Any]:
         return {"alive": self.alive.copy()}

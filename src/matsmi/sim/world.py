@@ -48,6 +48,16 @@ from matsmi.sim.rewards import TERMS, BeliefMass, reward_table
 from matsmi.sim.statedict import array_like, load_arrays, save_arrays
 
 
+def speed_class_scenarios(config: ScenarioConfig) -> list[ScenarioConfig]:
+    """One scenario per speed class of ``config`` (each with that fixed ``target_speed``): the
+    scenario itself when it has a single class. An episode of class c of ``config`` drifts as
+    the same episode of the c-th of these."""
+    choices = config.drift.target_speed_choices
+    if choices is None:
+        return [config]
+    return [config.replace(target_speed_choices=None, target_speed=c) for c in choices]
+
+
 class World:
     """``num_envs`` searches of one scenario, stepped together."""
 
@@ -66,6 +76,9 @@ class World:
         self._range2 = e.sonar_range_m**2
         self._arc_rad = sonar.sweep_arc_rad(e)
         self._starts_m = np.asarray(e.starts(), dtype=np.float64)  # [N, 2]
+        self._spread_m = e.start_spread_m
+        classes = config.drift.speed_classes()
+        self._speed_classes_mps = np.asarray(classes if classes is not None else [np.nan])  # [C]
         self._pairs = np.triu_indices(self.num_agents, k=1)
         pairs = np.arange(len(self._pairs[0]))
         self._pair_incidence = np.zeros((len(pairs), self.num_agents), dtype=bool)  # [P, N]
@@ -113,7 +126,8 @@ class World:
             block_steps = 64 if b <= 16 else 16
             self._noise = rng.StepNoise(rng.NOISE, 2 * n, b, e.position_noise_m, block_steps)
             self._noise.refill(self.seed, self._envs, self.episode_id, self.t)
-        self.belief = self._make_belief() if r.reward == "belief" else None
+        self._belief_reward = r.reward == "belief"
+        self.belief = self._make_belief() if self._belief_reward or e.observe_belief else None
 
     # ------------------------------------------------------------------ reset
     def reset(self, seed: int | None = None, episode_ids: np.ndarray | None = None) -> np.ndarray:
@@ -129,7 +143,7 @@ class World:
         everyone = np.arange(self.num_envs)
         self._start_episodes(everyone)
         obs = self.observe()
-        if self.config.env.observation == "matsmi":
+        if self.config.env.observation == "matsmi" and not self._spread_m:
             # Every episode starts from the same corners on a fresh map, so its first map
             # features are one constant [N, 8]: autoreset reuses it instead of a second
             # whole-batch features call (benchmarks: about a third of the step).
@@ -169,6 +183,8 @@ class World:
         self.target_start_m = self.target_start_m.copy()
         self.target_start_m[env] = start_m
         self.pos_m[env] = self._starts_m
+        if self._spread_m:
+            self.pos_m[env] = self._spread_starts(ids)
         self.t = self.t.copy()
         self.t[env] = 0
         self.beam_start_rad[env] = (
@@ -183,15 +199,40 @@ class World:
             self.belief.reset(env)
         self._sense(env)
 
+    def _spread_starts(self, ids: np.ndarray) -> np.ndarray:
+        """[K, N, 2] the starts moved by ``start_spread_m * (2 u - 1)`` (u uniform, EPISODE
+        stream, step 2) and reflected back into D, which keeps the offsets uniform over the
+        part of the square inside D."""
+        u = rng.uniform(self.seed, ids, rng.EPISODE, 2, 2 * self.num_agents)  # [K, 2N]
+        offset = self._spread_m * (2.0 * u - 1.0)
+        moved = self._starts_m + offset.reshape(len(ids), self.num_agents, 2)
+        return self.area_m - np.abs(self.area_m - np.abs(moved))
+
+    @property
+    def speed_class(self) -> np.ndarray:
+        """[B] index into ``drift.speed_classes()`` of every running episode's speed class."""
+        if self.config.drift.target_speed_choices is None:
+            return np.zeros(self.num_envs, dtype=np.int64)
+        return self.drift.speed_class_of(slice(None))
+
+    @property
+    def target_speed_mps(self) -> np.ndarray:
+        """[B] every running episode's speed class, m/s (NaN for native speed)."""
+        return self._speed_classes_mps[self.speed_class]
+
     def _make_belief(self) -> BeliefMass:
-        """The belief reward's K futures: the scenario's own prior, drawn once from the planning
-        range of episode ids of this world's seed (never an evaluated episode)."""
+        """The belief sample (reward or features): K futures of the scenario's own prior, drawn once from the planning
+        range of episode ids of this world's seed (never an evaluated episode). With several
+        speed classes, K futures of each class, and each episode is paid on its own class's."""
         from matsmi.sim.futures import FutureSampler
 
         k = self.config.reward.belief_samples
-        futures = FutureSampler(self.config, chunk=min(k, 4096)).planning_sample(self.seed, k)
+        tracks = []
+        for config in speed_class_scenarios(self.config):
+            sampler = FutureSampler(config, chunk=min(k, 4096))
+            tracks.append(sampler.planning_sample(self.seed, k).track_m)
         return BeliefMass(
-            futures.track_m, self.num_envs, self.area_m, self.config.env.sonar_range_m
+            np.stack(tracks), self.num_envs, self.area_m, self.config.env.sonar_range_m
         )
 
     def _sense(self, env: np.ndarray | slice) -> None:
@@ -212,14 +253,25 @@ class World:
             features = np.broadcast_to(
                 self._start_features, (len(env), *self._start_features.shape)
             )
-        return self.observations.build(self.observed_m[env], self.t[env], features)
+        speed = self.target_speed_mps[env] if self.observations.with_speed else None
+        belief = self._belief_features(env)
+        return self.observations.build(self.observed_m[env], self.t[env], features, speed, belief)
 
     def observe(self) -> np.ndarray:
         """Observations [B, N, obs_dim] of the current state (paper §3.2.1)."""
         features = None
         if self.config.env.observation == "matsmi":
             features = self.map.features(self.pos_m, self.t)
-        return self.observations.build(self.observed_m, self.t, features)
+        speed = self.target_speed_mps if self.observations.with_speed else None
+        belief = self._belief_features(slice(None))
+        return self.observations.build(self.observed_m, self.t, features, speed, belief)
+
+    def _belief_features(self, env: np.ndarray | slice) -> np.ndarray | None:
+        """[K, N, 6] belief features of environments ``env`` (``observe_belief``), else None.
+        They are of the true AUV positions, as the mask is: the AUVs know where they searched."""
+        if not self.observations.with_belief:
+            return None
+        return self.belief.features(env, self.t[env], self.pos_m[env], self.speed_class[env])
 
     # ------------------------------------------------------------------- step
     def step(self, actions: np.ndarray):
@@ -248,6 +300,8 @@ class World:
 
         detected_by = sonar.in_range(self.pos_m, self.target_m, e.sonar_range_m)  # [B, N]
         belief_mass = None if self.belief is None else self._belief_step(t_next)  # [B]
+        if not self._belief_reward:
+            belief_mass = None  # the sample is kept for the observation only
         if e.sonar == "sector_scan":
             detected_by &= sonar.in_sweep(
                 self.pos_m, self.target_m, self.beam_start_rad, self._arc_rad
@@ -308,7 +362,7 @@ class World:
     def _belief_step(self, t_next: np.ndarray) -> np.ndarray:
         """[B] fraction of the belief sample first detected this step (before the beam turns)."""
         beam = self.beam_start_rad if self.config.env.sonar == "sector_scan" else None
-        return self.belief.step(t_next, self.pos_m, beam, self._arc_rad)
+        return self.belief.step(t_next, self.pos_m, beam, self._arc_rad, self.speed_class)
 
     def _check_actions(self, actions: np.ndarray) -> np.ndarray:
         actions = np.asarray(actions, dtype=np.float64)
@@ -405,7 +459,7 @@ class World:
         if ("map" in state) != (self.map is not None):
             raise DataError("world state and this world disagree on having an exploration map")
         if ("belief" in state) != (self.belief is not None):
-            raise DataError("world state and this world disagree on having a belief reward")
+            raise DataError("world state and this world disagree on having a belief sample")
         for name in self._STATE:  # check before anything changes
             array_like(state, name, getattr(self, name))
         self.drift.load_state_dict(state.get("drift"))

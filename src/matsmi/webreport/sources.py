@@ -53,7 +53,7 @@ class MethodData:
 class SpeedData:
     """Every method evaluated at one target speed, on one episode set."""
 
-    key: str  # "1", "2.5" or "native"
+    key: str  # "1", "2.5", "native", or "1/2/3" (a class drawn per episode)
     speed_mps: float | None
     config: ScenarioConfig
     seed: int
@@ -74,7 +74,11 @@ class Source:
     notes: list[str]
 
 
-def speed_key(speed_mps: float | None) -> str:
+def speed_key(speed_mps: float | None, choices: tuple[float, ...] | None = None) -> str:
+    """The report's name of a speed: the class, "1/2/3" for classes drawn per episode
+    (``target_speed_choices``), or "native"."""
+    if choices:
+        return "/".join(f"{c:g}" for c in choices)
     return "native" if speed_mps is None else f"{speed_mps:g}"
 
 
@@ -346,7 +350,7 @@ def read_evaluate(dirs: list[Path]) -> Source:
         per_episode = read_episodes_csv(d / EPISODES_CSV) if (d / EPISODES_CSV).is_file() else {}
         if not per_episode:
             notes.append(f"{d / EPISODES_CSV} is missing: evaluated per-episode outcomes unknown")
-        key = speed_key(config.drift.target_speed)
+        key = speed_key(config.drift.target_speed, config.drift.target_speed_choices)
         for result in doc["results"]:
             try:
                 name, seed, episodes = result["policy"], result["seed"], result["episodes"]
