@@ -195,3 +195,25 @@ def test_spread_bound_is_the_documented_geometry():
     scen = load_scenario("tiny")
     largest = (6000.0 - scen.env.min_separation_m) / (2 * math.sqrt(2))
     load_scenario("tiny", start_spread_m=largest - 1e-6)  # allowed just below the bound
+
+
+def test_observe_start_hands_each_agent_its_own_start_through_autoresets():
+    scen = _varying(observe_start=True)
+    world = World(scen, num_envs=6, seed=3)
+    obs = world.reset(3)
+    names = world.observations.names()
+    i = names.index("start_x")
+    assert names[i : i + 2] == ["start_x", "start_y"] and names[-1] == "target_speed"
+    np.testing.assert_allclose(obs[..., i : i + 2], world.pos_m / 6000.0, rtol=1e-6)
+    starts = world.pos_m.copy()
+    rng = np.random.default_rng(2)
+    for _ in range(45):
+        obs, *_ = world.step(rng.uniform(-1, 1, (6, 4, 2)))
+        restarted = world.t == 0
+        starts[restarted] = world.pos_m[restarted]
+        np.testing.assert_allclose(obs[..., i : i + 2], starts / 6000.0, rtol=1e-6)
+    assert restarted.any() or (world.episode_id >= 6).any()
+    state = world.state_dict()
+    other = World(scen, num_envs=6, seed=0)
+    other.load_state_dict(state)
+    np.testing.assert_array_equal(other.observe(), world.observe())

@@ -205,6 +205,9 @@ class EnvConfig:
     observe_target_speed: bool = False
     """Append the episode's speed class / max_speed_mps to every observation (what a search
     planner knows of the drift; useful with ``target_speed_choices``)."""
+    observe_start: bool = False
+    """Append the agent's own start position of the episode (x, y / area_m): with
+    ``start_spread_m`` it tells the agent how far its start moved."""
     observe_belief: bool = False
     """Append 6 features of the undetected mass of a sample of ``belief_samples`` target
     futures (its centroid's offset, alive fraction, share about to leave D, spread; ours)."""
@@ -232,6 +235,7 @@ class EnvConfig:
             "auv_in_current",
             "observe_target_speed",
             "observe_belief",
+            "observe_start",
         ):
             check_bool(name, getattr(self, name))
         check_non_negative("start_spread_m", self.start_spread_m)

@@ -37,6 +37,7 @@ FORMAT_VERSION = 1
 FLIGHT_FREE_FIELDS = (
     "observation",
     "observe_belief",
+    "observe_start",
     "observe_step_fraction",
     "observe_target_speed",
     "position_noise_m",

@@ -167,6 +167,7 @@ def fly_policy_routes(policy, config: ScenarioConfig, num_steps: int) -> np.ndar
             observe_step_fraction=False,
             observe_target_speed=False,
             observe_belief=False,
+            observe_start=False,
         )
     )
     max_move_m = e.max_speed_mps * e.step_s

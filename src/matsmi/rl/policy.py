@@ -115,6 +115,7 @@ def policy_scenario(spec: str, config: ScenarioConfig) -> ScenarioConfig:
         observe_step_fraction=env["observe_step_fraction"],
         observe_target_speed=env.get("observe_target_speed", False),
         observe_belief=env.get("observe_belief", False),
+        observe_start=env.get("observe_start", False),
         **extra,
         **{f"map.{k}": v for k, v in cmap.items()},
     )

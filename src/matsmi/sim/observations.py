@@ -8,6 +8,7 @@ Layout of agent i's observation vector (float32):
 | 2 .. 2N-1 | the other agents' observed x, y, in agent order (i skipped) | metres / area_m, clipped to [0, 1] |
 | 2N .. 2N+7 | (``observation=matsmi``) the 8 map features at 0°, 45°, ..., 315° | in [0, 1] (see exploration) |
 | next 6 | (``observe_belief``) offset to the undetected mass's centroid (x, y), its alive fraction, the fraction about to leave D, its spread (x, y) | metres / area_m, fractions (see :meth:`matsmi.sim.rewards.BeliefMass.features`) |
+| next 2 | (``observe_start``) the agent's own start position this episode (x, y) | metres / area_m |
 | next | (``observe_step_fraction``) t / max_steps | in [0, 1] |
 | last | (``observe_target_speed``) the episode's speed class / max_speed_mps | >= 0 |
 
@@ -37,6 +38,7 @@ class ObservationBuilder:
         self.with_time = e.observe_step_fraction
         self.with_speed = e.observe_target_speed
         self.with_belief = e.observe_belief
+        self.with_start = e.observe_start
         self.max_speed_mps = e.max_speed_mps
         # order[i] = [i, the others in agent order]: agent i sees itself first.
         self.order = np.array([[i, *[j for j in range(n) if j != i]] for i in range(n)])
@@ -45,6 +47,7 @@ class ObservationBuilder:
             self.coord_dim
             + NUM_FEATURES * self.with_features
             + NUM_BELIEF_FEATURES * self.with_belief
+            + 2 * self.with_start
             + self.with_time
             + self.with_speed
         )
@@ -56,10 +59,11 @@ class ObservationBuilder:
         features: np.ndarray | None,
         speed_mps: np.ndarray | None = None,
         belief: np.ndarray | None = None,
+        start_m: np.ndarray | None = None,
     ) -> np.ndarray:
         """observed_m [B, N, 2], t [B], features [B, N, 8] or None, speed_mps [B] (with
-        ``observe_target_speed``), belief [B, N, 6] (with ``observe_belief``) -> [B, N,
-        obs_dim] float32."""
+        ``observe_target_speed``), belief [B, N, 6] (with ``observe_belief``), start_m [B, N,
+        2] (with ``observe_start``) -> [B, N, obs_dim] float32."""
         b, n, _ = observed_m.shape
         unit = np.minimum(np.maximum(observed_m * (1.0 / self.area_m), 0.0), 1.0)
         coords = unit.take(self.order, axis=1)  # [B, N, N, 2] (faster than unit[:, order])
@@ -68,6 +72,8 @@ class ObservationBuilder:
             parts.append(features)
         if self.with_belief:
             parts.append(belief)
+        if self.with_start:
+            parts.append(start_m * (1.0 / self.area_m))
         if self.with_time:
             frac = np.minimum(t / self.max_steps, 1.0)
             parts.append(np.broadcast_to(frac[:, None, None], (b, n, 1)))
@@ -95,6 +101,8 @@ class ObservationBuilder:
                 "belief_spread_x",
                 "belief_spread_y",
             ]
+        if self.with_start:
+            names += ["start_x", "start_y"]
         if self.with_time:
             names.append("step_fraction")
         if self.with_speed:

@@ -109,6 +109,7 @@ class World:
         self.observed_m = np.zeros((b, n, 2))  # noisy positions the AUVs know
         self.target_m = np.zeros((b, 2))  # true target position
         self.target_start_m = np.zeros((b, 2))  # where the current episode's target started
+        self.auv_start_m = np.broadcast_to(self._starts_m, (b, n, 2)).copy()  # [B, N, 2]
         self.t = np.zeros(b, dtype=np.int64)  # steps taken in the current episode
         self.episode_id = np.arange(b, dtype=np.int64)
         self.next_episode_id = np.arange(b, dtype=np.int64)  # id the next start in b runs
@@ -185,6 +186,7 @@ class World:
         self.pos_m[env] = self._starts_m
         if self._spread_m:
             self.pos_m[env] = self._spread_starts(ids)
+            self.auv_start_m[env] = self.pos_m[env]
         self.t = self.t.copy()
         self.t[env] = 0
         self.beam_start_rad[env] = (
@@ -255,7 +257,9 @@ class World:
             )
         speed = self.target_speed_mps[env] if self.observations.with_speed else None
         belief = self._belief_features(env)
-        return self.observations.build(self.observed_m[env], self.t[env], features, speed, belief)
+        return self.observations.build(
+            self.observed_m[env], self.t[env], features, speed, belief, self.auv_start_m[env]
+        )
 
     def observe(self) -> np.ndarray:
         """Observations [B, N, obs_dim] of the current state (paper §3.2.1)."""
@@ -264,7 +268,9 @@ class World:
             features = self.map.features(self.pos_m, self.t)
         speed = self.target_speed_mps if self.observations.with_speed else None
         belief = self._belief_features(slice(None))
-        return self.observations.build(self.observed_m, self.t, features, speed, belief)
+        return self.observations.build(
+            self.observed_m, self.t, features, speed, belief, self.auv_start_m
+        )
 
     def _belief_features(self, env: np.ndarray | slice) -> np.ndarray | None:
         """[K, N, 6] belief features of environments ``env`` (``observe_belief``), else None.
@@ -431,6 +437,10 @@ class World:
         "final_target_m",
     )
 
+    def _state_names(self) -> tuple[str, ...]:
+        """The changing arrays: the AUV starts too when they are drawn per episode."""
+        return (*self._STATE, "auv_start_m") if self._spread_m else self._STATE
+
     def state_dict(self) -> dict[str, Any]:
         """Everything that changes while the world runs, as plain numpy arrays and numbers
         (no objects: a checkpoint of it loads with ``torch.load(weights_only=True)``). The
@@ -439,7 +449,7 @@ class World:
             "num_envs": self.num_envs,
             "num_agents": self.num_agents,
             "seed": self.seed,
-            **save_arrays(self, self._STATE),
+            **save_arrays(self, self._state_names()),
             "drift": self.drift.state_dict(),
         }
         if self._start_features is not None:
@@ -460,14 +470,14 @@ class World:
             raise DataError("world state and this world disagree on having an exploration map")
         if ("belief" in state) != (self.belief is not None):
             raise DataError("world state and this world disagree on having a belief sample")
-        for name in self._STATE:  # check before anything changes
+        for name in self._state_names():  # check before anything changes
             array_like(state, name, getattr(self, name))
         self.drift.load_state_dict(state.get("drift"))
         if self.map is not None:
             self.map.load_state_dict(state["map"])
         if self.belief is not None:
             self.belief.load_state_dict(state["belief"])
-        load_arrays(self, state, self._STATE)
+        load_arrays(self, state, self._state_names())
         self.seed = int(state["seed"])
         self.drift.seed = self.seed
         if self._noise is not None:
