@@ -21,6 +21,19 @@ def test_parallel_api_matsmi_observation():
     parallel_api_test(make_env(observation="matsmi", max_steps=60), num_cycles=200)
 
 
+def test_parallel_api_every_optional_observation_in_a_varying_scenario():
+    """Belief offsets are negative and speed classes can pass max_speed_mps: the Box says so."""
+    env = make_env(
+        max_steps=60, target_speed_choices=[1, 5], start_spread_m=1000.0, observe_belief=True,
+        belief_samples=16, observe_start=True, observe_step_fraction=True,
+        observe_target_speed=True,
+    )  # fmt: skip
+    parallel_api_test(env, num_cycles=200)
+    box = env.observation_space("auv_0")
+    assert box.low[8] == -1.0 and box.high[-1] == 1.25
+    assert env.state_space.shape == (4 * box.shape[0],)
+
+
 def test_aec_api_on_the_converted_env():
     api_test(parallel_to_aec(make_env(max_steps=60)), num_cycles=200)
 

@@ -243,6 +243,32 @@ def test_invariants_under_random_actions(seed, steps, scale, speed):
         assert not np.array_equal(noisy, world.pos_m)
 
 
+@given(
+    seed=st.integers(0, 2**16),
+    steps=st.integers(1, 25),
+    spread=st.floats(0.0, 7000.0),
+    choices=st.lists(st.sampled_from([0.5, 1.0, 2.0, 3.0]), min_size=1, max_size=3),
+)
+def test_invariants_when_speed_class_and_starts_vary(seed, steps, spread, choices):
+    rng = np.random.default_rng(seed)
+    world = make_world(
+        6, seed=seed, target_speed_choices=choices, start_spread_m=spread, observe_start=True
+    )
+    world.reset(seed)
+    start = world.pos_m.copy()
+    assert np.abs(start - np.asarray(world.config.env.starts())).max() <= spread * (1 + 1e-12)
+    assert start.min() >= 0 and start.max() <= 20_000
+    for _ in range(steps):
+        before_target = world.target_m.copy()
+        world.step(rng.uniform(-1, 1, (6, 4, 2)))
+        assert set(np.unique(world.target_speed_mps)) <= set(choices)
+        gaps = np.linalg.norm(world.final_pos_m[:, :, None] - world.final_pos_m[:, None], axis=-1)
+        gaps[:, np.arange(4), np.arange(4)] = np.inf
+        assert gaps.min() >= 50.0 - 1e-9
+        moved = np.hypot(*(world.final_target_m - before_target).T)
+        assert np.isfinite(moved).all()
+
+
 def test_memory_at_1024_envs_is_small():
     world = make_world(1024, observation="matsmi")
     world.reset(0)

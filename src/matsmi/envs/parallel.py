@@ -4,8 +4,8 @@
 | --- | --- |
 | agents | ``auv_0`` .. ``auv_{N-1}`` (default 4), starting at (0,0), (L,0), (0,L), (L,L) (eq. 6) |
 | action | ``Box(-1, 1, (2,), float32)``: commanded velocity / ``max_speed_mps`` (4 m/s); a vector longer than 1 is scaled back to length 1; one step lasts ``step_s`` (120 s) |
-| observation | ``Box(0, 1, (obs_dim,), float32)``: [0:2] own noisy x, y / L; [2:2N] the other agents' noisy x, y / L in agent order; with ``observation="matsmi"`` 8 map features in [0, 1] at 0°, 45°, ..., 315°; with ``observe_step_fraction`` the last entry is t / max_steps |
-| state | ``Box(0, 1, (N * obs_dim,), float32)``: every agent's observation, agent order (centralised critic) |
+| observation | ``Box(low, high, (obs_dim,), float32)``, in [0, 1] by default: [0:2] own noisy x, y / L; [2:2N] the other agents' noisy x, y / L in agent order; with ``observation="matsmi"`` 8 map features in [0, 1] at 0°, 45°, ..., 315°; with ``observe_step_fraction`` t / max_steps; the optional entries of :mod:`matsmi.sim.observations` (belief features, start, speed class) with their own bounds (``ObservationBuilder.bounds``) |
+| state | ``Box`` of ``(N * obs_dim,)``, the observation's bounds per agent: every agent's observation, agent order (centralised critic) |
 | rewards | ``target`` (detection, larger when earlier), ``wall`` (-R_punish per wall bump), ``new_cells`` and ``revisits`` (exploration map), ``step``; shared by the team by default; each term in ``infos[agent]["reward_<term>"]`` |
 | endings | termination on detection (``found``) or when the target leaves D (``left_area``); truncation at ``max_steps`` (400) |
 | info | the same flat keys with numeric values at ``reset()`` and at every ``step()``: ``found``, ``left_area``, ``wall_bump``, ``collision`` (bool), ``detection_step`` (-1 until found), ``search_time`` (0 at reset), ``episode_id``, ``steps`` (int), ``reward_<term>`` (float, 0 at reset) for every reward term. Wrappers that build their specs from the first infos (TorchRL's ``PettingZooWrapper``) see every key from the start |
@@ -47,11 +47,13 @@ class SearchParallelEnv(ParallelEnv):
         self.world = World(config, num_envs=1, seed=0)
         self.possible_agents = [f"auv_{i}" for i in range(self.world.num_agents)]
         self.agents: list[str] = []
-        obs_box = spaces.Box(0.0, 1.0, (self.world.obs_dim,), np.float32)
+        low, high = self.world.observations.bounds()
+        obs_box = spaces.Box(low, high, dtype=np.float32)
         act_box = spaces.Box(-1.0, 1.0, (2,), np.float32)
         self._obs_spaces = {a: obs_box for a in self.possible_agents}
         self._act_spaces = {a: act_box for a in self.possible_agents}
-        self.state_space = spaces.Box(0.0, 1.0, (self.world.state_dim,), np.float32)
+        n = self.world.num_agents
+        self.state_space = spaces.Box(np.tile(low, n), np.tile(high, n), dtype=np.float32)
         self._obs = np.zeros((1, self.world.num_agents, self.world.obs_dim), np.float32)
         self._next_obs: np.ndarray | None = None  # first obs of the episode the world autoreset
         self._seeded = False

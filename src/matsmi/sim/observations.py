@@ -39,6 +39,8 @@ class ObservationBuilder:
         self.with_speed = e.observe_target_speed
         self.with_belief = e.observe_belief
         self.with_start = e.observe_start
+        classes = config.drift.speed_classes() or (0.0,)  # native speed observes 0
+        self.max_unit_speed = max(classes) / e.max_speed_mps
         self.max_speed_mps = e.max_speed_mps
         # order[i] = [i, the others in agent order]: agent i sees itself first.
         self.order = np.array([[i, *[j for j in range(n) if j != i]] for i in range(n)])
@@ -83,6 +85,20 @@ class ObservationBuilder:
         if len(parts) == 1:
             return parts[0].astype(np.float32)
         return np.concatenate(parts, axis=2, dtype=np.float32)
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """(low, high) [obs_dim] float32: every entry's range (the PettingZoo Box). All lie in
+        [0, 1] but the belief centroid's offsets, in [-1, 1], its spreads, at most 0.5 (the std
+        of positions in D), and the speed class, up to the largest class / max_speed_mps."""
+        low = np.zeros(self.obs_dim, np.float32)
+        high = np.ones(self.obs_dim, np.float32)
+        k = self.coord_dim + NUM_FEATURES * self.with_features
+        if self.with_belief:
+            low[k : k + 2] = -1.0
+            high[k + 4 : k + 6] = 0.5
+        if self.with_speed:
+            high[-1] = self.max_unit_speed
+        return low, high
 
     def names(self) -> list[str]:
         """A name for every index of the observation vector."""
