@@ -794,7 +794,8 @@ class TrainConfig:
     """Torch device of the PPO learner, ``cpu`` or ``cuda`` (MADDPG runs on the CPU)."""
     warm_start: str = "none"
     """PPO only: behaviour-clone the actor from a planner's route first, ``spiral`` or
-    ``optimized``, or ``none`` (ours; :mod:`matsmi.rl.warm_start`; needs observe_step_fraction)."""
+    ``optimized``, or ``none`` (ours; :mod:`matsmi.rl.warm_start`; needs observe_step_fraction,
+    and observe_target_speed where the speed class varies)."""
     warm_rounds: int = 4
     """DAgger rounds of the warm start: the teacher's rollout, then the student's (ours)."""
     warm_epochs: int = 5

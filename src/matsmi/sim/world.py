@@ -26,7 +26,8 @@ started directly by its id.
 The public interface, which everything outside ``matsmi.sim`` uses: ``reset`` (optionally with
 given episode ids), ``start_episodes`` (restart chosen environments), ``step``, ``observe``,
 ``state`` / ``global_state`` (the centralised critic's input), the read-only state arrays
-(``pos_m``, ``target_m``, ``t``, ``episode_id``, ...), ``state_dict`` / ``load_state_dict``
+(``pos_m``, ``target_m``, ``t``, ``episode_id``, ``auv_start_m``, and ``speed_class`` /
+``target_speed_mps``, each episode's speed class), ``state_dict`` / ``load_state_dict``
 (plain arrays, for checkpoints that hold no pickled objects), and
 :class:`matsmi.sim.futures.FutureSampler` for the target's prior.
 """
@@ -51,7 +52,7 @@ from matsmi.sim.statedict import array_like, load_arrays, save_arrays
 def speed_class_scenarios(config: ScenarioConfig) -> list[ScenarioConfig]:
     """One scenario per speed class of ``config`` (each with that fixed ``target_speed``): the
     scenario itself when it has a single class. An episode of class c of ``config`` drifts as
-    the same episode of the c-th of these."""
+    the same episode of the c-th of these (to the rounding of float32 drift windows)."""
     choices = config.drift.target_speed_choices
     if choices is None:
         return [config]
@@ -223,9 +224,10 @@ class World:
         return self._speed_classes_mps[self.speed_class]
 
     def _make_belief(self) -> BeliefMass:
-        """The belief sample (reward or features): K futures of the scenario's own prior, drawn once from the planning
-        range of episode ids of this world's seed (never an evaluated episode). With several
-        speed classes, K futures of each class, and each episode is paid on its own class's."""
+        """The belief sample (reward or features): K futures of the scenario's own prior, drawn
+        once from the planning range of episode ids of this world's seed (never an evaluated
+        episode). With several speed classes, K futures of each class, and each episode uses
+        its own class's."""
         from matsmi.sim.futures import FutureSampler
 
         k = self.config.reward.belief_samples
