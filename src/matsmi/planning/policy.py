@@ -26,31 +26,47 @@ from matsmi.config import ScenarioConfig
 from matsmi.planning.routes import SearchPlan
 
 
-class PlanPolicy:
-    """Flies one :class:`SearchPlan` in ``num_envs`` environments of ``max_steps`` steps."""
+def plan_actions(plan: SearchPlan, max_steps: int) -> np.ndarray:
+    """[T + 1, N, 2] the plan's commanded actions, then one row of zeros for every step past
+    its end (T = the longer of ``max_steps`` and the plan)."""
+    steps = max(max_steps, plan.last_step)
+    return np.concatenate([plan.actions(steps), np.zeros((1, plan.num_agents, 2))])
+
+
+class _EpisodeSteps:
+    """Counts the steps of each environment's episode for a policy that reads (almost) no
+    observation."""
 
     privileged = False
 
-    def __init__(
-        self, plan: SearchPlan, num_envs: int, max_steps: int, name: str = "optimized"
-    ) -> None:
-        self.name = name
-        self.plan = plan
-        steps = max(max_steps, plan.last_step)
-        # [T + 1, N, 2]: the plan's actions, then one row of zeros for every step past its end.
-        self.actions = np.concatenate([plan.actions(steps), np.zeros((1, plan.num_agents, 2))])
+    def __init__(self, num_envs: int) -> None:
         self.steps = np.zeros(num_envs, dtype=np.int64)  # [B] steps taken in each episode
 
     def reset(self, mask: np.ndarray) -> None:
         self.steps[np.asarray(mask, dtype=bool)] = 0
 
-    def act(self, observations: np.ndarray) -> np.ndarray:
-        """Observations [B, N, obs_dim] (unread) -> the plan's actions [B, N, 2]."""
+    def _check(self, observations: np.ndarray) -> None:
         if len(observations) != len(self.steps):
             raise ValueError(
                 f"the plan policy was built for {len(self.steps)} environments, "
                 f"got observations of {len(observations)}"
             )
+
+
+class PlanPolicy(_EpisodeSteps):
+    """Flies one :class:`SearchPlan` in ``num_envs`` environments of ``max_steps`` steps."""
+
+    def __init__(
+        self, plan: SearchPlan, num_envs: int, max_steps: int, name: str = "optimized"
+    ) -> None:
+        super().__init__(num_envs)
+        self.name = name
+        self.plan = plan
+        self.actions = plan_actions(plan, max_steps)  # [T + 1, N, 2]
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        """Observations [B, N, obs_dim] (unread) -> the plan's actions [B, N, 2]."""
+        self._check(observations)
         actions = self.actions[np.minimum(self.steps, len(self.actions) - 1)]
         self.steps += 1
         return actions
@@ -87,15 +103,13 @@ def optimized_policy(config: ScenarioConfig, num_envs: int, seed: int) -> PlanPo
     return PlanPolicy(plan_file.plan, num_envs, config.env.max_steps)
 
 
-class PlanLibraryPolicy:
+class PlanLibraryPolicy(_EpisodeSteps):
     """Flies, in every environment, the plan of the running episode's speed class.
 
     ``plans[c]`` is the plan of class c of ``speed_classes_mps``; the class is decoded from the
     last observation entry (``observe_target_speed``: speed / max_speed_mps) at each episode's
     first step, and held for the episode.
     """
-
-    privileged = False
 
     def __init__(
         self,
@@ -106,29 +120,21 @@ class PlanLibraryPolicy:
         max_steps: int,
         name: str = "optimized-per-speed",
     ) -> None:
+        super().__init__(num_envs)
         self.name = name
-        self.members = [PlanPolicy(p, num_envs, max_steps) for p in plans]
-        width = max(len(m.actions) for m in self.members)
-        rows = []
-        for m in self.members:  # pad every plan's actions with hold rows to one length
-            hold = np.zeros((width - len(m.actions), m.plan.num_agents, 2))
-            rows.append(np.concatenate([m.actions, hold]))
-        self.actions = np.stack(rows)  # [C, T + 1, N, 2]
+        each = [plan_actions(p, max_steps) for p in plans]
+        width = max(len(a) for a in each)
+        # [C, T + 1, N, 2]: every plan padded with hold rows to one length
+        self.actions = np.stack(
+            [np.concatenate([a, np.zeros((width - len(a), *a.shape[1:]))]) for a in each]
+        )
         self.classes_mps = np.asarray(speed_classes_mps)  # [C]
         self.max_speed_mps = float(max_speed_mps)
-        self.steps = np.zeros(num_envs, dtype=np.int64)  # [B]
         self.speed_class = np.zeros(num_envs, dtype=np.int64)  # [B]
-
-    def reset(self, mask: np.ndarray) -> None:
-        self.steps[np.asarray(mask, dtype=bool)] = 0
 
     def act(self, observations: np.ndarray) -> np.ndarray:
         """Observations [B, N, obs_dim] (only the speed entry read) -> actions [B, N, 2]."""
-        if len(observations) != len(self.steps):
-            raise ValueError(
-                f"the plan policy was built for {len(self.steps)} environments, "
-                f"got observations of {len(observations)}"
-            )
+        self._check(observations)
         first = self.steps == 0
         if np.count_nonzero(first):
             speed = observations[first, 0, -1].astype(np.float64) * self.max_speed_mps  # [K]
