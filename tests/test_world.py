@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from conftest import zeros_action
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from matsmi import make_world
@@ -243,6 +243,7 @@ def test_invariants_under_random_actions(seed, steps, scale, speed):
         assert not np.array_equal(noisy, world.pos_m)
 
 
+@settings(max_examples=40)  # each example cuts the drift library: keep the default run short
 @given(
     seed=st.integers(0, 2**16),
     steps=st.integers(1, 25),
