@@ -186,7 +186,7 @@ def test_a_warm_start_in_the_varying_scenario_clones_each_class_s_route(tmp_path
         "evaluate", "--policy", str(tmp_path / "run"), "--scenario", "tiny",
         "--set", "target_speed_choices=[1, 2, 3]", "--episodes", "12",
     )  # fmt: skip
-    assert "| 12 |" in done.stdout
+    assert "| 1/2/3 | 12 |" in done.stdout  # the table names the per-episode classes
     with pytest.raises(ConfigError, match=r"needs --set observe_target_speed=true"):
         train(cfg, _varying(observe_step_fraction=True, observe_target_speed=False), tmp_path / "x")
 
@@ -217,3 +217,10 @@ def test_observe_start_hands_each_agent_its_own_start_through_autoresets():
     other = World(scen, num_envs=6, seed=0)
     other.load_state_dict(state)
     np.testing.assert_array_equal(other.observe(), world.observe())
+
+
+def test_the_web_report_keys_per_episode_classes_by_their_choices():
+    from matsmi.webreport.sources import speed_key
+
+    assert speed_key(None, (1.0, 2.0, 3.0)) == "1/2/3"
+    assert speed_key(2.0) == "2" and speed_key(None) == "native"
