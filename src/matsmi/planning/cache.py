@@ -52,8 +52,9 @@ def cache_dir() -> Path:
 
 def plan_key(config: ScenarioConfig, samples: int, seed: int, settings: OptimizerSettings) -> str:
     """SHA-256 of what a plan depends on: the scenario without its name, its reward (a plan
-    maximises detection, whatever the learners are paid) and the fields that do not change how
-    a plan flies (what the AUVs observe), so every variant of a scenario shares one plan."""
+    maximises detection, whatever the learners are paid) and the world fields a plan is made
+    without (what the AUVs observe; the start spread, since a plan is made from the nominal
+    starts), so every variant of a scenario shares one plan."""
     scenario = {k: v for k, v in config.to_dict().items() if k not in ("name", "reward")}
     scenario["env"] = {k: v for k, v in scenario["env"].items() if k not in FLIGHT_FREE_FIELDS}
     body = {
