@@ -21,8 +21,9 @@ route is a function of time, so warm starts require that observation. In a scena
 class varies per episode (``target_speed_choices``) the teacher flies the route of the
 episode's class (``optimized``: the plan made for that class), and the student must observe the
 class (``observe_target_speed``); with ``start_spread_m`` the teacher's route is shifted by the
-episode's start offset (clipped into D), as the plan's own commands would shift it. Rollouts run in their own
-world on episode ids no training or evaluation episode uses (:data:`WARM_EPISODE_OFFSET`).
+episode's start offset (clipped into D), as the plan's own commands would shift it. Rollouts
+run in their own world on episode ids no training or evaluation episode uses
+(:data:`WARM_EPISODE_OFFSET`).
 """
 
 from __future__ import annotations
@@ -138,11 +139,11 @@ def behaviour_clone(
     rows = []
     for round_ in range(train.warm_rounds):
         obs = world.reset(train.seed, episode_ids=ids + round_ * num_envs)
-        routes = episode_routes(route_m, world.speed_class, world.pos_m - nominal_m, e.area_m)
+        routes = np.empty((num_envs, *route_m.shape[1:]))  # [B, T + 1, N, 2], set at t = 0
         round_obs, round_labels, off_route_m = [], [], 0.0
         for _ in range(e.max_steps):
             started = np.flatnonzero(world.t == 0)
-            if started.size:  # new episodes (autoreset): their class and start offset
+            if started.size:  # new episodes (and autoresets): their class and start offset
                 routes[started] = episode_routes(
                     route_m,
                     world.speed_class[started],

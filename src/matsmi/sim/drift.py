@@ -249,10 +249,8 @@ class LibraryDrift(_Stateful):
             self.speed_class[env] = np.minimum((u[:, 7] * c).astype(np.int64), c - 1)
 
     def speed_class_of(self, env: np.ndarray | slice) -> np.ndarray:
-        """[K] index into ``target_speed_choices`` of the episodes running in ``env`` (0 when
-        the scenario has one speed class)."""
-        if self.choices_mps is None:
-            return np.zeros(len(self.window[env]), dtype=np.int64)
+        """[K] index into ``target_speed_choices`` of the episodes running in ``env`` (a
+        scenario with ``target_speed_choices`` only)."""
         return self.speed_class[env]
 
     def step(self, t_next: np.ndarray, target_m: np.ndarray, episode_ids: np.ndarray) -> np.ndarray:

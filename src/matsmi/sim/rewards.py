@@ -87,9 +87,9 @@ class BeliefMass:
     """Which of K fixed target futures are still undetected and inside D, per environment.
 
     ``track_m`` [K, T+1, 2] (row t = the futures' positions after step t) is shared by every
-    environment and episode (or [C, K, T+1, 2], one set per speed class); the mask ``alive`` [B, K] bool is B * K bytes (256 kB at
-    B = 1 024, K = 256), the step's scratch arrays 9 * N * B * K bytes (9.4 MB at N = 4),
-    allocated once. Detection uses the world's sonar model on the true AUV positions.
+    environment and episode (or [C, K, T+1, 2], one set per speed class); the mask ``alive``
+    [B, K] bool is B * K bytes (256 kB at B = 1 024, K = 256), the step's scratch arrays
+    9 * N * B * K bytes (9.4 MB at N = 4), allocated once. Detection uses the world's sonar model on the true AUV positions.
     """
 
     def __init__(
