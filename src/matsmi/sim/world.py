@@ -80,6 +80,8 @@ class World:
         self._spread_m = e.start_spread_m
         classes = config.drift.speed_classes()
         self._speed_classes_mps = np.asarray(classes if classes is not None else [np.nan])  # [C]
+        self._one_class = np.zeros(num_envs, dtype=np.int64)  # [B] every episode's class: 0
+        self._one_class.flags.writeable = False
         self._pairs = np.triu_indices(self.num_agents, k=1)
         pairs = np.arange(len(self._pairs[0]))
         self._pair_incidence = np.zeros((len(pairs), self.num_agents), dtype=bool)  # [P, N]
@@ -215,7 +217,7 @@ class World:
     def speed_class(self) -> np.ndarray:
         """[B] index into ``drift.speed_classes()`` of every running episode's speed class."""
         if self.config.drift.target_speed_choices is None:
-            return np.zeros(self.num_envs, dtype=np.int64)
+            return self._one_class
         return self.drift.speed_class_of(slice(None))
 
     @property
