@@ -118,6 +118,14 @@ def check_bool(name: str, value: Any) -> None:
     require(isinstance(value, bool), name, value, "true/false")
 
 
+def speed_text(speed_mps: float | None, choices: tuple[float, ...] | None = None) -> str:
+    """How tables, file names and reports name a speed: the class ("2", "2.5"), the classes
+    drawn per episode ("1/2/3", ``target_speed_choices``), or "native"."""
+    if choices:
+        return "/".join(f"{c:g}" for c in choices)
+    return "native" if speed_mps is None else f"{speed_mps:g}"
+
+
 def check_pair(name: str, value: Any) -> tuple[float, float]:
     """Two finite numbers (a list or tuple, never a string: ``'12'`` is not (1, 2))."""
     require(

@@ -13,6 +13,7 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from matsmi.config import speed_text
 from matsmi.evaluation.learning import read_run, rolling
 
 
@@ -71,19 +72,12 @@ def results_table(
         ref = "-"
         if paper and s["policy"] in paper:
             ref = " / ".join(paper[s["policy"]])
+        speed = speed_text(s["target_speed"], s.get("target_speed_choices"))
         lines.append(
-            f"| {name} | {_speed_cell(s)} | {s['episodes']} | {_pct(s['assr'])} [{_pct(lo)}, {_pct(hi)}] | "
+            f"| {name} | {speed} | {s['episodes']} | {_pct(s['assr'])} [{_pct(lo)}, {_pct(hi)}] | "
             f"{s['ast']:.1f} [{alo:.1f}, {ahi:.1f}] | {success} | {_pct(s['failures_left_area'])} | {ref} |"
         )
     return "\n".join(lines) + "\n"
-
-
-def _speed_cell(summary: dict) -> str:
-    """The table's speed: the class, its per-episode choices ("1/2/3"), or native."""
-    choices = summary.get("target_speed_choices")
-    if choices:
-        return "/".join(f"{c:g}" for c in choices)
-    return "native" if summary["target_speed"] is None else f"{summary['target_speed']:g}"
 
 
 def _group(run_dirs: Sequence[Path], window: int) -> dict[str, dict[str, np.ndarray]]:

@@ -161,15 +161,7 @@ def fly_policy_routes(policy, config: ScenarioConfig, num_steps: int) -> np.ndar
     from matsmi.sim.observations import ObservationBuilder
 
     e = config.env
-    builder = ObservationBuilder(
-        config.replace(
-            observation="coords",
-            observe_step_fraction=False,
-            observe_target_speed=False,
-            observe_belief=False,
-            observe_start=False,
-        )
-    )
+    builder = ObservationBuilder(config, coords_only=True)
     max_move_m = e.max_speed_mps * e.step_s
     pos = np.asarray(e.starts(), dtype=np.float64)[None]  # [1, N, 2]
     out = [pos[0].copy()]

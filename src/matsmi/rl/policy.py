@@ -24,7 +24,7 @@ import numpy as np
 import torch
 
 from matsmi import tensorfile
-from matsmi.config import PPO_ALGOS, ScenarioConfig
+from matsmi.config import PPO_ALGOS, ScenarioConfig, speed_text
 from matsmi.errors import ConfigError, DataError
 from matsmi.policies.mlp import MLPPolicy, is_mlp_state, load_mlp_policy
 from matsmi.rl.networks import Actors
@@ -32,13 +32,9 @@ from matsmi.rl.networks import Actors
 PRETRAINED = ("matsmi-pretrained", "maddpg-pretrained", "mappo-pretrained")
 
 
-def _speed_text(target_speed: float | None) -> str:
-    return "native" if target_speed is None else f"{target_speed:g}"
-
-
 def _shipped_file(name: str, target_speed: float | None) -> Path:
     folder = Path(str(resources.files("matsmi") / "pretrained"))
-    return folder / f"{name.removesuffix('-pretrained')}-{_speed_text(target_speed)}mps.pt"
+    return folder / f"{name.removesuffix('-pretrained')}-{speed_text(target_speed)}mps.pt"
 
 
 def shipped_for(target_speed: float | None) -> list[str]:
@@ -53,7 +49,7 @@ def pretrained_path(name: str, target_speed: float | None) -> Path:
     available = sorted(p.stem for p in path.parent.glob(f"{algo}-*mps.pt"))
     if not path.is_file():
         raise ConfigError(
-            f"no pretrained {algo} policy for target speed {_speed_text(target_speed)} m/s; shipped: "
+            f"no pretrained {algo} policy for target speed {speed_text(target_speed)} m/s; shipped: "
             f"{', '.join(available) or 'none'}"
         )
     return path

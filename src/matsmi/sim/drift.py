@@ -248,11 +248,6 @@ class LibraryDrift(_Stateful):
             c = len(self.choices_mps)
             self.speed_class[env] = np.minimum((u[:, 7] * c).astype(np.int64), c - 1)
 
-    def speed_class_of(self, env: np.ndarray | slice) -> np.ndarray:
-        """[K] index into ``target_speed_choices`` of the episodes running in ``env`` (a
-        scenario with ``target_speed_choices`` only)."""
-        return self.speed_class[env]
-
     def step(self, t_next: np.ndarray, target_m: np.ndarray, episode_ids: np.ndarray) -> np.ndarray:
         """Target positions at step ``t_next`` ([B]), [B, 2]."""
         idx = np.minimum(t_next, self.num_steps)

@@ -29,16 +29,19 @@ NUM_FEATURES = 8
 class ObservationBuilder:
     """Builds [B, N, obs_dim] observations from the world's arrays."""
 
-    def __init__(self, config: ScenarioConfig) -> None:
+    def __init__(self, config: ScenarioConfig, coords_only: bool = False) -> None:
+        """``coords_only``: the coordinates alone, whatever else the scenario observes (what a
+        route-following planner reads)."""
         e = config.env
         n = e.num_agents
         self.area_m = e.area_m
         self.max_steps = e.max_steps
-        self.with_features = e.observation == "matsmi"
-        self.with_time = e.observe_step_fraction
-        self.with_speed = e.observe_target_speed
-        self.with_belief = e.observe_belief
-        self.with_start = e.observe_start
+        extras = not coords_only
+        self.with_features = extras and e.observation == "matsmi"
+        self.with_time = extras and e.observe_step_fraction
+        self.with_speed = extras and e.observe_target_speed
+        self.with_belief = extras and e.observe_belief
+        self.with_start = extras and e.observe_start
         classes = config.drift.speed_classes() or (0.0,)  # native speed observes 0
         self.max_unit_speed = max(classes) / e.max_speed_mps
         self.max_speed_mps = e.max_speed_mps

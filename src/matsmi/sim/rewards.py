@@ -89,7 +89,8 @@ class BeliefMass:
     ``track_m`` [K, T+1, 2] (row t = the futures' positions after step t) is shared by every
     environment and episode (or [C, K, T+1, 2], one set per speed class); the mask ``alive``
     [B, K] bool is B * K bytes (256 kB at B = 1 024, K = 256), the step's scratch arrays
-    9 * N * B * K bytes (9.4 MB at N = 4), allocated once. Detection uses the world's sonar model on the true AUV positions.
+    9 * N * B * K bytes (9.4 MB at N = 4), allocated once. Detection uses the world's sonar
+    model on the true AUV positions.
     """
 
     def __init__(
@@ -114,6 +115,13 @@ class BeliefMass:
         """A new episode in environments ``env`` [E]: every future is undetected again."""
         self.alive[env] = True
 
+    def _at(self, t: np.ndarray, speed_class: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+        """The futures' x and y [E, K] at steps ``t`` [E], each from its episode's set
+        (``speed_class`` [E]; the one set when there is one)."""
+        if speed_class is None or len(self.x_m) == 1:
+            return self.x_m[0][t], self.y_m[0][t]
+        return self.x_m[speed_class, t], self.y_m[speed_class, t]
+
     def _buffers(self, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Agent-major [N, B, K] scratch (dx, dy, seen): contiguous slabs per agent make the
         arithmetic and the any-agent reduction 5x faster than a trailing agent axis."""
@@ -135,10 +143,7 @@ class BeliefMass:
         AUVs at ``auv_m`` [B, N, 2]; those detected or outside D leave the mask. With a sector
         scan, ``beam_start_rad`` [B, N] is each beam's bearing at the step's start;
         ``speed_class`` [B] picks each episode's set of futures (default the first)."""
-        if speed_class is None or len(self.x_m) == 1:
-            fx, fy = self.x_m[0][t], self.y_m[0][t]  # [B, K]
-        else:
-            fx, fy = self.x_m[speed_class, t], self.y_m[speed_class, t]
+        fx, fy = self._at(t, speed_class)  # [B, K]
         auv = np.moveaxis(auv_m.astype(np.float32), 1, 0)  # [N, B, 2]
         dx, dy, seen = self._buffers(auv.shape[0])  # [N, B, K] each
         np.subtract(fx, auv[..., 0, None], out=dx)
@@ -173,11 +178,8 @@ class BeliefMass:
         :data:`LEAVE_STEPS` steps later, and the alive futures' spread (std of x and y /
         area_m). Every value is a sum over the K futures: O(E K), no [N, E, K] array."""
         t = np.asarray(t)
-        last = self.x_m.shape[1] - 1
-        cls = 0 if speed_class is None or len(self.x_m) == 1 else speed_class
-        fx, fy = self.x_m[cls, t], self.y_m[cls, t]  # [E, K]
-        ahead = np.minimum(t + LEAVE_STEPS, last)
-        hx, hy = self.x_m[cls, ahead], self.y_m[cls, ahead]  # [E, K]
+        fx, fy = self._at(t, speed_class)  # [E, K]
+        hx, hy = self._at(np.minimum(t + LEAVE_STEPS, self.x_m.shape[1] - 1), speed_class)
         mask = self.alive[env]  # [E, K] bool
         alive = mask.astype(np.float32)
         count = np.count_nonzero(mask, axis=1).astype(np.float64)  # [E]

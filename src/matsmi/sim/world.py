@@ -218,7 +218,7 @@ class World:
         """[B] index into ``drift.speed_classes()`` of every running episode's speed class."""
         if self.config.drift.target_speed_choices is None:
             return self._one_class
-        return self.drift.speed_class_of(slice(None))
+        return self.drift.speed_class
 
     @property
     def target_speed_mps(self) -> np.ndarray:

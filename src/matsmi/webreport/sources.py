@@ -24,7 +24,7 @@ import numpy as np
 import yaml
 
 from matsmi import __version__
-from matsmi.config import ALGO_LABELS, ScenarioConfig, load_scenario
+from matsmi.config import ALGO_LABELS, ScenarioConfig, load_scenario, speed_text
 from matsmi.errors import ConfigError, DataError
 from matsmi.webreport.episodes import EPISODES_CSV, read_episodes_csv
 
@@ -74,12 +74,8 @@ class Source:
     notes: list[str]
 
 
-def speed_key(speed_mps: float | None, choices: tuple[float, ...] | None = None) -> str:
-    """The report's name of a speed: the class, "1/2/3" for classes drawn per episode
-    (``target_speed_choices``), or "native"."""
-    if choices:
-        return "/".join(f"{c:g}" for c in choices)
-    return "native" if speed_mps is None else f"{speed_mps:g}"
+speed_key = speed_text
+"""The report's name of a speed (its ``speeds`` keys): :func:`matsmi.config.speed_text`."""
 
 
 def _read_json(path: Path) -> Any:
