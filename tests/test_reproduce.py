@@ -1,33 +1,27 @@
 """``matsmi reproduce``: the smoke grid end to end, locally and on a real local Ray instance,
-reruns that skip finished work, a kill mid-training, failing trials and bad grids."""
+a rerun that skips finished work, and bad grids (tests/test_reproduce_recovery.py: a kill
+mid-training, failing trials, a MAPPO grid)."""
 
 from __future__ import annotations
 
 import csv
 import dataclasses
-import os
+import json
 import re
-import signal
-import subprocess
-import sys
-import time
+import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
 import yaml
 from cli_helpers import run
+from grid_helpers import grid_file, result_times
 
-from matsmi.config import preset_dir
 from matsmi.errors import ConfigError
 from matsmi.reproduce.grid import load_grid
 from matsmi.reproduce.report import mean_interval
 from matsmi.reproduce.runner import run_grid
 from matsmi.reproduce.trials import trial_specs
-
-
-def result_times(out: Path) -> dict[str, int]:
-    return {p.parent.name: p.stat().st_mtime_ns for p in (out / "trials").glob("*/result.json")}
 
 
 @pytest.fixture(scope="module")
@@ -69,9 +63,39 @@ def test_smoke_grid_writes_results_table_and_figures(smoke_local):
 
 def test_rerun_after_completion_does_no_work(smoke_local):
     before = result_times(smoke_local)
+    drawn = {p: p.stat().st_mtime_ns for p in (smoke_local / "figures").rglob("*.png")}
     proc = run("reproduce", "--preset", "smoke", "--out", str(smoke_local))
     assert "14 of 14 trials finished (14 already done, 0 now, 0 failed)" in proc.stdout
     assert result_times(smoke_local) == before
+    assert {p: p.stat().st_mtime_ns for p in drawn} == drawn  # the same results: not redrawn
+
+
+def test_figures_are_redrawn_when_a_result_changes_or_drawing_was_cut_short(
+    smoke_local, tmp_path, monkeypatch
+):
+    """The stamp beside the figures names what they were drawn from; a changed result, or a
+    drawing that never wrote its stamp, draws them again."""
+    from matsmi.reproduce import report
+
+    drawings = []
+    monkeypatch.setattr(report, "write_figures", lambda *args: drawings.append(args) or [])
+    out = tmp_path / "copy"
+    shutil.copytree(smoke_local, out)
+    grid = load_grid("smoke")
+    stamp = out / "figures" / report.FIGURES_STAMP
+    report.write_outputs(grid, out)
+    assert drawings == []
+    stamp.unlink()
+    report.write_outputs(grid, out)
+    assert len(drawings) == 1 and stamp.is_file()
+    report.write_outputs(grid, out)
+    assert len(drawings) == 1
+    result = out / "trials" / "spiral-1mps" / "result.json"
+    changed = json.loads(result.read_text())
+    changed["assr"] = 0.0
+    result.write_text(json.dumps(changed))
+    report.write_outputs(grid, out)
+    assert len(drawings) == 2
 
 
 def test_ray_gives_the_same_numbers_as_local_workers(smoke_local, tmp_path):
@@ -79,7 +103,7 @@ def test_ray_gives_the_same_numbers_as_local_workers(smoke_local, tmp_path):
     instance gives byte-identical result rows to the local workers' run of the same trials."""
     ray = pytest.importorskip("ray")
     part = load_grid(
-        _grid_file(tmp_path, algos=["maddpg"], target_speeds=[2.0], seeds=[1], planners=["spiral"])
+        grid_file(tmp_path, algos=["maddpg"], target_speeds=[2.0], seeds=[1], planners=["spiral"])
     )
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
     try:
@@ -95,84 +119,6 @@ def test_ray_gives_the_same_numbers_as_local_workers(smoke_local, tmp_path):
     assert trials == {"maddpg-2mps-seed1", "spiral-2mps"}
     local = (smoke_local / "results.csv").read_text().splitlines()
     assert on_ray[1:] == [line for line in local[1:] if line.split(",")[0] in trials]
-
-
-def _grid_file(tmp_path: Path, **values) -> Path:
-    base = yaml.safe_load((preset_dir() / "grids" / "smoke.yaml").read_text())
-    base.update(values)
-    path = tmp_path / "grid.yaml"
-    path.write_text(yaml.safe_dump(base))
-    return path
-
-
-def test_rerun_after_a_kill_mid_training_finishes_without_repeating(tmp_path):
-    grid_path = _grid_file(
-        tmp_path,
-        algos=["maddpg"],
-        target_speeds=[1.0],
-        seeds=[0, 1],
-        planners=["spiral"],
-        train_episodes=100,
-    )
-    out = tmp_path / "out"
-    cmd = [sys.executable, "-m", "matsmi", "reproduce", "--preset", str(grid_path)]
-    cmd += ["--out", str(out), "--workers", "1"]
-    proc = subprocess.Popen(
-        cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
-    )
-    first, second = out / "trials" / "maddpg-1mps-seed0", out / "trials" / "maddpg-1mps-seed1"
-    deadline = time.monotonic() + 300
-    while not ((first / "result.json").is_file() and (second / "run" / "checkpoint.pt").is_file()):
-        assert proc.poll() is None and time.monotonic() < deadline, "the grid ended before the kill"
-        time.sleep(0.05)
-    os.killpg(proc.pid, signal.SIGKILL)
-    proc.wait()
-    assert not (second / "result.json").is_file()
-    killed_at = sum(1 for _ in (second / "run" / "metrics.csv").open()) - 1
-    assert 0 < killed_at < 100
-    before = result_times(out)
-    rerun = run("reproduce", "--preset", str(grid_path), "--out", str(out), "--workers", "1")
-    assert "3 of 3 trials finished (1 already done, 2 now, 0 failed)" in rerun.stdout
-    after = result_times(out)
-    assert after["maddpg-1mps-seed0"] == before["maddpg-1mps-seed0"]
-    episodes = [int(r["episode"]) for r in csv.DictReader((second / "run" / "metrics.csv").open())]
-    assert episodes == list(range(1, 101))  # nothing lost, nothing counted twice
-
-
-def test_a_failing_trial_is_reported_and_the_others_finish(tmp_path):
-    grid_path = _grid_file(
-        tmp_path,
-        algos=["maddpg"],
-        target_speeds=[1.0, -1.0],
-        seeds=[0],
-        planners=["spiral"],
-        train_episodes=20,
-    )
-    proc = run("reproduce", "--preset", str(grid_path), "--out", str(tmp_path / "o"), check=False)
-    assert proc.returncode == 1
-    assert (
-        "trial maddpg--1mps-seed0 failed: ConfigError: target_speed=-1.0 is not allowed"
-        in proc.stderr
-    )
-    assert "trial spiral--1mps failed: ConfigError: target_speed=-1.0 is not allowed" in proc.stderr
-    assert "2 of 4 trials finished (0 already done, 2 now, 2 failed)" in proc.stdout
-    rows = list(csv.DictReader((tmp_path / "o" / "results.csv").open()))
-    assert {r["trial"] for r in rows} == {"maddpg-1mps-seed0", "spiral-1mps"}
-
-
-def test_ray_address_without_ray_is_refused(tmp_path):
-    code = (
-        "import sys; sys.modules['ray'] = None\n"
-        "from matsmi.cli import main\n"
-        f"sys.argv = ['matsmi', 'reproduce', '--preset', 'smoke', '--out', {str(tmp_path / 'o')!r},"
-        " '--ray-address', 'local']\n"
-        "main()\n"
-    )
-    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
-    assert proc.returncode == 2
-    assert proc.stderr.strip() == (
-        "error: --ray-address needs Ray, which is not installed: pip install 'matsmi[ray]'"
-    )
 
 
 @pytest.mark.parametrize(
@@ -202,7 +148,7 @@ def test_ray_address_without_ray_is_refused(tmp_path):
 )
 def test_bad_grids_are_refused(tmp_path, values, message):
     with pytest.raises(ConfigError, match=re.escape(message)):
-        load_grid(_grid_file(tmp_path, **values))
+        load_grid(grid_file(tmp_path, **values))
 
 
 def test_an_algorithm_recipe_reaches_its_own_trials_only():
@@ -218,43 +164,13 @@ def test_an_algorithm_recipe_reaches_its_own_trials_only():
     assert {s["scenario_set"] == {} for s in by_id.values()} == {True}
 
 
-def test_a_tiny_mappo_grid_with_a_warm_start_runs_end_to_end(tmp_path):
-    grid = _grid_file(
-        tmp_path,
-        algos=["mappo"],
-        target_speeds=[1.0],
-        seeds=[0],
-        train_episodes=24,
-        planners=["spiral"],
-        eval_episodes=20,
-        algo_set={
-            "mappo": {
-                "train_set": {
-                    "warm_start": "spiral",
-                    "warm_epochs": 1,
-                    "rollout_steps": 8,
-                    "minibatches": 2,
-                    "hidden": 16,
-                },
-                "scenario_set": {"observe_step_fraction": True},
-            }
-        },
-    )
-    out = tmp_path / "out"
-    proc = run("reproduce", "--preset", str(grid), "--out", str(out))
-    assert "2 of 2 trials finished" in proc.stdout
-    table = (out / "table1.md").read_text()
-    assert "| MAPPO |" in table and "MAPPO - planner" in table
-    assert (out / "trials" / "mappo-1mps-seed0" / "run" / "warm_start.csv").is_file()
-
-
 def test_unknown_preset_and_a_directory_holding_another_grid(tmp_path, smoke_local):
     proc = run("reproduce", "--preset", "atlantis", "--out", str(tmp_path), check=False)
     assert proc.returncode == 2
     assert proc.stderr.strip() == (
         "error: unknown grid preset 'atlantis'; presets: mappo, paper, smoke (or give a YAML file)"
     )
-    other = _grid_file(tmp_path, seeds=[0])
+    other = grid_file(tmp_path, seeds=[0])
     proc = run("reproduce", "--preset", str(other), "--out", str(smoke_local), check=False)
     assert proc.returncode == 2 and "holds another grid (differs in seeds)" in proc.stderr
 

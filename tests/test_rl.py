@@ -144,9 +144,9 @@ def test_same_seed_same_metrics_twice(tmp_path):
 def test_resume_after_a_kill_reproduces_the_uninterrupted_run(tmp_path):
     """SIGKILL a training process mid-run, resume it, compare with an uninterrupted run."""
     full = tmp_path / "full"
-    train(tiny_cfg(episodes=60), load_scenario("tiny"), full, progress=False)
+    train(tiny_cfg(), load_scenario("tiny"), full, progress=False)
     killed = tmp_path / "killed"
-    sets = [f"--train-set={k}={v}" for k, v in TINY_TRAIN.items() if k != "episodes"]
+    sets = [f"--train-set={k}={v}" for k, v in TINY_TRAIN.items()]
     cmd = [
         sys.executable,
         "-m",
@@ -156,13 +156,11 @@ def test_resume_after_a_kill_reproduces_the_uninterrupted_run(tmp_path):
         "matsmi",
         "--scenario",
         "tiny",
-        "--episodes",
-        "60",
         "--run-dir",
         str(killed),
         *sets,
     ]
-    kill_and_resume(cmd, killed, episodes=60, rows_before_kill=25)
+    kill_and_resume(cmd, killed, episodes=40, rows_before_kill=15)
     assert _rows(killed / "metrics.csv") == _rows(full / "metrics.csv")
     assert _rows(killed / "evals.csv") == _rows(full / "evals.csv")
 

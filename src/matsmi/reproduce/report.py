@@ -13,7 +13,9 @@ seed) of its one evaluation.
 from __future__ import annotations
 
 import csv
+import hashlib
 import io
+import json
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -292,5 +294,20 @@ def write_outputs(grid: GridConfig, out: Path, *, figures: bool = True) -> list[
         (out / name).write_text(text)
         written.append(out / name)
     if figures and results:
-        written += write_figures(grid, results, out)
+        stamp_path, stamp = out / "figures" / FIGURES_STAMP, _figures_stamp(grid, results)
+        if not stamp_path.is_file() or stamp_path.read_text() != stamp:
+            written += write_figures(grid, results, out)
+            stamp_path.write_text(stamp)  # last: an interrupted drawing leaves no stamp
     return written
+
+
+FIGURES_STAMP = ".drawn-from"
+
+
+def _figures_stamp(grid: GridConfig, results: Sequence[dict[str, Any]]) -> str:
+    """What the figures are drawn from (the grid, every finished trial's result, the package
+    version): a rerun that finds the same stamp beside the figures does not redraw them."""
+    from matsmi import __version__
+
+    drawn_from = {"grid": grid.to_dict(), "results": list(results), "matsmi": __version__}
+    return hashlib.sha256(json.dumps(drawn_from, sort_keys=True).encode()).hexdigest() + "\n"
