@@ -19,6 +19,7 @@ from matsmi.planning.cache import cache_dir, cached_plan, draw_sample, plan_key,
 from matsmi.planning.objective import NEVER, evaluate_plan, prepare_sample
 from matsmi.planning.optimize import (
     OptimizerSettings,
+    _best_predecessor,
     optimize_plan,
     patrol_positions,
     spiral_positions,
@@ -178,6 +179,27 @@ def test_the_optimiser_never_returns_a_plan_worse_than_its_start_on_its_sample()
     again = evaluate_plan(sample, result.plan.positions_m(config.env.max_steps))
     assert again.score() == result.outcome.score()
     result.plan.check(config)  # inside D, within the speed, apart
+
+
+@pytest.mark.parametrize("turn", [1, 2])
+def test_the_dp_picks_the_best_predecessor_heading_and_the_first_of_equals(turn):
+    """The DP's running maximum equals argmax over the stack of shifted, penalised values,
+    ties (to the first shift) and -inf (forbidden nodes) included."""
+    rng = np.random.default_rng(turn)
+    value = rng.integers(0, 4, (8, 50)).astype(np.float32)  # few levels: many ties
+    value[rng.random(value.shape) < 0.2] = -np.inf
+    shifts = np.arange(-turn, turn + 1)
+    cost = (np.abs(shifts) * 0.5).astype(np.float32)
+    best, pick = _best_predecessor(value, shifts, cost)
+    came = (np.arange(8)[None, :] + shifts[:, None]) % 8  # [D, M]
+    options = value[came] - cost[:, None, None]  # [D, M, width]
+    np.testing.assert_array_equal(pick, np.argmax(options, axis=0))
+    np.testing.assert_array_equal(best, options.max(axis=0))
+    # by hand: heading 0 from heading 7 (shift -1), heading 0 itself, or heading 1 (shift +1)
+    one = np.full((8, 1), -np.inf, dtype=np.float32)
+    one[7, 0], one[0, 0], one[1, 0] = 3.0, 2.5, 3.0
+    best, pick = _best_predecessor(one, np.arange(-1, 2), np.float32([0.5, 0.0, 0.5]))
+    assert (best[0, 0], pick[0, 0]) == (2.5, 0)  # 3 - 0.5 twice and 2.5: the first wins
 
 
 def test_planning_refuses_what_it_cannot_fly():

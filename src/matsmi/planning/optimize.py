@@ -51,12 +51,7 @@ import scipy.fft as sf
 
 from matsmi.config import ScenarioConfig, check_int, check_non_negative, is_number, require
 from matsmi.errors import ConfigError
-from matsmi.planning.objective import (
-    Outcome,
-    PlanningSample,
-    evaluate_plan,
-    first_detections,
-)
+from matsmi.planning.objective import Outcome, PlanningSample, first_detections
 from matsmi.planning.routes import SearchPlan, fly_policy_routes, plan_from_positions
 
 PATROL_INSETS_M = (1500.0, 2000.0, 2500.0, 3000.0, 3500.0, 4000.0)
@@ -266,8 +261,7 @@ class Lattice:
         nodes = n * n
         width = nodes + 1
         shifts = np.arange(-self.turn, self.turn + 1)
-        came = (np.arange(m)[None, :] + shifts[:, None]) % m  # [D, M] predecessor headings
-        self._turn_cost = (np.abs(shifts) * self.turn_penalty * weight.sum()).astype(np.float32)
+        turn_cost = (np.abs(shifts) * self.turn_penalty * weight.sum()).astype(np.float32)
         arg = np.zeros((horizon + 1, m, nodes), dtype=np.int8)
         value = np.full((m, width), -np.inf, dtype=np.float32)
         xs, ys = np.meshgrid(self.coords_m, self.coords_m, indexing="ij")
@@ -280,11 +274,8 @@ class Lattice:
                 if t == 1:
                     value[:, :nodes] = np.where(first_ok, r[0], -np.inf)[None]
                 else:
-                    options = value[came] - self._turn_cost[:, None, None]  # [D, M, width]
-                    pick = np.argmax(options, axis=0).astype(np.int8)  # [M, width]
-                    best = np.take_along_axis(options, pick[None].astype(np.int64), 0)[0]
-                    flat_best = best.ravel()
-                    new = flat_best[self.src] + r[1:]  # [M, nodes]
+                    best, pick = _best_predecessor(value, shifts, turn_cost)  # [M, width] each
+                    new = best.ravel()[self.src] + r[1:]  # [M, nodes]
                     arg[t] = pick.ravel()[self.src]
                     value[:, :nodes] = new
                 self._forbid(value, others_m[t])
@@ -317,6 +308,31 @@ class Lattice:
         owner = np.repeat(others_m, len(self.sep_off), axis=0)[ok]
         close = np.hypot(*(pos - owner).T) < self.separation_m
         value[:, cells[close, 0] * n + cells[close, 1]] = -np.inf
+
+
+def _best_predecessor(
+    value: np.ndarray, shifts: np.ndarray, turn_cost: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """For each (heading h, node): the best of ``value[(h + shift) % M] - turn_cost`` over the
+    ``shifts`` [D] and which one it is (int8 index into ``shifts``; the first of equal values,
+    as ``argmax`` picks). ``value`` [M, width] float32.
+
+    One running maximum over the D shifted copies instead of ``argmax`` over a [D, M, width]
+    stack, which reduces along its slow first axis (about 10x the time of this)."""
+    m = len(value)
+    best = np.empty_like(value)
+    option = np.empty_like(value)
+    pick = np.zeros(value.shape, dtype=np.int8)
+    for d, shift in enumerate(shifts):
+        k = int(shift) % m  # option[h] = value[(h + k) % m] - cost: two slices, no roll
+        target = best if d == 0 else option
+        np.subtract(value[k:], turn_cost[d], out=target[: m - k])
+        np.subtract(value[:k], turn_cost[d], out=target[m - k :])
+        if d > 0:
+            better = option > best
+            np.copyto(best, option, where=better)
+            pick[better] = d
+    return best, pick
 
 
 def mean_step_m(sample: PlanningSample, tracks: int = 5000) -> float:
@@ -396,11 +412,12 @@ def optimize_plan(
     scored = []
     for name, start in starts.items():
         plan, positions = ascent.canonical(start)
-        outcome = evaluate_plan(sample, positions)
+        rows = first_detections(sample, positions)  # [N, K]
+        outcome = Outcome(rows.min(axis=0), sample.max_steps)
         ascent.history.append(
             {"start": name, "pod": outcome.pod, "ast": outcome.expected_search_time}
         )
-        scored.append((outcome.score(), name, plan, positions, outcome))
+        scored.append((outcome.score(), name, plan, positions, rows))
     scored.sort(key=lambda item: item[0], reverse=True)
     # The DP often improves the spiral more than it improves a better start, so the spiral
     # gets the second ascent.
@@ -432,12 +449,16 @@ class _Ascent:
         return plan, plan.positions_m(e.max_steps)
 
     def run(
-        self, name: str, plan: SearchPlan, current: np.ndarray, outcome: Outcome
+        self, name: str, plan: SearchPlan, current: np.ndarray, rows: np.ndarray
     ) -> OptimizeResult:
+        """The ascent from ``plan`` (positions ``current`` [T+1, N, 2], first detections
+        ``rows`` [N, K] on the scoring sample). Each candidate changes one AUV's route, so only
+        that AUV's row of first detections is computed again."""
         e, settings, proposals = self.config.env, self.settings, self.proposals
-        start_outcome = outcome
+        same = proposals is self.sample
+        outcome = start_outcome = Outcome(rows.min(axis=0), self.sample.max_steps)
         deadline = proposals.deadline()
-        first = first_detections(proposals, current)  # [N, K'] on the proposal sample
+        first = rows if same else first_detections(proposals, current)  # [N, K'] proposals
         for round_index in range(settings.rounds):
             changed = False
             for agent in range(e.num_agents):
@@ -460,13 +481,18 @@ class _Ascent:
                     candidate[: horizon + 1, agent] = route
                     candidate[horizon + 1 :, agent] = route[-1]
                     cand_plan, cand_positions = self.canonical(candidate)
-                    cand_outcome = evaluate_plan(self.sample, cand_positions)
+                    cand_rows = self._rows(rows, current, cand_positions, agent, self.sample)
+                    cand_outcome = Outcome(cand_rows.min(axis=0), self.sample.max_steps)
                     gained = int((cand_outcome.found & ~outcome.found).sum())
                     lost = int((outcome.found & ~cand_outcome.found).sum())
                     record.update(dp_value=round(value / len(weight), 5), gained=gained, lost=lost)
                     if gained - lost > settings.accept_z * math.sqrt(gained + lost):
+                        if same:
+                            first = cand_rows
+                        else:
+                            first = self._rows(first, current, cand_positions, agent, proposals)
                         plan, current, outcome = cand_plan, cand_positions, cand_outcome
-                        first = first_detections(proposals, current)
+                        rows = cand_rows
                         record["accepted"] = changed = True
                 record["pod"] = outcome.pod
                 record["ast"] = outcome.expected_search_time
@@ -476,3 +502,20 @@ class _Ascent:
             if not changed:
                 break
         return OptimizeResult(plan, outcome, start_outcome, name, self.history)
+
+    @staticmethod
+    def _rows(
+        rows: np.ndarray,
+        current: np.ndarray,
+        candidate: np.ndarray,
+        agent: int,
+        sample: PlanningSample,
+    ) -> np.ndarray:
+        """First detections [N, K] on ``sample`` of ``candidate`` [T+1, N, 2], from those of
+        ``current``: only ``agent``'s row is computed when the other routes are unchanged."""
+        others = np.arange(candidate.shape[1]) != agent
+        if not np.array_equal(candidate[:, others], current[:, others]):
+            return first_detections(sample, candidate)
+        out = rows.copy()
+        out[agent] = first_detections(sample, candidate, agents=[agent])[0]
+        return out
