@@ -13,6 +13,23 @@ settings.load_profile("matsmi")
 
 DATA = Path(__file__).parent / "data"
 
+LONGEST_FIRST = (
+    "test_reproduce.py",
+    "test_reproduce_recovery.py",
+    "test_rl.py",
+    "test_cli.py",
+    "test_webreport.py",
+    "test_ppo.py",
+)
+"""The modules that take longest (each a minute or less of work in processes of its own),
+collected first: the test workers take modules in collection order (``--dist loadfile``), so
+a long module collected last would run alone while the other workers idle."""
+
+
+def pytest_collection_modifyitems(items):
+    rank = {name: k for k, name in enumerate(LONGEST_FIRST)}
+    items.sort(key=lambda item: rank.get(item.path.name, len(rank)))  # stable: order kept
+
 
 class StillDrift:
     """A target that does not move: lets a test place it by hand."""

@@ -4,11 +4,11 @@
 from __future__ import annotations
 
 import json
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pytest
 import torch
-from torchrl.modules import MultiAgentMLP
 
 import matsmi
 from matsmi.config import load_scenario
@@ -16,11 +16,16 @@ from matsmi.errors import ConfigError, DataError
 from matsmi.policies.mlp import MLPPolicy, is_mlp_state, load_mlp_policy, mlp_state
 from matsmi.policies.rollout import run_episodes
 
+if TYPE_CHECKING:  # torchrl is imported where a test runs: collecting costs seconds less
+    from torchrl.modules import MultiAgentMLP
+
 N, OBS_DIM = 4, 8
 
 
 def _net(share_params: bool, outputs: int, seed: int = 0) -> MultiAgentMLP:
     """A BenchMARL-like actor network: torchrl's MultiAgentMLP with Tanh, as BenchMARL's Mlp."""
+    from torchrl.modules import MultiAgentMLP
+
     torch.manual_seed(seed)
     return MultiAgentMLP(
         n_agent_inputs=OBS_DIM,
@@ -213,6 +218,8 @@ def test_benchmarl_task_specs_and_bad_input(tmp_path):
 
 
 def test_an_actor_without_one_activation_cannot_be_exported():
+    from torchrl.modules import MultiAgentMLP
+
     linear = MultiAgentMLP(
         n_agent_inputs=OBS_DIM,
         n_agent_outputs=2,

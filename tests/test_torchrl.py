@@ -12,8 +12,6 @@ import sys
 import numpy as np
 import pytest
 import torch
-from tensordict import TensorDict
-from torchrl.envs.utils import check_env_specs
 
 import matsmi
 
@@ -33,6 +31,8 @@ def _collector_class():
 
 
 def test_specs_layout_and_check_env_specs():
+    from torchrl.envs.utils import check_env_specs
+
     env = matsmi.make_torchrl_env(NUM_ENVS, scenario="tiny")
     n, d = env.world.num_agents, env.world.obs_dim
     assert env.batch_size == torch.Size([NUM_ENVS])
@@ -76,6 +76,8 @@ def test_steps_match_the_world_across_autoresets():
 
 
 def test_masked_reset_hands_out_the_new_episode_first_observation():
+    from tensordict import TensorDict
+
     env = matsmi.make_torchrl_env(NUM_ENVS, scenario="tiny", seed=1)
     world = matsmi.make_world(NUM_ENVS, scenario="tiny", seed=1)
     env.reset()
@@ -100,6 +102,8 @@ def test_masked_reset_hands_out_the_new_episode_first_observation():
 
 
 def test_masked_reset_of_a_running_env_starts_its_next_episode():
+    from tensordict import TensorDict
+
     env = matsmi.make_torchrl_env(NUM_ENVS, scenario="tiny", seed=2)
     world = matsmi.make_world(NUM_ENVS, scenario="tiny", seed=2)
     env.reset()
