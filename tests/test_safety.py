@@ -142,6 +142,36 @@ def _closed_port() -> int:
         return sock.getsockname()[1]
 
 
+def test_an_interrupted_write_leaves_the_old_file_whole(tmp_path, monkeypatch):
+    """Results, tables and figures are written beside their place and renamed over it: a
+    write that dies before the rename leaves the previous file as it was."""
+    import os
+
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    from matsmi import files, plots, render
+
+    text, png = tmp_path / "results.json", tmp_path / "curves.png"
+    files.atomic_write_text(text, "old")
+    png.write_bytes(b"old figure")
+
+    def dies(src, dst):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(os, "replace", dies)
+    with pytest.raises(KeyboardInterrupt):
+        files.atomic_write_text(text, "new")
+    with pytest.raises(KeyboardInterrupt):
+        plots._write_png(FigureCanvasAgg(Figure()), png)
+    with pytest.raises(KeyboardInterrupt):
+        render.save_png(np.zeros((4, 4, 3), dtype=np.uint8), png)
+    assert text.read_text() == "old" and png.read_bytes() == b"old figure"
+    monkeypatch.undo()
+    render.save_png(np.zeros((4, 4, 3), dtype=np.uint8), png)
+    assert png.read_bytes().startswith(b"\x89PNG")
+
+
 def test_an_unreachable_ray_address_is_refused_at_once(tmp_path):
     from matsmi.reproduce.runner import check_ray_address
 

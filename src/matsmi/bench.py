@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 
 from matsmi import __version__, make_env, make_world
+from matsmi.files import atomic_write_text
 
 
 class Counted:
@@ -192,8 +193,7 @@ def run_benchmarks(
         figures["matsmi_cost_ratio_20x20"] = coords_1024 / matsmi_20
     echo(f"world memory at 1024 envs (matsmi obs): {memory_mb:.1f} MB (goal < 50 MB)")
     if json_path is not None:
-        json_path.parent.mkdir(parents=True, exist_ok=True)
-        json_path.write_text(json.dumps(figures, indent=2))
+        atomic_write_text(json_path, json.dumps(figures, indent=2))
     if markdown_path is not None:
         _append_markdown(markdown_path, figures, rows, reference, quick)
     return figures

@@ -26,7 +26,7 @@ from matsmi.config import (
     preset_names,
 )
 from matsmi.errors import ConfigError, DataError
-from matsmi.files import check_output_dir, check_output_file
+from matsmi.files import atomic_write_text, check_output_dir, check_output_file
 
 app = typer.Typer(
     help="matsmi: multi-AUV maritime search for moving, invisible objects.",
@@ -169,7 +169,7 @@ def simulate_cmd(
         "matsmi_version": __version__,
         "config": config.to_dict(),
     }
-    (out / "summary.json").write_text(json.dumps(summary, indent=2))
+    atomic_write_text(out / "summary.json", json.dumps(summary, indent=2))
     typer.echo(
         f"{episodes} episodes, random heading: ASSR {records.assr:.1%}, AST {records.ast:.1f} "
         f"steps, target left D unfound in {records.left_area.mean():.1%}"
@@ -274,12 +274,10 @@ def evaluate_cmd(
     if len(results) == 1:
         payload = {**results[0].to_json(), "config": config.to_dict()}
     if json_path is not None:
-        json_path.parent.mkdir(parents=True, exist_ok=True)
-        json_path.write_text(json.dumps(payload, indent=2))
+        atomic_write_text(json_path, json.dumps(payload, indent=2))
         typer.echo(f"wrote {json_path}")
-    if out is not None:
-        out.mkdir(parents=True, exist_ok=True)
-        (out / "table.md").write_text(table)
+    if out is not None:  # each file whole or not at all; results.json, the summary, last
+        atomic_write_text(out / "table.md", table)
         refs = reference_curves(config)
         curves = {r.policy: r.curve for r in results}
         speed = config.drift.target_speed
@@ -289,9 +287,9 @@ def evaluate_cmd(
             "step": list(range(config.env.max_steps + 1)),
             **{k: np.round(v, 6).tolist() for k, v in {**curves, **refs}.items()},
         }
-        (out / "detection_curves.json").write_text(json.dumps(numbers))
-        (out / "results.json").write_text(json.dumps(listed, indent=2))
-        (out / "episodes.csv").write_text(episodes_csv(results))
+        atomic_write_text(out / "detection_curves.json", json.dumps(numbers))
+        atomic_write_text(out / "episodes.csv", episodes_csv(results))
+        atomic_write_text(out / "results.json", json.dumps(listed, indent=2))
         typer.echo(
             f"wrote {out / 'table.md'}, {png}, {out / 'detection_curves.json'}, "
             f"{out / 'results.json'} and {out / 'episodes.csv'}"

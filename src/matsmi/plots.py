@@ -6,6 +6,7 @@ to it, so a figure can always be checked against its data.
 
 from __future__ import annotations
 
+import io
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -15,11 +16,20 @@ from matplotlib.figure import Figure
 
 from matsmi.config import speed_text
 from matsmi.evaluation.learning import read_run, rolling
+from matsmi.files import atomic_write_bytes
 
 
 def _figure(width_in: float = 7.0, height_in: float = 4.5) -> tuple[Figure, FigureCanvasAgg]:
     fig = Figure(figsize=(width_in, height_in), dpi=110)
     return fig, FigureCanvasAgg(fig)
+
+
+def _write_png(canvas: FigureCanvasAgg, path: Path) -> None:
+    """The canvas as a PNG at ``path``, whole or not at all (a kill mid-write leaves no
+    half-drawn figure)."""
+    data = io.BytesIO()
+    canvas.print_png(data)
+    atomic_write_bytes(path, data.getvalue())
 
 
 def plot_detection_curves(
@@ -48,7 +58,7 @@ def plot_detection_curves(
     ax.set_title(title, fontsize=9)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
-    canvas.print_png(str(path))
+    _write_png(canvas, path)
     return path
 
 
@@ -146,7 +156,7 @@ def plot_learning_curves(run_dirs: Sequence[Path], out: Path, window: int = 100)
     axes[0].legend(fontsize=7)
     fig.tight_layout()
     paths = [out / "fig3_learning_curves.png"]
-    canvas.print_png(str(paths[0]))
+    _write_png(canvas, paths[0])
     algos = {label.split()[0] for label in groups}
     if {"MATSMI", "MADDPG"} <= algos:
         fig, canvas = _figure(9.0, 3.6)
@@ -163,5 +173,5 @@ def plot_learning_curves(run_dirs: Sequence[Path], out: Path, window: int = 100)
         axes[0].legend(fontsize=7)
         fig.tight_layout()
         paths.append(out / "fig4_matsmi_vs_maddpg.png")
-        canvas.print_png(str(paths[-1]))
+        _write_png(canvas, paths[-1])
     return paths

@@ -6,6 +6,7 @@ and in tests. :func:`draw_episode` returns an HxWx3 uint8 array; :func:`save_png
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 
 import numpy as np
@@ -13,6 +14,8 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.colors import ListedColormap
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle
+
+from matsmi.files import atomic_write_bytes
 
 AUV_COLOURS = ("tab:green", "tab:blue", "black", "tab:purple", "tab:brown", "tab:cyan")
 TARGET_COLOUR = "tab:orange"
@@ -113,7 +116,9 @@ def save_png(frame: np.ndarray, path: str | Path) -> Path:
 
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    Image.fromarray(frame).save(path)
+    data = io.BytesIO()
+    Image.fromarray(frame).save(data, format="PNG")
+    atomic_write_bytes(path, data.getvalue())  # whole or not at all
     return path
 
 
@@ -124,5 +129,14 @@ def save_gif(frames: list[np.ndarray], path: str | Path, fps: int = 8) -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     images = [Image.fromarray(f) for f in frames]
-    images[0].save(path, save_all=True, append_images=images[1:], duration=int(1000 / fps), loop=0)
+    data = io.BytesIO()
+    images[0].save(
+        data,
+        format="GIF",
+        save_all=True,
+        append_images=images[1:],
+        duration=int(1000 / fps),
+        loop=0,
+    )
+    atomic_write_bytes(path, data.getvalue())
     return path

@@ -26,6 +26,7 @@ from scipy import stats as sps
 from matsmi.config import ALGO_LABELS
 from matsmi.evaluation.paper import paper_rows
 from matsmi.evaluation.stats import paired_difference
+from matsmi.files import atomic_write_text
 from matsmi.reproduce.grid import GridConfig
 from matsmi.reproduce.trials import speed_tag, trial_dir
 
@@ -291,13 +292,12 @@ def write_outputs(grid: GridConfig, out: Path, *, figures: bool = True) -> list[
         ("timings.csv", timings_csv(results)),
         ("table1.md", table1_markdown(grid, results)),
     ):
-        (out / name).write_text(text)
-        written.append(out / name)
+        written.append(atomic_write_text(out / name, text))
     if figures and results:
         stamp_path, stamp = out / "figures" / FIGURES_STAMP, _figures_stamp(grid, results)
         if not stamp_path.is_file() or stamp_path.read_text() != stamp:
             written += write_figures(grid, results, out)
-            stamp_path.write_text(stamp)  # last: an interrupted drawing leaves no stamp
+            atomic_write_text(stamp_path, stamp)  # last: an interrupted drawing leaves none
     return written
 
 

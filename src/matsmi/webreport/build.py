@@ -13,6 +13,7 @@ import numpy as np
 
 from matsmi import __version__
 from matsmi.errors import ConfigError
+from matsmi.files import atomic_write_text
 from matsmi.webreport.replay import choose_episodes, fly_first_episodes, replay_batch
 from matsmi.webreport.sources import MethodData, Source, SpeedData, read_source
 
@@ -244,9 +245,10 @@ def write_site(report: dict[str, Any], site: Path) -> list[Path]:
 
     site.mkdir(parents=True, exist_ok=True)
     paths = [site / "index.html", site / "report.json", site / "plotly.min.js"]
-    paths[0].write_text(page_html(report), encoding="utf-8")
-    paths[1].write_text(json.dumps(report, separators=(",", ":")), encoding="utf-8")
-    paths[2].write_text(get_plotlyjs(), encoding="utf-8")
+    # whole files or none; the page last, so it never opens beside a half-written report.json
+    atomic_write_text(paths[2], get_plotlyjs())
+    atomic_write_text(paths[1], json.dumps(report, separators=(",", ":")))
+    atomic_write_text(paths[0], page_html(report))
     return paths
 
 
