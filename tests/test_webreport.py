@@ -203,6 +203,33 @@ def test_page_renders_table_and_every_plot_without_console_errors(browser, site,
         assert colours(shoot(browser, tmp_path / f"{plot_id}.png", element)) > 20, plot_id
 
 
+def test_a_scenario_whose_speed_varies_per_episode_gets_one_speed_key(browser, tmp_path):
+    """Episodes of a varying speed class are one setting, shown as "1/2/3" m/s: the table's
+    columns, the detection plot and the replay all use it, with no console error."""
+    dirs = []
+    for policy in ("spiral", "random"):
+        dirs.append(str(tmp_path / policy))
+        invoke(
+            "evaluate", "--policy", policy, "--scenario", "tiny", "--episodes", "8", "--seed",
+            "0", "--set", "drift.target_speed_choices=[1,2,3]", "--out", dirs[-1],
+        )  # fmt: skip
+    invoke("report", *dirs, "--out", str(tmp_path / "report"))
+    report = json.loads((tmp_path / "report" / "report.json").read_text())
+    assert list(report["replay"]) == ["1/2/3"]
+    open_page(browser, tmp_path / "report")
+    headers = [h.text for h in browser.find_elements("css selector", "#report-table th")]
+    assert headers[1:] == ["ASSR % at 1/2/3 m/s", "AST steps at 1/2/3 m/s"], headers
+    plots = browser.execute_script(
+        "return Array.from(document.querySelectorAll('.js-plotly-plot')).map((d) => "
+        "[d.id, d.data.length])"
+    )
+    assert {"detection-1/2/3", "replay-a", "replay-b"} <= {p[0] for p in plots}, plots
+    assert all(traces > 0 for _, traces in plots)
+    assert replay_state(browser) == (0, 0, 1)
+    assert colours(shoot(browser, tmp_path / "varying.png")) > 50
+    assert severe(browser) == []
+
+
 def test_table_sorts_by_any_column(browser, site, tmp_path):
     open_page(browser, site)
     headers = browser.find_elements("css selector", "#report-table th")
