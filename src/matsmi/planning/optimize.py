@@ -330,8 +330,8 @@ def _best_predecessor(
         np.subtract(value[:k], turn_cost[d], out=target[m - k :])
         if d > 0:
             better = option > best
-            np.copyto(best, option, where=better)
-            pick[better] = d
+            np.maximum(best, option, out=best)
+            np.copyto(pick, d, where=better)
     return best, pick
 
 
