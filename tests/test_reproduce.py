@@ -105,7 +105,7 @@ def test_ray_gives_the_same_numbers_as_local_workers(smoke_local, tmp_path):
     part = load_grid(
         grid_file(tmp_path, algos=["maddpg"], target_speeds=[2.0], seeds=[1], planners=["spiral"])
     )
-    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    ray.init(num_cpus=1, include_dashboard=False, log_to_driver=False)  # one worker: one import
     try:
         report = run_grid(part, tmp_path / "ray", ray_address="local")
     finally:

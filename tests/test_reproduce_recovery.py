@@ -60,7 +60,8 @@ def test_a_failing_trial_is_reported_and_the_others_finish(tmp_path):
         planners=["spiral"],
         train_episodes=20,
     )
-    proc = run("reproduce", "--preset", str(grid_path), "--out", str(tmp_path / "o"), check=False)
+    out = str(tmp_path / "o")
+    proc = run("reproduce", "--preset", str(grid_path), "--out", out, "--workers", "1", check=False)
     assert proc.returncode == 1
     assert (
         "trial maddpg--1mps-seed0 failed: ConfigError: target_speed=-1.0 is not allowed"
@@ -110,7 +111,7 @@ def test_a_tiny_mappo_grid_with_a_warm_start_runs_end_to_end(tmp_path):
         },
     )
     out = tmp_path / "out"
-    proc = run("reproduce", "--preset", str(grid), "--out", str(out))
+    proc = run("reproduce", "--preset", str(grid), "--out", str(out), "--workers", "1")
     assert "2 of 2 trials finished" in proc.stdout
     table = (out / "table1.md").read_text()
     assert "| MAPPO |" in table and "MAPPO - planner" in table
