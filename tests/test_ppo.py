@@ -8,6 +8,7 @@ import sys
 import numpy as np
 import pytest
 import torch
+import yaml
 from cli_helpers import kill_and_resume
 from typer.testing import CliRunner
 
@@ -236,6 +237,22 @@ def test_same_seed_same_metrics_twice(tmp_path):
         torch.testing.assert_close(p, q, rtol=0, atol=0)
     train(tiny_cfg(episodes=24, seed=1), scen, tmp_path / "c", progress=False)
     assert _rows(tmp_path / "c" / "metrics.csv") != _rows(tmp_path / "a" / "metrics.csv")
+
+
+def test_torch_threads_are_part_of_the_run(tmp_path):
+    """The run trains with its own thread count, records it, and is reproducible at it."""
+    scen = load_scenario("tiny")
+    try:
+        for name in ("a", "b"):
+            train(tiny_cfg(episodes=16, torch_threads=2), scen, tmp_path / name, progress=False)
+            assert torch.get_num_threads() == 2
+    finally:
+        torch.set_num_threads(1)
+    saved = yaml.safe_load((tmp_path / "a" / "config.yaml").read_text())
+    assert saved["train"]["torch_threads"] == 2
+    assert _rows(tmp_path / "a" / "metrics.csv") == _rows(tmp_path / "b" / "metrics.csv")
+    with pytest.raises(ConfigError, match="torch_threads=0 is not allowed: must be an integer"):
+        tiny_cfg(torch_threads=0)
 
 
 class _Killed(Exception):

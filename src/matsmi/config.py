@@ -800,6 +800,11 @@ class TrainConfig:
     """Initial std of the PPO Gaussian actor (a learned, state-independent log-std; ours)."""
     device: str = "cpu"
     """Torch device of the PPO learner, ``cpu`` or ``cuda`` (MADDPG runs on the CPU)."""
+    torch_threads: int = 1
+    """CPU threads of torch in the training process (ours: 1, as ``matsmi reproduce`` runs one
+    process per core; one run alone on an idle machine trains faster with one per core,
+    docs/benchmarks.md). Kept with the run: torch promises identical numbers only at one count
+    (1 and 2 gave identical MAPPO parameters in a measured run)."""
     warm_start: str = "none"
     """PPO only: behaviour-clone the actor from a planner's route first, ``spiral`` or
     ``optimized``, or ``none`` (ours; :mod:`matsmi.rl.warm_start`; needs observe_step_fraction,
@@ -824,6 +829,7 @@ class TrainConfig:
         check_int("seed", self.seed, 0, 2**63 - 1)
         check_int("eval_seed", self.eval_seed, 0, 2**63 - 1)
         check_int("learning_starts", self.learning_starts, 0)
+        check_int("torch_threads", self.torch_threads, 1, 256)
         for name in ("actor_lr", "critic_lr", "reward_scale", "max_grad_norm"):
             check_positive(name, getattr(self, name))
         for name in ("updates_per_step", "noise_start", "noise_end", "actor_reg"):

@@ -520,9 +520,9 @@ def train(
     from tqdm import tqdm
 
     run_dir = Path(run_dir)
-    # One thread per training process: `matsmi reproduce` runs one process per core, and a
-    # second thread each would oversubscribe them (docs/benchmarks.md, learner sections).
-    torch.set_num_threads(1)
+    # One thread per training process by default: `matsmi reproduce` runs one process per core,
+    # and a second thread each would oversubscribe them (docs/benchmarks.md, learner sections).
+    torch.set_num_threads(train_cfg.torch_threads)
     trainer = Trainer(train_cfg, scenario, run_dir)
     config = run_config(train_cfg, trainer.scenario)
     config_path = run_dir / "config.yaml"
