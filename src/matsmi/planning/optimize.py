@@ -318,7 +318,7 @@ def _best_predecessor(
     as ``argmax`` picks). ``value`` [M, width] float32.
 
     One running maximum over the D shifted copies instead of ``argmax`` over a [D, M, width]
-    stack, which reduces along its slow first axis (about 10x the time of this)."""
+    stack, which reduces along its slow first axis (measured: several times the time of this)."""
     m = len(value)
     best = np.empty_like(value)
     option = np.empty_like(value)

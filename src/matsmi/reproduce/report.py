@@ -281,6 +281,10 @@ def write_figures(grid: GridConfig, results: Sequence[dict[str, Any]], out: Path
     return paths
 
 
+FIGURES_STAMP = ".drawn-from"
+"""Beside the figures: the digest of what they were drawn from (:func:`_figures_stamp`)."""
+
+
 def write_outputs(grid: GridConfig, out: Path, *, figures: bool = True) -> list[Path]:
     """Write results.csv, timings.csv, table1.md (and the figures) from the finished trials."""
     from matsmi.reproduce.runner import load_results
@@ -299,9 +303,6 @@ def write_outputs(grid: GridConfig, out: Path, *, figures: bool = True) -> list[
             written += write_figures(grid, results, out)
             atomic_write_text(stamp_path, stamp)  # last: an interrupted drawing leaves none
     return written
-
-
-FIGURES_STAMP = ".drawn-from"
 
 
 def _figures_stamp(grid: GridConfig, results: Sequence[dict[str, Any]]) -> str:
