@@ -65,7 +65,7 @@ def main() -> None:
     config = load_scenario("paper", target_speed=args.target_speed)
     seconds, reference, _ = timed(config, None, args.episodes)
     rows = [("world alone (zero actions)", seconds, reference, None)]
-    for name in planner_names():
+    for name in planner_names(config):  # those `--policy all` flies in this scenario
         rows.append((name, *timed(config, name, args.episodes)))
     for name, seconds, per_step, assr in rows:
         extra = "" if assr is None else f"  ASSR {assr:.3f}"
