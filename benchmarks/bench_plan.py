@@ -1,10 +1,9 @@
 """Planning one scenario, flying the plan, and how plan quality grows with sample and budget.
 
-    python benchmarks/bench_plan.py [--target-speed 1] [--markdown PATH]
-    python benchmarks/bench_plan.py --quality [--target-speed 1] [--markdown PATH]
+    python benchmarks/bench_plan.py [--scenario paper] [--target-speed 1] [--markdown PATH]
+    python benchmarks/bench_plan.py --quality [--scenario paper] [--target-speed 1] [--markdown PATH]
 
-Default mode: wall-clock and CPU time of ``matsmi plan`` with its defaults on the paper
-scenario (:func:`matsmi.planning.cache.plan_scenario`: drawing both samples, every ascent), then
+Default mode: wall-clock and CPU time of ``matsmi plan`` with its defaults on the scenario (:func:`matsmi.planning.cache.plan_scenario`: drawing both samples, every ascent), then
 the time per batch step of 1 000 episodes flown with the plan against the spiral in the same
 run (goal: the plan no slower per step than the spiral).
 
@@ -46,8 +45,8 @@ def per_step(config, policy, episodes: int) -> tuple[float, float]:
     return (time.perf_counter() - started) / counted.calls, records.assr
 
 
-def timing(speed: float, markdown: Path | None) -> None:
-    config = load_scenario("paper", target_speed=speed)
+def timing(scenario: str, speed: float, markdown: Path | None) -> None:
+    config = load_scenario(scenario, target_speed=speed)
     wall, cpu = time.perf_counter(), time.process_time()
     plan_file = plan_scenario(config)
     wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
@@ -74,8 +73,9 @@ def timing(speed: float, markdown: Path | None) -> None:
         append_markdown_section(
             markdown,
             "Planning and flying a search plan",
-            f"python benchmarks/bench_plan.py --target-speed {speed:g} --markdown {markdown}",
-            f"Machine: {machine()}. Paper scenario at {speed:g} m/s, seed 0; `matsmi plan` "
+            f"python benchmarks/bench_plan.py --scenario {scenario} --target-speed {speed:g} "
+            f"--markdown {markdown}",
+            f"Machine: {machine()}. Scenario {scenario} at {speed:g} m/s, seed 0; `matsmi plan` "
             f"defaults ({DEFAULT_SAMPLES} futures to optimise on, as many to predict, "
             f"{OptimizerSettings().rounds} rounds); the flights are {episodes} episodes of seed 0 "
             "in one batch.",
@@ -84,8 +84,8 @@ def timing(speed: float, markdown: Path | None) -> None:
         )
 
 
-def quality(speed: float, markdown: Path | None) -> None:
-    config = load_scenario("paper", target_speed=speed)
+def quality(scenario: str, speed: float, markdown: Path | None) -> None:
+    config = load_scenario(scenario, target_speed=speed)
     held_out = prepare_sample(config, FutureSampler(config).sample(0, np.arange(HELD_OUT)), 0)
     spiral_assr = evaluate_plan(held_out, spiral_positions(config)).pod
     rows = []
@@ -131,9 +131,9 @@ def quality(speed: float, markdown: Path | None) -> None:
         append_markdown_section(
             markdown,
             f"Plan quality against sample size and budget, {speed:g} m/s",
-            f"python benchmarks/bench_plan.py --quality --target-speed {speed:g} "
+            f"python benchmarks/bench_plan.py --quality --scenario {scenario} --target-speed {speed:g} "
             f"--markdown {markdown}",
-            f"Machine: {machine()}. Paper scenario, seed 0. The spiral's held-out ASSR is "
+            f"Machine: {machine()}. Scenario {scenario}, seed 0. The spiral's held-out ASSR is "
             f"{100 * spiral_assr:.1f} %.",
             table,
             [],
@@ -142,14 +142,15 @@ def quality(speed: float, markdown: Path | None) -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--scenario", default="paper", help="scenario preset or YAML file")
     parser.add_argument("--target-speed", type=float, default=1.0)
     parser.add_argument("--quality", action="store_true", help="the sample/budget table")
     parser.add_argument("--markdown", type=Path, default=None, help="append a dated section")
     args = parser.parse_args()
     if args.quality:
-        quality(args.target_speed, args.markdown)
+        quality(args.scenario, args.target_speed, args.markdown)
     else:
-        timing(args.target_speed, args.markdown)
+        timing(args.scenario, args.target_speed, args.markdown)
 
 
 if __name__ == "__main__":

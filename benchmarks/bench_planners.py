@@ -1,6 +1,7 @@
 """Wall-clock time to evaluate 1 000 episodes of every planner (paper scenario, 400 steps).
 
-    python benchmarks/bench_planners.py [--episodes 1000] [--target-speed 1] [--markdown PATH]
+    python benchmarks/bench_planners.py [--scenario paper] [--episodes 1000] [--target-speed 1]
+        [--markdown PATH]
 
 Each planner runs the same episode set (seed 0; ``optimized`` is planned, or read from the plan
 cache, before its clock starts) through ``matsmi.policies.rollout``, all
@@ -58,11 +59,12 @@ def timed(config, policy_name: str | None, episodes: int) -> tuple[float, float,
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--scenario", default="paper")
     parser.add_argument("--episodes", type=int, default=1000)
     parser.add_argument("--target-speed", type=float, default=1.0)
     parser.add_argument("--markdown", type=Path, default=None, help="append a dated section")
     args = parser.parse_args()
-    config = load_scenario("paper", target_speed=args.target_speed)
+    config = load_scenario(args.scenario, target_speed=args.target_speed)
     seconds, reference, _ = timed(config, None, args.episodes)
     rows = [("world alone (zero actions)", seconds, reference, None)]
     for name in planner_names(config):  # those `--policy all` flies in this scenario
@@ -83,9 +85,10 @@ def main() -> None:
         append_markdown_section(
             args.markdown,
             "Planner evaluation time",
-            f"python benchmarks/bench_planners.py --episodes {args.episodes} "
-            f"--target-speed {args.target_speed:g} --markdown {args.markdown}",
-            f"Machine: {machine()}. {args.episodes} episodes of the paper scenario (400 steps) "
+            f"python benchmarks/bench_planners.py --scenario {args.scenario} --episodes "
+            f"{args.episodes} --target-speed {args.target_speed:g} --markdown {args.markdown}",
+            f"Machine: {machine()}. {args.episodes} episodes of the {config.name} scenario "
+            f"({config.env.max_steps} steps) "
             f"at {args.target_speed:g} m/s, seed 0, stepped as one batch. Goals: spiral under "
             "10 s; bayes at most 20x the world alone per step; optimized (flying a plan, planned "
             "before the clock starts) no slower per step than spiral.",

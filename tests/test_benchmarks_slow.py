@@ -1,0 +1,67 @@
+"""Every script in benchmarks/ runs to its table on small settings (slow: ./scripts/test-slow).
+
+The scripts are what docs/benchmarks.md is measured with; nothing else runs them, so a change
+elsewhere could break one unseen (``bench_planners.py`` once stopped at a planner that refuses
+a fixed-speed scenario). The numbers themselves are not checked: timings are never asserted.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+BENCHMARKS = Path(__file__).parent.parent / "benchmarks"
+
+RUNS = {
+    "bench_planners.py": (
+        ["--scenario", "tiny", "--episodes", "8"],
+        ["| random |", "| spiral |", "| sweep |", "| bayes |", "| optimized |"],
+    ),
+    "bench_plan.py": (
+        ["--scenario", "tiny"],
+        ["| planning one scenario, defaults, wall-clock |", "| plan / spiral, per step |"],
+    ),
+    "bench_torchrl.py": (
+        ["--num-envs", "16", "--steps", "20", "--repeats", "1"],
+        ["| coords |", "| matsmi obs, 20x20 map |"],
+    ),
+    "bench_learner.py": (
+        ["--batch", "64", "--updates", "3", "--threads", "1"],
+        ["| stacked agents (matsmi) |"],
+    ),
+    "bench_ppo.py": (["--rollouts", "1", "--repeats", "1"], ["| MAPPO |", "| MADDPG loop"]),
+    "bench_world.py": (["--quick"], ["batched world, coords, 1024 envs"]),
+}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("script", sorted(RUNS))
+def test_the_benchmark_script_writes_its_table(script, tmp_path):
+    args, rows = RUNS[script]
+    markdown = tmp_path / "benchmarks.md"
+    proc = subprocess.run(
+        [sys.executable, str(BENCHMARKS / script), *args, "--markdown", str(markdown)],
+        capture_output=True,
+        text=True,
+        timeout=900,
+    )
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    text = markdown.read_text()
+    assert text.startswith("\n### ") and "Command: `" in text
+    for row in rows:
+        assert row in text, (row, text)
+
+
+@pytest.mark.slow
+def test_the_exploration_benchmark_runs():
+    proc = subprocess.run(
+        [sys.executable, str(BENCHMARKS / "bench_exploration.py"), "--num-envs", "16"],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert proc.stdout.strip()
