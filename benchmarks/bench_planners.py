@@ -1,4 +1,4 @@
-"""Wall-clock time to evaluate 1 000 episodes of every planner (paper scenario, 400 steps).
+"""Wall-clock time to evaluate 1 000 episodes of every planner (default: the paper scenario).
 
     python benchmarks/bench_planners.py [--scenario paper] [--episodes 1000] [--target-speed 1]
         [--markdown PATH]

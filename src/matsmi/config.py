@@ -173,6 +173,17 @@ def check_num_envs(name: str, value: Any) -> None:
     check_int(name, value, 1, MAX_NUM_ENVS)
 
 
+OBSERVATION_FIELDS = (
+    "observation",
+    "observe_step_fraction",
+    "observe_target_speed",
+    "observe_start",
+    "observe_belief",
+)
+"""The :class:`EnvConfig` fields that choose what the AUVs observe: a trained policy brings its
+own, and an open-loop plan depends on none of them."""
+
+
 @dataclass(frozen=True)
 class EnvConfig:
     """The world: area, AUVs, sonar, sensing and endings (paper §3.1, §4.1; docs/design.md, "The world")."""

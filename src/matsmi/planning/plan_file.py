@@ -27,22 +27,14 @@ from typing import Any
 import numpy as np
 
 from matsmi import __version__
-from matsmi.config import ScenarioConfig
+from matsmi.config import OBSERVATION_FIELDS, ScenarioConfig
 from matsmi.errors import DataError
 from matsmi.files import atomic_write_text
 from matsmi.planning.routes import SearchPlan, plan_from_json, routes_json
 
 FORMAT = "matsmi-search-plan"
 FORMAT_VERSION = 1
-FLIGHT_FREE_FIELDS = (
-    "observation",
-    "observe_belief",
-    "observe_start",
-    "observe_step_fraction",
-    "observe_target_speed",
-    "position_noise_m",
-    "start_spread_m",
-)
+FLIGHT_FREE_FIELDS = (*OBSERVATION_FIELDS, "position_noise_m", "start_spread_m")
 """World fields a plan does not depend on: it is flown open-loop, reading no observation, and
 planned from the scenario's nominal starts (a start spread shifts the flown routes)."""
 _REQUIRED = ("format", "format_version", "scenario", "starts_m", "routes", "sample", "predicted")

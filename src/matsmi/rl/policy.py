@@ -24,7 +24,14 @@ import numpy as np
 import torch
 
 from matsmi import tensorfile
-from matsmi.config import PPO_ALGOS, ScenarioConfig, speed_text
+from matsmi.config import (
+    OBSERVATION_FIELDS,
+    PPO_ALGOS,
+    EnvConfig,
+    RewardConfig,
+    ScenarioConfig,
+    speed_text,
+)
 from matsmi.errors import ConfigError, DataError
 from matsmi.policies.mlp import MLPPolicy, is_mlp_state, load_mlp_policy
 from matsmi.rl.networks import Actors
@@ -103,18 +110,12 @@ def policy_scenario(spec: str, config: ScenarioConfig) -> ScenarioConfig:
             f"policy {spec!r} was trained for num_agents={env['num_agents']}, "
             f"the scenario has {config.env.num_agents}"
         )
-    extra: dict = {}
-    if env.get("observe_belief", False):  # the features' sample size as trained
-        extra["belief_samples"] = saved.get("reward", {}).get("belief_samples", 256)
-    return config.replace(
-        observation=env["observation"],
-        observe_step_fraction=env["observe_step_fraction"],
-        observe_target_speed=env.get("observe_target_speed", False),
-        observe_belief=env.get("observe_belief", False),
-        observe_start=env.get("observe_start", False),
-        **extra,
-        **{f"map.{k}": v for k, v in cmap.items()},
-    )
+    # a run made before an observation field existed observed without it (the default)
+    observed = {k: env.get(k, getattr(EnvConfig, k)) for k in OBSERVATION_FIELDS}
+    if observed["observe_belief"]:  # the features' sample size as trained
+        default = RewardConfig.belief_samples
+        observed["belief_samples"] = saved.get("reward", {}).get("belief_samples", default)
+    return config.replace(**observed, **{f"map.{k}": v for k, v in cmap.items()})
 
 
 class ActorPolicy:

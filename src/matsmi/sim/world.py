@@ -186,10 +186,10 @@ class World:
         self.target_m[env] = start_m
         self.target_start_m = self.target_start_m.copy()
         self.target_start_m[env] = start_m
-        self.pos_m[env] = self._starts_m
         if self._spread_m:
-            self.pos_m[env] = self._spread_starts(ids)
-            self.auv_start_m[env] = self.pos_m[env]
+            self.pos_m[env] = self.auv_start_m[env] = self._spread_starts(ids)
+        else:
+            self.pos_m[env] = self._starts_m
         self.t = self.t.copy()
         self.t[env] = 0
         self.beam_start_rad[env] = (
