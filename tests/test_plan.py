@@ -181,6 +181,40 @@ def test_the_optimiser_never_returns_a_plan_worse_than_its_start_on_its_sample()
     result.plan.check(config)  # inside D, within the speed, apart
 
 
+def test_ascents_on_threads_give_the_plan_and_history_of_one_thread():
+    """The two ascents run side by side; the result, and the record of every step in order,
+    are those of running them one after the other."""
+    config = load_scenario("tiny", target_speed=2.0)
+    sample = draw_sample(config, 1, 0, 300)
+    patrol = OptimizerSettings(rounds=1, patrol_insets_m=(500.0,))  # better than the spiral here
+    one = optimize_plan(config, sample, patrol, threads=1)
+    two = optimize_plan(config, sample, patrol, threads=2)
+    np.testing.assert_array_equal(
+        one.plan.positions_m(config.env.max_steps), two.plan.positions_m(config.env.max_steps)
+    )
+    assert one.history == two.history and one.start_name == two.start_name
+    starts = [r["start"] for r in two.history if "round" in r]
+    assert set(starts) == {"patrol 500 m", "spiral"}
+    assert starts == sorted(starts, key=starts.index)  # each ascent's records together
+
+
+def test_a_failing_ascent_stops_planning_on_every_thread():
+    config = load_scenario("tiny", target_speed=2.0)
+    sample = draw_sample(config, 1, 0, 300)
+    seen = []
+
+    def on_step(record):
+        seen.append(record)
+        raise KeyboardInterrupt  # what Ctrl-C raises in the thread that reports
+
+    patrol = OptimizerSettings(rounds=1, patrol_insets_m=(500.0,))  # two ascents run
+    with pytest.raises(KeyboardInterrupt):
+        optimize_plan(config, sample, patrol, on_step=on_step, threads=2)
+    assert len(seen) <= patrol.ascents  # each ascent stopped at its first route or before
+    with pytest.raises(ConfigError, match=r"threads=0 is not allowed: must be an integer >= 1"):
+        optimize_plan(config, sample, SMALL, threads=0)
+
+
 @pytest.mark.parametrize("turn", [1, 2])
 def test_the_dp_picks_the_best_predecessor_heading_and_the_first_of_equals(turn):
     """The DP's running maximum equals argmax over the stack of shifted, penalised values,

@@ -20,7 +20,9 @@ coordinate ascent (docs/design.md, "Optimal search plans"):
    ``g - l > accept_z * sqrt(g + l)`` (``accept_z = 0``: any net gain; a positive value asks
    for that many sigma of a one-sided sign test on the paired outcomes); rounds repeat until
    ``rounds`` are done or a round changes nothing. Two ascents run, from the best start and
-   from the spiral, and the better result is kept.
+   from the spiral, and the better result is kept. They are independent, so they run side by
+   side on threads: the FFTs and the DP's array operations release the GIL, and the plan is
+   the same whatever the number of threads (each ascent does the same arithmetic).
 
 The winner's curse. A DP chooses among astronomically many routes, so the route it finds is the
 best on its sample partly by chance: a plan's POD on the sample it was optimised on is
@@ -43,8 +45,11 @@ the same water, where this would pay most.
 from __future__ import annotations
 
 import math
+import os
+import threading
 from collections.abc import Callable
-from dataclasses import asdict, dataclass
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 import scipy.fft as sf
@@ -395,14 +400,26 @@ def optimize_plan(
     proposals: PlanningSample | None = None,
     starts: dict[str, np.ndarray] | None = None,
     on_step: Callable[[dict], None] | None = None,
+    threads: int | None = None,
 ) -> OptimizeResult:
     """Coordinate ascent (module docstring). ``sample`` scores every plan exactly and decides
     what is accepted; ``proposals`` (default ``sample``) feeds the DP's rewards, and when it
     is another sample the accepted gains are not the DP's fit to its own tracks. ``starts``
     maps names to candidate starting plans [T+1, N, 2] (default: the spiral and the
     perimeter patrols); ``settings.ascents`` ascents run, from the best start and then from
-    the spiral, and the best result on ``sample`` is returned."""
+    the spiral, on ``threads`` threads (default: one per ascent, at most one per CPU), and
+    the best result on ``sample`` is returned, with the history of every ascent in order.
+    ``on_step`` is called with each ascent step's record, from one thread at a time."""
     settings = settings or OptimizerSettings()
+    if threads is not None:
+        check_int("threads", threads)
+    if on_step is not None:  # ascents on several threads report one at a time
+        lock, report = threading.Lock(), on_step
+
+        def on_step(record: dict) -> None:
+            with lock:
+                report(record)
+
     ascent = _Ascent(config, sample, sample if proposals is None else proposals, settings, on_step)
     if starts is None:
         starts = {"spiral": spiral_positions(config)}
@@ -422,8 +439,21 @@ def optimize_plan(
     # The DP often improves the spiral more than it improves a better start, so the spiral
     # gets the second ascent.
     spiral = [item for item in scored[1:] if item[1] == "spiral"]
-    results = [ascent.run(*item[1:]) for item in [scored[0], *spiral][: settings.ascents]]
-    return max(results, key=lambda result: result.outcome.score())
+    chosen = [scored[0], *spiral][: settings.ascents]
+    threads = min(len(chosen), threads or os.cpu_count() or 1)
+    if threads == 1:
+        results = [ascent.run(*item[1:]) for item in chosen]
+    else:
+        with ThreadPoolExecutor(threads, thread_name_prefix="ascent") as pool:
+            futures = [pool.submit(ascent.run, *item[1:]) for item in chosen]
+            try:
+                results = [future.result() for future in futures]
+            except BaseException:  # Ctrl-C or a failed ascent: the others stop at their next route
+                ascent.stop.set()
+                raise
+    history = ascent.history + [record for result in results for record in result.history]
+    best = max(results, key=lambda result: result.outcome.score())
+    return replace(best, history=history)
 
 
 class _Ascent:
@@ -440,7 +470,8 @@ class _Ascent:
         self.config, self.sample, self.proposals = config, sample, proposals
         self.settings, self.on_step = settings, on_step
         self.lattice = Lattice(config, settings, mean_step_m(proposals))
-        self.history: list[dict] = []
+        self.history: list[dict] = []  # the starts' scores; each run keeps its own records
+        self.stop = threading.Event()  # set when planning stops before this ascent ends
 
     def canonical(self, positions_m: np.ndarray) -> tuple[SearchPlan, np.ndarray]:
         """The routes through ``positions_m`` and the positions the world flies them to."""
@@ -453,8 +484,10 @@ class _Ascent:
     ) -> OptimizeResult:
         """The ascent from ``plan`` (positions ``current`` [T+1, N, 2], first detections
         ``rows`` [N, K] on the scoring sample). Each candidate changes one AUV's route, so only
-        that AUV's row of first detections is computed again."""
+        that AUV's row of first detections is computed again. Touches no state of ``self``, so
+        ascents may run at once on threads."""
         e, settings, proposals = self.config.env, self.settings, self.proposals
+        history: list[dict] = []
         same = proposals is self.sample
         outcome = start_outcome = Outcome(rows.min(axis=0), self.sample.max_steps)
         deadline = proposals.deadline()
@@ -462,6 +495,8 @@ class _Ascent:
         for round_index in range(settings.rounds):
             changed = False
             for agent in range(e.num_agents):
+                if self.stop.is_set():
+                    raise RuntimeError("planning stopped before this ascent ended")
                 record = {"start": name, "round": round_index, "agent": agent, "accepted": False}
                 residual = deadline >= 1
                 if e.num_agents > 1:
@@ -496,12 +531,12 @@ class _Ascent:
                         record["accepted"] = changed = True
                 record["pod"] = outcome.pod
                 record["ast"] = outcome.expected_search_time
-                self.history.append(record)
+                history.append(record)
                 if self.on_step is not None:
                     self.on_step(record)
             if not changed:
                 break
-        return OptimizeResult(plan, outcome, start_outcome, name, self.history)
+        return OptimizeResult(plan, outcome, start_outcome, name, history)
 
     @staticmethod
     def _rows(
