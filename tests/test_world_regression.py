@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import hashlib
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -39,7 +39,7 @@ class Digest:
         self._h = hashlib.sha256()
 
     def add(self, name: str, value: Any) -> None:
-        if isinstance(value, dict):
+        if isinstance(value, Mapping):  # info dicts, and the reward terms by name
             for key in sorted(value):
                 self.add(f"{name}.{key}", value[key])
             return

@@ -135,7 +135,7 @@ class SearchParallelEnv(ParallelEnv):
             "episode_id": int(info["episode_id"][0]),
             "steps": int(info["steps"][0]),
         }
-        terms = zip(*(info["reward_terms"][t][0].tolist() for t in TERMS), strict=True)  # N x [K]
+        terms = info["reward_terms"].table[:, 0].T.tolist()  # N lists of K terms
         bumps, hits = info["wall_bump"][0].tolist(), info["collision"][0].tolist()
         infos = {}
         for a, bump, hit, paid in zip(agents, bumps, hits, terms, strict=True):

@@ -405,7 +405,7 @@ class Trainer:
         self.algo.observe_step(self.obs, actions, rewards, info["final_obs"], terminated, truncated)
         self.env_steps += cfg.num_envs
         self.running_return += rewards.mean(axis=1)
-        self.running_terms += np.stack([info["reward_terms"][t].mean(axis=1) for t in TERMS], 1)
+        self.running_terms += info["reward_terms"].table.mean(axis=2).T  # [B, K]
         done = terminated | truncated
         for b in np.flatnonzero(done):
             if self.episode >= cfg.episodes:

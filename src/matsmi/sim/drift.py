@@ -225,6 +225,8 @@ class LibraryDrift(_Stateful):
         )
         self.seed = seed
         self.num_steps = max(d.window_steps, e.max_steps)
+        self._window_rows = self.windows.disp_m.shape[1]  # T + 1
+        self._disp_rows = self.windows.disp_m.reshape(-1, 2)  # [W (T+1), 2], a view
         self.window = np.zeros(num_envs, dtype=np.int64)  # [B]
         self.cos = np.ones(num_envs)  # [B]
         self.sin = np.zeros(num_envs)  # [B]
@@ -251,7 +253,9 @@ class LibraryDrift(_Stateful):
     def step(self, t_next: np.ndarray, target_m: np.ndarray, episode_ids: np.ndarray) -> np.ndarray:
         """Target positions at step ``t_next`` ([B]), [B, 2]."""
         idx = np.minimum(t_next, self.num_steps)
-        disp = self.windows.disp_m[self.window, idx].astype(np.float64)  # [B, 2]
+        # One take of flat rows: several times faster than disp_m[window, idx] on small batches.
+        rows = self.window * self._window_rows + idx  # [B] rows of disp_m as [W (T+1), 2]
+        disp = self._disp_rows.take(rows, axis=0).astype(np.float64)  # [B, 2]
         if self.choices_mps is not None:
             disp *= self.choices_mps[self.speed_class][:, None]
         return self.origin_m + _rotate(disp, self.cos, self.sin)

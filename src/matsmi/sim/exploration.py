@@ -414,8 +414,12 @@ class ExplorationMap:
 
         pos_m [B, N, 2] true positions after the move of step t; t [B] the step just taken.
         """
-        pos_m = self._check_pos(pos_m)
-        t = self._steps(t)
+        return self.record_step(self._check_pos(pos_m), self._steps(t))
+
+    def record_step(self, pos_m: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`update` for a caller whose arrays are already right: pos_m float64 [B, N, 2],
+        t int64 [B] (the world, every step; the checks are a few per cent of a small batch's
+        step)."""
         b, n, c = self.num_envs, self.num_agents, self.num_cells
         cells, hit = self._sonar_cells(pos_m)  # [S, B, N]
         where = hit.reshape(-1).nonzero()[0]  # [H] explorations (stencil cell, env, agent)

@@ -30,6 +30,7 @@ real target is detected or leaves D, so the success rate measured is the real on
 
 from __future__ import annotations
 
+from collections.abc import Iterator, Mapping
 from typing import Any
 
 import numpy as np
@@ -77,10 +78,36 @@ def reward_table(
     if r.exit_penalty:
         stacked[5] = -(r.exit_penalty / n) * left_area[:, None]
     if r.shared_reward:
-        stacked = stacked.sum(axis=2, keepdims=True).repeat(n, axis=2)
+        stacked = np.add.reduce(stacked, axis=2, keepdims=True).repeat(n, axis=2)
     if belief_mass is not None:  # the team's find, paid to every agent in place of ``target``
         stacked[0] = (r.target_reward * belief_mass)[:, None]
     return stacked
+
+
+class RewardTerms(Mapping):
+    """One step's reward terms by name: ``terms["wall"]`` is the [B, N] row of ``TERMS``' order
+    in ``table`` [K, B, N] (:func:`reward_table`), a view, not a copy. Built once per world step
+    and read for a few terms at most, so it holds the table instead of K views of it."""
+
+    __slots__ = ("table",)
+
+    def __init__(self, table: np.ndarray) -> None:
+        self.table = table  # [K, B, N]
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        try:
+            return self.table[_TERM_ROW[name]]
+        except KeyError:
+            raise KeyError(f"no reward term {name!r}: the terms are {', '.join(TERMS)}") from None
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(TERMS)
+
+    def __len__(self) -> int:
+        return len(TERMS)
+
+
+_TERM_ROW = {name: k for k, name in enumerate(TERMS)}
 
 
 class BeliefMass:

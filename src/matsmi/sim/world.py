@@ -45,7 +45,7 @@ from matsmi.sim.drift import make_drift
 from matsmi.sim.exploration import ExplorationMap
 from matsmi.sim.futures import target_starts
 from matsmi.sim.observations import NUM_FEATURES, ObservationBuilder
-from matsmi.sim.rewards import TERMS, BeliefMass, reward_table
+from matsmi.sim.rewards import BeliefMass, RewardTerms, reward_table
 from matsmi.sim.statedict import array_like, load_arrays, save_arrays
 
 
@@ -327,7 +327,7 @@ class World:
 
         new_cells = revisits = None
         if self.map is not None:
-            new_cells, revisits = self.map.update(self.pos_m, t_next)
+            new_cells, revisits = self.map.record_step(self.pos_m, t_next)
         table = reward_table(
             self.config, t_next, detected_by, wall_bump, new_cells, revisits, left_area, belief_mass
         )  # [K, B, N], one row per term
@@ -355,7 +355,7 @@ class World:
             "steps": t_next,
             "wall_bump": wall_bump,
             "collision": cancelled,
-            "reward_terms": dict(zip(TERMS, table, strict=True)),  # name -> [B, N]
+            "reward_terms": RewardTerms(table),  # name -> [B, N]
             "final_obs": obs,
         }
         self.final_pos_m = self.pos_m
