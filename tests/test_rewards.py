@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from matsmi import make_env, make_world
+from matsmi.sim.rewards import TERMS
 
 
 @pytest.mark.parametrize("shared", [True, False])
@@ -22,6 +23,19 @@ def test_reported_terms_sum_to_the_reward(shared):
         if shared:
             assert (rewards == rewards[:, :1]).all()  # everyone is paid the team's total
     assert seen_target
+
+
+def test_the_terms_by_name_are_rows_of_one_table_and_an_unknown_name_is_refused():
+    world = make_world(2, seed=0)
+    world.reset(0)
+    *_, info = world.step(np.zeros((2, 4, 2)))
+    terms = info["reward_terms"]
+    assert list(terms) == list(TERMS) and len(terms) == len(TERMS)
+    for k, name in enumerate(TERMS):
+        assert terms[name].shape == (2, 4)
+        assert np.shares_memory(terms[name], terms.table) and (terms[name] == terms.table[k]).all()
+    with pytest.raises(KeyError, match=r"no reward term 'bonus': the terms are target, wall"):
+        terms["bonus"]
 
 
 def test_detection_reward_grows_the_earlier_it_happens(still_world):
