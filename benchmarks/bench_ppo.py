@@ -1,6 +1,7 @@
 """End-to-end training throughput: MAPPO / IPPO against the MADDPG (MATSMI) loop, env-steps/s.
 
     python benchmarks/bench_ppo.py [--rollouts 3] [--threads 1] [--device cpu] [--markdown PATH]
+    python benchmarks/bench_ppo.py --ceiling [--threads 2] [--markdown PATH]
 
 Each row runs matsmi's own training loop (:class:`matsmi.rl.train.Trainer`: world steps, the
 algorithm's actions, transitions and updates; no files) on the paper scenario at 1 m/s with the
@@ -13,6 +14,13 @@ after its replay buffer passed ``learning_starts``. The belief row adds the beli
 environments, map features, with and without the belief reward, and with the belief features
 of ``observe_belief``) is the reference. All rows are measured in the same run, round-robin ``--repeats`` times (so a busy
 spell on a shared machine hits every row); each row is its best round.
+
+``--ceiling``: how fast MAPPO and the recipe could train if only their networks cost time. The
+floating-point operations of one rollout and its update (collection, returns, every PPO
+minibatch, forward and backward) are counted by ``torch.utils.flop_counter.FlopCounterMode``
+(the matrix products, which are nearly all of it); the networks' own speed is measured on one
+minibatch (actor and critic, forward and backward, as the update runs them, counted the same
+way). Their ratio is the compute ceiling in env-steps/s, beside the measured end-to-end rate.
 """
 
 from __future__ import annotations
@@ -24,6 +32,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from torch.utils.flop_counter import FlopCounterMode
 
 from matsmi.bench import append_markdown_section, machine
 from matsmi.config import load_scenario, make_train_config
@@ -70,6 +79,84 @@ def trainer_rate(train_values: dict, scenario, steps: int, warmup: int) -> tuple
     return cfg.num_envs * steps / wall, in_update / wall
 
 
+def network_gflops(trainer: Trainer, repeats: int = 5) -> tuple[float, float]:
+    """(GFLOP/s, GFLOP) of one PPO minibatch through the trainer's actor and critic, forward
+    and backward, on random observations of the minibatch's size; best of ``repeats``."""
+    algo, cfg = trainer.algo.learner, trainer.cfg  # the PPO learner
+    size = -(-cfg.rollout_steps * cfg.num_envs // cfg.minibatches)
+    obs = torch.rand(size, algo.num_agents, algo.obs_dim)
+
+    def one() -> None:
+        mean = algo.actor.mean(obs.transpose(0, 1))
+        loss = mean.square().mean() + algo.critic(obs).square().mean()
+        algo.opt.zero_grad(set_to_none=True)
+        loss.backward()
+
+    with FlopCounterMode(display=False) as counter:
+        one()
+    best = float("inf")
+    for _ in range(repeats):
+        start = time.perf_counter()
+        one()
+        best = min(best, time.perf_counter() - start)
+    flops = counter.get_total_flops()
+    return flops / best / 1e9, flops / 1e9
+
+
+def ceiling(train_values: dict, scenario) -> tuple[float, float, float]:
+    """(GFLOP per 1 000 env-steps of one rollout and update, the networks' GFLOP/s, the
+    ceiling in env-steps/s) of a fresh trainer."""
+    cfg = make_train_config(**train_values)
+    with tempfile.TemporaryDirectory() as tmp:
+        trainer = Trainer(cfg, scenario, Path(tmp))
+        gflops, _ = network_gflops(trainer)
+        with FlopCounterMode(display=False) as counter:
+            for _ in range(cfg.rollout_steps):  # one rollout; its last step runs the update
+                trainer.step(_ignore)
+    per_step = counter.get_total_flops() / (cfg.num_envs * cfg.rollout_steps)
+    return per_step * 1000 / 1e9, gflops, gflops * 1e9 / per_step
+
+
+def ceiling_main(args, scenario, ppo: dict, recipe) -> None:
+    rollout = make_train_config(algo="mappo").rollout_steps
+    rows = {
+        "MAPPO": ({"algo": "mappo", **ppo}, scenario),
+        "MAPPO, the recipe (belief reward, step fraction, hidden 128)": (
+            {"algo": "mappo", "hidden": 128, **ppo},
+            recipe,
+        ),
+    }
+    table = [
+        "| loop | GFLOP per 1 000 env-steps | networks' GFLOP/s | ceiling, env-steps/s "
+        "| measured, env-steps/s | measured / ceiling |",
+        "| --- | ---: | ---: | ---: | ---: | ---: |",
+    ]
+    for label, (values, world_scenario) in rows.items():
+        per_k, gflops, top = ceiling(values, world_scenario)
+        rate, _ = trainer_rate(values, world_scenario, args.rollouts * rollout, rollout)
+        table.append(
+            f"| {label} | {per_k:.2f} | {gflops:.1f} | {top:,.0f} | {rate:,.0f} | {rate / top:.2f} |"
+        )
+    print("\n".join(table))
+    if args.markdown:
+        append_markdown_section(
+            args.markdown,
+            "Training throughput against its compute ceiling",
+            f"python benchmarks/bench_ppo.py --ceiling --rollouts {args.rollouts} "
+            f"--threads {args.threads} --markdown {args.markdown}",
+            f"Machine: {machine()}; torch {torch.__version__}, {args.threads} threads, on cpu. "
+            "Paper scenario at 1 m/s, 1 024 environments; FLOPs of one rollout and its update "
+            "counted by torch's FlopCounterMode; the networks' speed is one PPO minibatch, "
+            f"forward and backward, best of 5; measured: {args.rollouts} timed rollouts.",
+            table,
+            [
+                "The ceiling is the rate if the world, the optimiser, the gathers and every "
+                "elementwise operation cost nothing: only the counted matrix products, at the "
+                "speed the networks reach on this machine."
+            ],
+        )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rollouts", type=int, default=3, help="timed PPO rollouts per row")
@@ -77,6 +164,9 @@ def main() -> None:
     parser.add_argument("--threads", type=int, default=1, help="torch threads (training: 1)")
     parser.add_argument("--device", default="cpu", help="PPO device: cpu or cuda")
     parser.add_argument("--markdown", type=Path, default=None, help="append a dated section")
+    parser.add_argument(
+        "--ceiling", action="store_true", help="FLOPs per env-step and the compute ceiling"
+    )
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
     scenario = load_scenario("paper", target_speed=1.0)
@@ -85,6 +175,9 @@ def main() -> None:
     steps, warmup = args.rollouts * rollout, rollout
     belief = scenario.replace(reward="belief")
     recipe = belief.replace(observe_step_fraction=True)
+    if args.ceiling:
+        ceiling_main(args, scenario, ppo, recipe)
+        return
     maddpg = make_train_config(algo="matsmi")
     fill = -(-maddpg.learning_starts // maddpg.num_envs)  # steps until updates start
     measures = {  # label -> (envs, () -> (env-steps/s, share in updates or None))

@@ -33,6 +33,7 @@ RUNS = {
         ["| stacked agents (matsmi) |"],
     ),
     "bench_ppo.py": (["--rollouts", "1", "--repeats", "1"], ["| MAPPO |", "| MADDPG loop"]),
+    "bench_ppo.py --ceiling": (["--ceiling", "--rollouts", "1"], ["| MAPPO |", "| MAPPO, the"]),
     "bench_world.py": (["--quick"], ["batched world, coords, 1024 envs"]),
 }
 
@@ -40,10 +41,10 @@ RUNS = {
 @pytest.mark.slow
 @pytest.mark.parametrize("script", sorted(RUNS))
 def test_the_benchmark_script_writes_its_table(script, tmp_path):
-    args, rows = RUNS[script]
+    args, rows = RUNS[script]  # a key is the script's name, then what its run is for
     markdown = tmp_path / "benchmarks.md"
     proc = subprocess.run(
-        [sys.executable, str(BENCHMARKS / script), *args, "--markdown", str(markdown)],
+        [sys.executable, str(BENCHMARKS / script.split()[0]), *args, "--markdown", str(markdown)],
         capture_output=True,
         text=True,
         timeout=900,
