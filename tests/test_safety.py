@@ -170,6 +170,9 @@ def test_an_interrupted_write_leaves_the_old_file_whole(tmp_path, monkeypatch):
     monkeypatch.undo()
     render.save_png(np.zeros((4, 4, 3), dtype=np.uint8), png)
     assert png.read_bytes().startswith(b"\x89PNG")
+    nested = tmp_path / "figures" / "paths" / "episode.gif"  # folders made on the way
+    render.save_gif([np.zeros((4, 4, 3), dtype=np.uint8)] * 2, nested)
+    assert nested.read_bytes().startswith(b"GIF")
 
 
 def test_an_unreachable_ray_address_is_refused_at_once(tmp_path):

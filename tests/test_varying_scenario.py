@@ -219,8 +219,8 @@ def test_observe_start_hands_each_agent_its_own_start_through_autoresets():
     np.testing.assert_array_equal(other.observe(), world.observe())
 
 
-def test_the_web_report_keys_per_episode_classes_by_their_choices():
-    from matsmi.webreport.sources import speed_key
+def test_a_speed_is_named_by_its_class_its_per_episode_choices_or_native():
+    from matsmi.config import speed_text
 
-    assert speed_key(None, (1.0, 2.0, 3.0)) == "1/2/3"
-    assert speed_key(2.0) == "2" and speed_key(None) == "native"
+    assert speed_text(None, (1.0, 2.0, 3.0)) == "1/2/3"
+    assert speed_text(2.0) == "2" and speed_text(None) == "native"

@@ -25,24 +25,24 @@ import yaml
 from matsmi.errors import ConfigError
 
 
-def atomic_write_bytes(path: Path, data: bytes) -> None:
-    """Write ``data`` to a temporary file beside ``path``, flush it to disk, then rename it
-    over ``path``: a kill at any moment leaves the old file or the new one, never a mix."""
+def atomic_write_bytes(path: Path, data: bytes) -> Path:
+    """Write ``data`` to a temporary file beside ``path`` (creating the parent directory),
+    flush it to disk, then rename it over ``path``: a kill at any moment leaves the old file
+    or the new one, never a mix."""
     path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".tmp")
     with tmp.open("wb") as fh:
         fh.write(data)
         fh.flush()
         os.fsync(fh.fileno())
     os.replace(tmp, path)
+    return path
 
 
 def atomic_write_text(path: Path, text: str) -> Path:
-    """:func:`atomic_write_bytes` of UTF-8 text, creating the parent directory."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    atomic_write_bytes(path, text.encode("utf-8"))
-    return path
+    """:func:`atomic_write_bytes` of UTF-8 text."""
+    return atomic_write_bytes(path, text.encode("utf-8"))
 
 
 # ----------------------------------------------------------------------------- YAML

@@ -57,7 +57,6 @@ def plot_detection_curves(
     ax.legend(fontsize=7, loc="lower right")
     ax.set_title(title, fontsize=9)
     fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
     _write_png(canvas, path)
     return path
 

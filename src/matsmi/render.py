@@ -115,7 +115,6 @@ def save_png(frame: np.ndarray, path: str | Path) -> Path:
     from PIL import Image
 
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     data = io.BytesIO()
     Image.fromarray(frame).save(data, format="PNG")
     atomic_write_bytes(path, data.getvalue())  # whole or not at all
@@ -127,7 +126,6 @@ def save_gif(frames: list[np.ndarray], path: str | Path, fps: int = 8) -> Path:
     from PIL import Image
 
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     images = [Image.fromarray(f) for f in frames]
     data = io.BytesIO()
     images[0].save(

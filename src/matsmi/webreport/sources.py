@@ -74,10 +74,6 @@ class Source:
     notes: list[str]
 
 
-speed_key = speed_text
-"""The report's name of a speed (its ``speeds`` keys): :func:`matsmi.config.speed_text`."""
-
-
 def _read_json(path: Path) -> Any:
     try:
         return json.loads(path.read_text())
@@ -293,7 +289,7 @@ def read_reproduce(out: Path) -> Source:
                     )
             methods[method] = data
         speeds.append(
-            SpeedData(speed_key(v), v, config, grid.eval_seed, grid.eval_episodes, methods)
+            SpeedData(speed_text(v), v, config, grid.eval_seed, grid.eval_episodes, methods)
         )
     return Source(
         kind="reproduce",
@@ -346,7 +342,7 @@ def read_evaluate(dirs: list[Path]) -> Source:
         per_episode = read_episodes_csv(d / EPISODES_CSV) if (d / EPISODES_CSV).is_file() else {}
         if not per_episode:
             notes.append(f"{d / EPISODES_CSV} is missing: evaluated per-episode outcomes unknown")
-        key = speed_key(config.drift.target_speed, config.drift.target_speed_choices)
+        key = speed_text(config.drift.target_speed, config.drift.target_speed_choices)
         for result in doc["results"]:
             try:
                 name, seed, episodes = result["policy"], result["seed"], result["episodes"]
