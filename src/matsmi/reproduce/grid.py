@@ -106,8 +106,6 @@ def _algo_set(value: Any, where: str) -> dict[str, dict[str, dict[str, Any]]]:
 
 def load_grid(preset: str | Path) -> GridConfig:
     """A grid from a preset name or a YAML file, its structure checked."""
-    from matsmi.policies.registry import planner_names
-
     path = Path(preset)
     if not path.suffix:
         if str(preset) not in grid_names():
@@ -119,7 +117,14 @@ def load_grid(preset: str | Path) -> GridConfig:
     elif not path.is_file():
         raise ConfigError(f"grid file {str(path)!r} does not exist")
     where = f"grid {str(preset)!r}"
-    doc = read_yaml(path, where)
+    return grid_from_mapping(read_yaml(path, where), where, path.stem)
+
+
+def grid_from_mapping(doc: Any, where: str, default_name: str) -> GridConfig:
+    """A grid from a mapping of grid keys (a preset file's, or the ``grid`` of the
+    ``grid.yaml`` a reproduce run writes), its structure checked; errors start with ``where``."""
+    from matsmi.policies.registry import planner_names
+
     if doc is None:
         doc = {}
     if not isinstance(doc, dict):
@@ -130,7 +135,7 @@ def load_grid(preset: str | Path) -> GridConfig:
         raise ConfigError(
             f"{where}: unknown key {unknown[0]!r}; known keys: {', '.join(sorted(known))}"
         )
-    values: dict[str, Any] = {"name": doc.get("name", path.stem)}
+    values: dict[str, Any] = {"name": doc.get("name", default_name)}
     for key, kind in (("algos", str), ("target_speeds", float), ("seeds", int), ("planners", str)):
         if key in doc:
             values[key] = _as_tuple(key, doc[key], kind, where)
@@ -178,4 +183,54 @@ def load_grid(preset: str | Path) -> GridConfig:
             f"{where}: render_episode={grid.render_episode} is not allowed: must be below "
             f"eval_episodes={grid.eval_episodes}"
         )
+    _check_distinct(grid, where)
+    _check_training(grid, where)
     return grid
+
+
+def _check_distinct(grid: GridConfig, where: str) -> None:
+    """Refuse two grid values that would name one trial or one table column: a value given
+    twice, two speeds printed alike (``1.0`` and ``1.0000001`` are both "1": one trial
+    directory, two "1 m/s" columns), or a planner named like an algorithm."""
+    from matsmi.config import speed_text
+
+    for key in ("algos", "seeds", "planners", "target_speeds"):
+        first_of: dict[str, Any] = {}
+        for value in getattr(grid, key):
+            label = speed_text(value) if key == "target_speeds" else str(value)
+            if label not in first_of:
+                first_of[label] = value
+                continue
+            first = first_of[label]
+            if first == value:
+                raise ConfigError(f"{where}: {key} holds {value!r} twice: give each value once")
+            raise ConfigError(
+                f"{where}: {key} holds {first!r} and {value!r}, which are printed alike "
+                f"({label!r}): they would share one trial directory and one table column; "
+                "give speeds that differ in their first 6 digits"
+            )
+    shared = sorted(set(grid.algos) & set(grid.planners))
+    if shared:
+        raise ConfigError(
+            f"{where}: {shared[0]!r} is both in algos and in planners: name each method once"
+        )
+
+
+def _check_training(grid: GridConfig, where: str) -> None:
+    """Build each learned trial's training config now, so a bad ``train_set`` value
+    (``num_envs: 0``, say) is refused before any trial runs rather than failing them all;
+    and refuse two trials of one id (a last guard behind :func:`_check_distinct`)."""
+    from matsmi.config import make_train_config
+    from matsmi.reproduce.trials import trial_specs
+
+    seen: set[str] = set()
+    for spec in trial_specs(grid):
+        if spec["id"] in seen:
+            raise ConfigError(f"{where}: two trials are named {spec['id']!r}: give each value once")
+        seen.add(spec["id"])
+        if spec["kind"] != "learned":
+            continue
+        try:
+            make_train_config(**spec["train"])
+        except ConfigError as exc:
+            raise ConfigError(f"{where}: training of {spec['policy']!r}: {exc}") from None
