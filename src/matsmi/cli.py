@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import os
+import signal
 import sys
 from pathlib import Path
 from typing import Annotated, Any
@@ -26,7 +27,14 @@ from matsmi.config import (
     preset_names,
 )
 from matsmi.errors import ConfigError, DataError
-from matsmi.files import atomic_write_text, check_output_dir, check_output_file
+from matsmi.files import (
+    OutputDir,
+    atomic_write_text,
+    check_output_dir,
+    check_output_file,
+    check_outputs_apart,
+    read_json_head,
+)
 
 app = typer.Typer(
     help="matsmi: multi-AUV maritime search for moving, invisible objects.",
@@ -136,7 +144,7 @@ def simulate_cmd(
     config = resolve(scenario, sets, target_speed, tracks)
     check_episodes("--episodes", episodes)
     check_num_envs("--num-envs", num_envs)
-    check_output_dir(out)
+    folder = simulate_dir(out).check(whole=True)
     e = config.env
     world = World(config, num_envs=min(num_envs, episodes), seed=seed)
     policy = RandomHeading(world.num_envs, e.num_agents, e.area_m, e.max_speed_mps * e.step_s, seed)
@@ -156,8 +164,6 @@ def simulate_cmd(
         title=f"{config.name}, random heading, seed {seed}, episode 0: "
         + (f"found at step {len(auv) - 1}" if found else "not found"),
     )
-    out.mkdir(parents=True, exist_ok=True)
-    png = save_png(frame, out / "episode0.png")
     summary = {
         "policy": policy.name,
         "scenario": config.name,
@@ -169,12 +175,55 @@ def simulate_cmd(
         "matsmi_version": __version__,
         "config": config.to_dict(),
     }
-    atomic_write_text(out / "summary.json", json.dumps(summary, indent=2))
+    with folder.replace() as staging:
+        save_png(frame, staging / "episode0.png")
+        atomic_write_text(staging / "summary.json", json.dumps(summary, indent=2))
     typer.echo(
         f"{episodes} episodes, random heading: ASSR {records.assr:.1%}, AST {records.ast:.1f} "
         f"steps, target left D unfound in {records.left_area.mean():.1%}"
     )
-    typer.echo(f"wrote {png} and {out / 'summary.json'}")
+    typer.echo(f"wrote {out / 'episode0.png'} and {out / 'summary.json'}")
+
+
+SIMULATE_FILES = ("episode0.png", "summary.json")
+EVALUATE_FILES = (
+    "table.md",
+    "detection_curves.png",
+    "detection_curves.json",
+    "episodes.csv",
+    "results.json",
+)
+PLOT_FILES = ("fig3_learning_curves.png", "fig4_matsmi_vs_maddpg.png")
+
+
+def _written_by_matsmi(name: str) -> Any:
+    """``legacy`` test of an output folder written before folders were marked: its ``name``
+    is a JSON object that records the matsmi version."""
+
+    def legacy(folder: Path) -> bool:
+        head = read_json_head(folder / name)
+        return isinstance(head, dict) and "matsmi_version" in head
+
+    return legacy
+
+
+def simulate_dir(out: Path) -> OutputDir:
+    return OutputDir(
+        out, "simulate", legacy=_written_by_matsmi("summary.json"), files=SIMULATE_FILES
+    )
+
+
+def evaluate_dir(out: Path) -> OutputDir:
+    return OutputDir(
+        out, "evaluate", legacy=_written_by_matsmi("results.json"), files=EVALUATE_FILES
+    )
+
+
+def plot_dir(out: Path) -> OutputDir:
+    def legacy(folder: Path) -> bool:  # only the figures `matsmi plot` draws
+        return {p.name for p in folder.iterdir()} <= set(PLOT_FILES)
+
+    return OutputDir(out, "plot", legacy=legacy, files=PLOT_FILES)
 
 
 def _policy_specs(policy: str, config: Any) -> list[str]:
@@ -241,8 +290,9 @@ def evaluate_cmd(
         check_num_envs("--num-envs", num_envs)
     if json_path is not None:
         check_output_file(json_path, "--json")
-    if out is not None:
-        check_output_dir(out)
+    folder = evaluate_dir(out).check(whole=True) if out is not None else None
+    if out is not None and json_path is not None:
+        check_outputs_apart(json_path, "--json", out, "--out")
     specs = _policy_specs(policy, config)
     for spec in specs:  # refuse a missing run or pretrained file before any work starts
         scenario_for(spec, config)
@@ -276,24 +326,22 @@ def evaluate_cmd(
     if json_path is not None:
         atomic_write_text(json_path, json.dumps(payload, indent=2))
         typer.echo(f"wrote {json_path}")
-    if out is not None:  # each file whole or not at all; results.json, the summary, last
-        atomic_write_text(out / "table.md", table)
+    if folder is not None:  # built beside it and swapped in whole: the old output or the new
         refs = reference_curves(config)
         curves = {r.policy: r.curve for r in results}
         speed = config.drift.target_speed
         title = f"{config.name}, target speed {speed if speed is not None else 'native'} m/s, seed {seed}, {episodes} episodes"
-        png = plot_detection_curves(curves, refs, out / "detection_curves.png", title)
         numbers = {
             "step": list(range(config.env.max_steps + 1)),
             **{k: np.round(v, 6).tolist() for k, v in {**curves, **refs}.items()},
         }
-        atomic_write_text(out / "detection_curves.json", json.dumps(numbers))
-        atomic_write_text(out / "episodes.csv", episodes_csv(results))
-        atomic_write_text(out / "results.json", json.dumps(listed, indent=2))
-        typer.echo(
-            f"wrote {out / 'table.md'}, {png}, {out / 'detection_curves.json'}, "
-            f"{out / 'results.json'} and {out / 'episodes.csv'}"
-        )
+        with folder.replace() as staging:
+            atomic_write_text(staging / "table.md", table)
+            plot_detection_curves(curves, refs, staging / "detection_curves.png", title)
+            atomic_write_text(staging / "detection_curves.json", json.dumps(numbers))
+            atomic_write_text(staging / "episodes.csv", episodes_csv(results))
+            atomic_write_text(staging / "results.json", json.dumps(listed, indent=2))
+        typer.echo(f"wrote {out}: " + ", ".join(EVALUATE_FILES))
 
 
 @app.command("plan")
@@ -466,9 +514,10 @@ def plot_cmd(
     """Draw the paper's Figure 3 (ASSR, AST, reward vs episodes) and Figure 4 (MATSMI vs MADDPG)."""
     from matsmi.plots import plot_learning_curves
 
-    paths = plot_learning_curves(run_dirs, out, window)
+    with plot_dir(out).replace() as staging:
+        paths = plot_learning_curves(run_dirs, staging, window)
     for path in paths:
-        typer.echo(f"wrote {path}")
+        typer.echo(f"wrote {out / path.name}")
 
 
 @data_app.command("build-library")
@@ -490,6 +539,7 @@ def build_library_cmd(
     """Turn drifter tracks into a compact track library for ``--set library=FILE``."""
     from matsmi.ocean.library import build_library
 
+    check_output_file(output, "--output")  # before reading: a long build never ends unwritten
     tracks = build_library(source, output, min_speed_mps=min_speed_mps)
     hours = sum(float(t[-1] - t[0]) for t in tracks.time_s) / 3600.0
     typer.echo(f"wrote {output}: {len(tracks.track_ids)} tracks, {hours:.1f} h of drift")
@@ -630,15 +680,55 @@ def _root(
     """matsmi: multi-AUV maritime search for moving, invisible objects."""
 
 
-def error_line(exc: ConfigError | DataError) -> str:
-    """The one line a user sees for bad input."""
-    return f"error: {exc}"
+# Click's exceptions as Typer raises them (Typer >= 0.26 carries its own copy of Click, so
+# they are found from the exception Typer exports rather than imported from `click`).
+_CLICK_ERROR = next(c for c in typer.BadParameter.__mro__ if c.__name__ == "ClickException")
+_USAGE_ERROR = next(c for c in typer.BadParameter.__mro__ if c.__name__ == "UsageError")
+
+
+def error_line(exc: BaseException) -> str:
+    """The one line a user sees for bad input: the message's lines joined, so a library's
+    several-line message (a YAML problem mark, a usage box) never spreads over the screen."""
+    if isinstance(exc, _USAGE_ERROR):
+        command = exc.ctx.command_path if exc.ctx is not None else "matsmi"
+        text = f"{exc.format_message()} (see '{command} --help')"
+    elif isinstance(exc, _CLICK_ERROR):
+        text = exc.format_message()
+    else:
+        text = str(exc)
+    return "error: " + " ".join(line.strip() for line in text.splitlines() if line.strip())
+
+
+class Terminated(SystemExit):
+    """SIGTERM, raised where the process is so that ``finally`` blocks run (a half-built
+    output folder is removed, a temporary file deleted) before it exits with 128 + 15."""
+
+
+def _on_sigterm(signum: int, _frame: Any) -> None:
+    raise Terminated(128 + signum)
 
 
 def main() -> None:
-    """Console entry point: run the app, turning bad input into one clear line."""
+    """Console entry point: run the app, turning bad input into one clear line (exit 2) and
+    an interruption into one line too (exit 130 for Ctrl-C, 143 for SIGTERM)."""
+    signal.signal(signal.SIGTERM, _on_sigterm)
     try:
-        app()
+        code = app(standalone_mode=False)
     except (ConfigError, DataError) as exc:
         typer.echo(error_line(exc), err=True)
         sys.exit(2)
+    except _CLICK_ERROR as exc:
+        if type(exc).__name__ == "NoArgsIsHelpError":
+            exc.show()  # `matsmi` alone, or a group without a command: its help
+        else:
+            typer.echo(error_line(exc), err=True)
+        sys.exit(exc.exit_code)
+    except (KeyboardInterrupt, typer.Abort):
+        typer.echo("error: interrupted; every file matsmi writes is whole (old or new)", err=True)
+        sys.exit(130)
+    except Terminated as exc:
+        typer.echo("error: terminated; every file matsmi writes is whole (old or new)", err=True)
+        sys.exit(exc.code)
+    except typer.Exit as exc:
+        sys.exit(exc.exit_code)
+    sys.exit(code if isinstance(code, int) else 0)

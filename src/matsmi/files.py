@@ -211,6 +211,18 @@ def check_outputs_apart(file: Path, file_what: str, folder: Path, folder_what: s
 
 # ----------------------------------------------------------------------- output folders
 
+
+def read_json_head(path: Path, max_bytes: int = 64 << 20) -> Any:
+    """The JSON value in ``path``, or None where it is missing, larger than ``max_bytes``, or
+    not JSON: for recognising a file matsmi wrote, never for reading its data."""
+    try:
+        if Path(path).stat().st_size > max_bytes:
+            return None
+        return json.loads(Path(path).read_bytes())
+    except (OSError, ValueError, RecursionError):
+        return None
+
+
 MARKER = "matsmi-output.json"
 """The file that marks a folder as a matsmi output: ``{"format": MARKER_FORMAT, "kind": ...,
 "matsmi_version": ..., "created_utc": ...}``, and for a folder written whole the sha256 of
@@ -259,8 +271,9 @@ class OutputDir:
     """A folder that one kind of matsmi output owns (module docstring: "Output folders").
 
     ``kind`` names the output (``"evaluate"``, ``"train"``, ...); ``what`` the option that named
-    the folder, for messages. ``legacy`` recognises a folder that an earlier matsmi wrote before
-    folders were marked (its run or grid files): such a folder is accepted and marked.
+    the folder, for messages; ``files`` the names (relative to the folder) that the output
+    writes, checked before any work. ``legacy`` recognises a folder that an earlier matsmi wrote
+    before folders were marked (its run or grid files): such a folder is accepted and marked.
 
     The rules: a folder is writable when it is new, empty, or holds a :data:`MARKER` of the same
     kind (or is ``legacy``); a folder written whole (:meth:`replace`) must in addition hold
@@ -271,6 +284,7 @@ class OutputDir:
     kind: str
     what: str = "--out"
     legacy: Callable[[Path], bool] | None = None
+    files: tuple[str, ...] = ()
 
     def marker(self) -> dict | None:
         """The folder's marker, or None where there is none; a marker that is not one is a
@@ -301,11 +315,12 @@ class OutputDir:
     def check(self, files: Iterable[str] = (), whole: bool = False) -> OutputDir:
         """Refuse, before any work, a folder this output may not be written into (a file in
         its place, no writable folder at or above it, a folder of the user's or of another kind
-        of output), or one whose ``files`` (names relative to it) collide with a directory or
-        something that is not a file. With ``whole``, the folder is to be replaced
-        (:meth:`replace`): it must hold only what its marker lists. Creates nothing."""
+        of output), or one where a file this output writes (:attr:`files`, and ``files``: names
+        relative to it) would meet a directory or something that is not a file. With
+        ``whole``, the folder is to be replaced (:meth:`replace`): it must hold only what its
+        marker lists. Creates nothing."""
         path = Path(self.path)
-        files = list(files)
+        files = [*self.files, *files]
         check_output_dir(path, self.what)
         entries = sorted(e.name for e in path.iterdir()) if path.is_dir() else []
         if entries:

@@ -13,7 +13,7 @@ import numpy as np
 
 from matsmi import __version__
 from matsmi.errors import ConfigError
-from matsmi.files import atomic_write_text
+from matsmi.files import OutputDir, atomic_write_text, read_json_head
 from matsmi.webreport.replay import choose_episodes, fly_first_episodes, replay_batch
 from matsmi.webreport.sources import MethodData, Source, SpeedData, read_source
 
@@ -24,12 +24,24 @@ LEARNING_WINDOW = 100
 """Rolling window of the learning curves, episodes (as ``matsmi plot``)."""
 
 
-def check_site(site: Path, dirs: list[Path]) -> None:
-    """Refuse an output folder that is a file, lies inside a file, cannot be written, or is
-    one of the reported directories; before any work is done."""
-    from matsmi.files import check_output_dir
+SITE_FILES = ("index.html", "report.json", "plotly.min.js")
 
-    check_output_dir(site)
+
+def _legacy_site(site: Path) -> bool:
+    """A site an earlier matsmi wrote before folders were marked: its report.json says so."""
+    head = read_json_head(site / "report.json")
+    return isinstance(head, dict) and head.get("format") == FORMAT
+
+
+def site_dir(site: Path) -> OutputDir:
+    """The site's folder: matsmi's own, written whole (:class:`matsmi.files.OutputDir`)."""
+    return OutputDir(site, "report", legacy=_legacy_site, files=SITE_FILES)
+
+
+def check_site(site: Path, dirs: list[Path]) -> None:
+    """Refuse an output folder that is a file, lies inside a file, cannot be written, holds
+    files matsmi did not write, or is one of the reported directories; before any work."""
+    site_dir(site).check(whole=True)
     for d in dirs:
         if d.exists() and site.resolve() == d.resolve():
             raise ConfigError(
@@ -240,16 +252,15 @@ def page_html(report: dict[str, Any]) -> str:
 
 
 def write_site(report: dict[str, Any], site: Path) -> list[Path]:
-    """Write index.html, report.json and plotly.min.js into ``site``."""
+    """Write index.html, report.json and plotly.min.js into ``site``, built beside it and
+    swapped in whole: an interrupted write leaves the old site or the new one."""
     from plotly.offline import get_plotlyjs
 
-    site.mkdir(parents=True, exist_ok=True)
-    paths = [site / "index.html", site / "report.json", site / "plotly.min.js"]
-    # whole files or none; the page last, so it never opens beside a half-written report.json
-    atomic_write_text(paths[2], get_plotlyjs())
-    atomic_write_text(paths[1], json.dumps(report, separators=(",", ":")))
-    atomic_write_text(paths[0], page_html(report))
-    return paths
+    with site_dir(site).replace() as staging:
+        atomic_write_text(staging / "plotly.min.js", get_plotlyjs())
+        atomic_write_text(staging / "report.json", json.dumps(report, separators=(",", ":")))
+        atomic_write_text(staging / "index.html", page_html(report))
+    return [Path(site) / name for name in SITE_FILES]
 
 
 def write_report(
