@@ -75,8 +75,10 @@ def draw_sample(
     :data:`~matsmi.sim.futures.PLANNING_EPISODE_OFFSET` (so samples with different ``first``
     ranges are disjoint, and none meets an evaluation episode), drawn in chunks into one
     array of ``dtype`` to bound the memory a large sample takes."""
+    from matsmi.memory import check_sample_bytes
     from matsmi.sim.futures import PLANNING_EPISODE_OFFSET, FutureSampler, TargetFutures
 
+    check_sample_bytes(count, config.env.max_steps, np.dtype(dtype).itemsize)
     sampler = FutureSampler(config)
     ids = PLANNING_EPISODE_OFFSET + first + np.arange(count, dtype=np.int64)
     track = np.empty((count, config.env.max_steps + 1, 2), dtype=dtype)
