@@ -713,7 +713,7 @@ def main() -> None:
     an interruption into one line too (exit 130 for Ctrl-C, 143 for SIGTERM)."""
     signal.signal(signal.SIGTERM, _on_sigterm)
     try:
-        code = app(standalone_mode=False)
+        code = app(prog_name="matsmi", standalone_mode=False)
     except (ConfigError, DataError) as exc:
         typer.echo(error_line(exc), err=True)
         sys.exit(2)
