@@ -10,16 +10,36 @@ and results there.
 A trial is finished when its ``result.json`` exists (a damaged one is refused by name before
 any trial runs); a rerun submits only the others, and a learned trial that was killed resumes
 from its checkpoint. A failing trial is reported with its error and the others go on.
+
+Interruptions and two runs at once:
+
+* SIGINT (Ctrl-C) or SIGTERM stops the grid within seconds: queued trials are cancelled, the
+  running ones' worker processes terminated (Ray: their tasks force-cancelled, and a Ray
+  instance this call started shut down), and :class:`GridInterrupted` raised, whose exit status
+  is 128 + the signal's number (130 for SIGINT, 143 for SIGTERM) as a shell reports a process
+  that signal ended. A killed trial resumes from its last checkpoint on the next run.
+* Local workers also die with their parent (Linux ``PR_SET_PDEATHSIG``), so a SIGKILLed
+  ``reproduce`` leaves no orphan training into the grid.
+* One run owns an output folder at a time: an exclusive ``flock`` on :data:`GRID_LOCK` in
+  ``out``, held for the whole :func:`run_grid`; a second run on the same folder is refused
+  before any work, with the pid, host and start time of the running one. Each trial also holds
+  its own lock (:mod:`matsmi.reproduce.trials`). The kernel drops a lock when its holder dies,
+  so a killed run never leaves the folder locked.
 """
 
 from __future__ import annotations
 
 import json
+import math
 import os
+import signal
 import socket
+import sys
+import threading
 import time
 from collections.abc import Callable, Iterator
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from contextlib import closing, contextmanager, suppress
 from dataclasses import dataclass, field
 from multiprocessing import get_context
 from pathlib import Path
@@ -29,11 +49,42 @@ import yaml
 
 from matsmi import __version__
 from matsmi.errors import ConfigError
-from matsmi.files import atomic_write_text, check_output_dir, read_yaml
+from matsmi.files import atomic_write_text, read_yaml
 from matsmi.reproduce.grid import GridConfig
-from matsmi.reproduce.trials import RESULT, run_trial, trial_dir, trial_specs
+from matsmi.reproduce.trials import (
+    RESULT,
+    TRIAL_LOCK,
+    exclusive_lock,
+    run_trial,
+    trial_dir,
+    trial_specs,
+)
 
 GRID_FILE = "grid.yaml"
+GRID_LOCK = ".grid.lock"
+"""The lock file in ``out`` that the running grid holds (module docstring)."""
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+POLL_S = 0.25
+"""How often the loop that waits for trials looks for a stop signal."""
+STOP_GRACE_S = 5.0
+"""How long a terminated worker may take to exit before it is killed."""
+
+
+class GridInterrupted(SystemExit):
+    """SIGINT or SIGTERM stopped the grid (module docstring); its exit status is 128 + the
+    signal's number. A ``SystemExit``, so no ``except Exception`` mistakes it for a trial's
+    failure and the command line exits with that status."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(128 + signum)
+        self.signum = signum
+
+    def __str__(self) -> str:
+        return (
+            f"interrupted by {signal.Signals(self.signum).name}: the grid's workers are stopped; "
+            "rerun the same command to finish it (finished trials are kept, a killed training "
+            "resumes from its checkpoint)"
+        )
 
 
 @dataclass
@@ -56,67 +107,274 @@ class GridReport:
         return not self.failed
 
 
-def _check_grid_file(grid: GridConfig, out: Path) -> None:
-    """Write ``grid.yaml``, or refuse a directory that holds a different grid (or a
-    ``grid.yaml`` that is not one matsmi wrote: it is never overwritten)."""
+def _saved_grid_matches(grid: GridConfig, out: Path) -> bool:
+    """Whether ``out`` holds this grid's ``grid.yaml`` already (False: none yet); a
+    directory that holds a different grid, or a ``grid.yaml`` that is not one matsmi wrote, is
+    refused (it is never overwritten). Writes nothing."""
     path = out / GRID_FILE
-    resolved = grid.to_dict()
-    if path.exists():
-        doc = read_yaml(path)
-        if not isinstance(doc, dict) or not isinstance(doc.get("grid"), dict):
-            raise ConfigError(
-                f"{str(path)!r} is not a matsmi grid file (no grid mapping in it): "
-                "choose another --out or remove it"
-            )
-        saved = doc["grid"]
-        diffs = [k for k in sorted(set(saved) | set(resolved)) if saved.get(k) != resolved.get(k)]
-        if diffs:
-            raise ConfigError(
-                f"{str(out)!r} holds another grid (differs in {', '.join(map(str, diffs))}): "
-                "choose another --out or remove it"
-            )
-        return
+    if not path.exists():
+        return False
+    doc = read_yaml(path)
+    if not isinstance(doc, dict) or not isinstance(doc.get("grid"), dict):
+        raise ConfigError(
+            f"{str(path)!r} is not a matsmi grid file (no grid mapping in it): "
+            "choose another --out or remove it"
+        )
+    saved, resolved = doc["grid"], grid.to_dict()
+    diffs = [
+        k for k in sorted(set(saved) | set(resolved), key=str) if saved.get(k) != resolved.get(k)
+    ]
+    if diffs:
+        raise ConfigError(
+            f"{str(out)!r} holds another grid (differs in {', '.join(map(str, diffs))}): "
+            "choose another --out or remove it"
+        )
+    return True
+
+
+def _write_grid_file(grid: GridConfig, out: Path) -> None:
     atomic_write_text(
-        path, yaml.safe_dump({"grid": resolved, "matsmi_version": __version__}, sort_keys=False)
+        out / GRID_FILE,
+        yaml.safe_dump({"grid": grid.to_dict(), "matsmi_version": __version__}, sort_keys=False),
     )
 
 
 RESULT_KEYS = ("id", "kind", "policy", "target_speed", "seed", "summary", "found")
 
 
-def read_result(path: Path) -> dict[str, Any]:
-    """A trial's ``result.json``, its shape checked: a damaged one is refused by name (remove
-    it and rerun to run that trial again), never half-read into the tables."""
-    try:
-        result = json.loads(Path(path).read_bytes())
-    except (OSError, ValueError, RecursionError) as exc:
-        raise ConfigError(
-            f"trial result {str(path)!r} cannot be read ({exc}): remove it and rerun "
-            "to run that trial again"
-        ) from None
-    missing = (
-        [k for k in RESULT_KEYS if k not in result] if isinstance(result, dict) else ["all keys"]
-    )
-    if not missing and not isinstance(result["summary"], dict):
-        missing = ["summary (a mapping)"]
+class _BadResult(ValueError):
+    """What is wrong with a result, for :func:`read_result`'s one message."""
+
+
+def _refuse_constant(name: str) -> float:
+    raise _BadResult(f"it holds {name}, which is not a number JSON allows")
+
+
+def _number(value: Any, where: str, low: float = -math.inf, high: float = math.inf) -> float:
+    ok = isinstance(value, (int, float)) and not isinstance(value, bool)
+    if not ok or not low <= value <= high:
+        bounds = "" if (low, high) == (-math.inf, math.inf) else f" from {low:g} to {high:g}"
+        raise _BadResult(f"{where} is {value!r}, not a number{bounds}")
+    return float(value)
+
+
+def _integer(value: Any, where: str, low: int) -> int:
+    if not isinstance(value, int) or isinstance(value, bool) or value < low:
+        raise _BadResult(f"{where} is {value!r}, not an integer >= {low}")
+    return value
+
+
+def _text(value: Any, where: str) -> str:
+    if not isinstance(value, str) or not value:
+        raise _BadResult(f"{where} is {value!r}, not a text")
+    return value
+
+
+def _numbers(value: Any, where: str, length: int, low: float, high: float) -> list:
+    if not isinstance(value, list) or len(value) != length:
+        size = len(value) if isinstance(value, list) else None
+        shape = f"a list of {size}" if size is not None else repr(value)
+        raise _BadResult(f"{where} is {shape}, not a list of {length} numbers")
+    for k, item in enumerate(value):
+        _number(item, f"{where}[{k}]", low, high)
+    return value
+
+
+def _check_summary(summary: Any) -> None:
+    """The summary fields that results.csv, Table 1 and the web report use."""
+    if not isinstance(summary, dict) or not summary:
+        raise _BadResult("summary is not a mapping of the evaluation's metrics")
+    _integer(summary.get("episodes"), "summary.episodes", 1)
+    max_steps = _integer(summary.get("max_steps"), "summary.max_steps", 1)
+    _number(summary.get("assr"), "summary.assr", 0.0, 1.0)
+    _numbers(summary.get("assr_ci95"), "summary.assr_ci95", 2, 0.0, 1.0)
+    _number(summary.get("ast"), "summary.ast", 0.0, max_steps)
+    _numbers(summary.get("ast_ci95"), "summary.ast_ci95", 2, 0.0, max_steps)
+    if summary.get("ast_success_only") is not None:
+        _number(summary["ast_success_only"], "summary.ast_success_only", 0.0, max_steps)
+    for key in ("failures_left_area", "failures_time_limit"):
+        if key in summary:
+            _number(summary[key], f"summary.{key}", 0.0, 1.0)
+    _text(summary.get("matsmi_version"), "summary.matsmi_version")
+
+
+def _check_result(result: Any) -> None:
+    if not isinstance(result, dict):
+        raise _BadResult("it is not a mapping of result fields")
+    missing = [k for k in RESULT_KEYS if k not in result]
     if missing:
-        raise ConfigError(
-            f"trial result {str(path)!r} is not a matsmi result (it lacks {', '.join(missing)}): "
-            "remove it and rerun to run that trial again"
-        )
+        raise _BadResult(f"it lacks {', '.join(missing)}")
+    _text(result["id"], "id")
+    _text(result["policy"], "policy")
+    if result["kind"] not in ("learned", "planner"):
+        raise _BadResult(f"kind is {result['kind']!r}, not 'learned' or 'planner'")
+    _number(result["target_speed"], "target_speed")
+    if result["kind"] == "learned":
+        _integer(result["seed"], "seed", 0)
+        if "episodes_to_95pct_assr" not in result:
+            raise _BadResult("it lacks episodes_to_95pct_assr")
+        if result["episodes_to_95pct_assr"] is not None:
+            _integer(result["episodes_to_95pct_assr"], "episodes_to_95pct_assr", 1)
+    elif result["seed"] is not None:
+        raise _BadResult(f"seed is {result['seed']!r}, but a planner trial has none (null)")
+    summary = result["summary"]
+    _check_summary(summary)
+    found = result["found"]
+    _numbers(found, "found", summary["episodes"], 0, 1)
+    if not all(v in (0, 1) for v in found):
+        raise _BadResult("found holds values other than 0 and 1")
+    curve = result.get("detection_curve")
+    _numbers(curve, "detection_curve", summary["max_steps"] + 1, 0.0, 1.0)
+    _number(result.get("seconds"), "seconds", 0.0)
+    _text(result.get("host"), "host")
+
+
+def read_result(path: Path) -> dict[str, Any]:
+    """A trial's ``result.json``, every field that the tables and the web report use checked
+    (types, ranges, a ``found`` entry per episode, a detection curve per step, no NaN or
+    infinity): a damaged one is refused by name (ConfigError: remove it and rerun to run that
+    trial again), never half-read into the tables. The one reader of trial results."""
+    where = f"trial result {str(path)!r}"
+    advice = "remove it and rerun to run that trial again"
+    try:
+        result = json.loads(Path(path).read_bytes(), parse_constant=_refuse_constant)
+    except _BadResult as exc:
+        raise ConfigError(f"{where} is not a matsmi result ({exc}): {advice}") from None
+    except (OSError, ValueError, RecursionError) as exc:
+        reason = "nested too deeply" if isinstance(exc, RecursionError) else exc
+        raise ConfigError(f"{where} cannot be read ({reason}): {advice}") from None
+    try:
+        _check_result(result)
+    except _BadResult as exc:
+        raise ConfigError(f"{where} is not a matsmi result ({exc}): {advice}") from None
     return result
 
 
-def _local(specs: list[dict], out: Path, workers: int) -> Iterator[tuple[dict, Any, int]]:
-    """(spec, result or exception, still outstanding) as trials finish, on local processes."""
-    with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
+def check_result_of(result: dict[str, Any], spec: dict[str, Any], path: Path) -> dict[str, Any]:
+    """``result`` (read from ``path`` by :func:`read_result`) if it is the result of the trial
+    ``spec`` (its id, kind, policy, speed and seed); another trial's result is refused."""
+    for key in ("id", "kind", "policy", "target_speed", "seed"):
+        if result[key] != spec[key]:
+            raise ConfigError(
+                f"trial result {str(path)!r} belongs to another trial ({key} is "
+                f"{result[key]!r}, not {spec[key]!r}): remove it and rerun to run that trial again"
+            )
+    return result
+
+
+@dataclass
+class _StopRequest:
+    """The first stop signal that reached the grid while it ran (None until one does)."""
+
+    signum: int | None = None
+
+    def check(self) -> None:
+        """Raise (:func:`_stop_signals` says what) once a stop signal has come."""
+        if self.signum is not None:
+            raise GridInterrupted(self.signum)
+
+
+@contextmanager
+def _stop_signals() -> Iterator[_StopRequest]:
+    """While the block runs, SIGINT and SIGTERM only record themselves; the loops that wait for
+    trials look every :data:`POLL_S`, stop the workers and leave by :meth:`_StopRequest.check`.
+    On the way out the signal is given back to the handler it had before (so ``matsmi``'s own
+    turns it into one line and exit 130 or 143, and Python's default into KeyboardInterrupt),
+    :class:`GridInterrupted` being raised where that handler does not end the process. A
+    signal ignored before stays ignored; off the main thread (where Python delivers no signals)
+    nothing is installed."""
+    stop = _StopRequest()
+    previous: dict[int, Any] = {}
+    if threading.current_thread() is threading.main_thread():
+
+        def record(signum: int, _frame: Any) -> None:
+            if stop.signum is None:
+                stop.signum = signum
+
+        for signum in STOP_SIGNALS:
+            handler = signal.getsignal(signum)
+            if handler not in (signal.SIG_IGN, None):
+                previous[signum] = signal.signal(signum, record)
+    try:
+        yield stop
+    finally:
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)
+        if stop.signum is not None:  # also one that came after the last trial ended
+            _pass_on(stop.signum, previous)
+
+
+def _pass_on(signum: int, previous: dict[int, Any]) -> None:
+    """Hand a stop signal to the handler it had before :func:`_stop_signals`, then make sure
+    the grid stops even where that handler returns."""
+    if signum in previous:
+        signal.raise_signal(signum)
+    raise GridInterrupted(signum)
+
+
+PR_SET_PDEATHSIG = 1  # <linux/prctl.h>
+
+
+def _worker_init(parent_pid: int) -> None:
+    """In each local worker, before any trial: ignore SIGINT (a Ctrl-C reaches the whole
+    foreground process group; the parent stops its workers itself, all at once) and ask the
+    kernel for SIGTERM when the parent dies, so a SIGKILLed ``reproduce`` leaves no orphan
+    (Linux only; elsewhere the parent's own stopping is all there is)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if not sys.platform.startswith("linux"):
+        return
+    import ctypes
+
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, int(signal.SIGTERM))
+    except (OSError, AttributeError):
+        return
+    if os.getppid() != parent_pid:  # the parent died before the request took effect
+        os.kill(os.getpid(), signal.SIGTERM)
+
+
+def _stop_pool(pool: ProcessPoolExecutor) -> None:
+    """Cancel the queued trials and end the running ones' processes now: SIGTERM, then
+    SIGKILL for a worker still alive after :data:`STOP_GRACE_S`."""
+    processes = list((getattr(pool, "_processes", None) or {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    for process in processes:
+        process.terminate()
+    deadline = time.monotonic() + STOP_GRACE_S
+    for process in processes:
+        process.join(max(0.0, deadline - time.monotonic()))
+        if process.is_alive():
+            process.kill()
+            process.join()
+
+
+def _local(
+    specs: list[dict], out: Path, workers: int, stop: _StopRequest
+) -> Iterator[tuple[dict, Any, int]]:
+    """(spec, result or exception, still outstanding) as trials finish, on local processes;
+    leaving early (a stop signal, or the caller closing the stream) stops every worker."""
+    pool = ProcessPoolExecutor(
+        max_workers=workers,
+        mp_context=get_context("spawn"),
+        initializer=_worker_init,
+        initargs=(os.getpid(),),
+    )
+    finished = False
+    try:
         pending = {pool.submit(run_trial, s, str(trial_dir(out, s["id"]))): s for s in specs}
         while pending:
-            done, _ = wait(pending, return_when=FIRST_COMPLETED)
+            stop.check()
+            done, _ = wait(pending, timeout=POLL_S, return_when=FIRST_COMPLETED)
             for future in done:
                 spec = pending.pop(future)
                 error = future.exception()
                 yield spec, error if error is not None else future.result(), len(pending)
+        finished = True
+    finally:
+        if finished:
+            pool.shutdown(wait=True)
+        else:
+            _stop_pool(pool)
 
 
 def require_ray():
@@ -182,24 +440,72 @@ def connect_ray(address: str, workers: int | None):
     return ray
 
 
-def _ray(specs: list[dict], out: Path, ray) -> Iterator[tuple[dict, Any, int]]:
+def _ray(specs: list[dict], out: Path, ray, stop: _StopRequest) -> Iterator[tuple[dict, Any, int]]:
     """The same on Ray (``ray`` connected by :func:`connect_ray`): one task with one CPU per
-    trial."""
+    trial; leaving early force-cancels every task not yet ended (which kills the worker
+    running it)."""
     task = ray.remote(num_cpus=1)(run_trial)
     pending = {task.remote(s, str(trial_dir(out, s["id"]))): s for s in specs}
-    while pending:
-        # A bounded wait returns to Python every second, so SIGTERM and Ctrl-C act at once.
-        ready, _ = ray.wait(list(pending), num_returns=1, timeout=1.0)
-        if not ready:
-            continue
-        spec = pending.pop(ready[0])
-        try:
-            outcome = ray.get(ready[0])
-        except ray.exceptions.RayTaskError as exc:
-            outcome = exc.cause if exc.cause is not None else exc
-        except ray.exceptions.RayError as exc:  # a worker died, the node was lost, ...
-            outcome = exc
-        yield spec, outcome, len(pending)
+    try:
+        while pending:
+            stop.check()
+            ready, _ = ray.wait(list(pending), num_returns=1, timeout=POLL_S)
+            if not ready:
+                continue
+            spec = pending.pop(ready[0])
+            try:
+                outcome = ray.get(ready[0])
+            except ray.exceptions.RayTaskError as exc:
+                outcome = exc.cause if exc.cause is not None else exc
+            except ray.exceptions.RayError as exc:  # a worker died, the node was lost, ...
+                outcome = exc
+            yield spec, outcome, len(pending)
+    finally:
+        for ref in pending:
+            with suppress(Exception):  # it ended meanwhile, or the cluster is gone
+                ray.cancel(ref, force=True)
+
+
+def _is_legacy_grid(grid: GridConfig) -> Callable[[Path], bool]:
+    """A folder an earlier matsmi wrote before output folders were marked: it holds a
+    ``grid.yaml`` (checked in full by :func:`_saved_grid_matches`), or a ``trials`` folder of
+    this grid's trial directories only."""
+    ids = {s["id"] for s in trial_specs(grid)}
+
+    def legacy(path: Path) -> bool:
+        if (path / GRID_FILE).is_file():
+            return True
+        trials = path / "trials"
+        return trials.is_dir() and all(e.is_dir() and e.name in ids for e in trials.iterdir())
+
+    return legacy
+
+
+def _output_dir(grid: GridConfig, out: Path):
+    """The grid's output folder as :class:`matsmi.files.OutputDir` sees it, with the files
+    the grid writes (so a directory in the place of one is refused before any work)."""
+    from matsmi.files import OutputDir
+
+    files = [GRID_FILE, GRID_LOCK, "results.csv", "timings.csv", "table1.md"]
+    for spec in trial_specs(grid):
+        files += [f"trials/{spec['id']}/{RESULT}", f"trials/{spec['id']}/{TRIAL_LOCK}"]
+    return OutputDir(
+        out, kind="reproduce", what="--out", legacy=_is_legacy_grid(grid), files=tuple(files)
+    )
+
+
+@contextmanager
+def _grid_lock(out: Path) -> Iterator[None]:
+    """Own ``out`` for the block (module docstring), or refuse at once naming its owner."""
+
+    def busy(owner: str) -> ConfigError:
+        return ConfigError(
+            f"--out {str(out)!r} is in use by another matsmi reproduce ({owner}): wait for it "
+            "to finish or stop it, or choose another --out"
+        )
+
+    with exclusive_lock(out / GRID_LOCK, busy):
+        yield
 
 
 def run_grid(
@@ -211,32 +517,67 @@ def run_grid(
     on_update: Callable[[GridReport, int], None] | None = None,
 ) -> GridReport:
     """Run every unfinished trial of ``grid`` into ``out/trials``; ``on_update(report,
-    outstanding)`` once at the start and after each trial ends."""
+    outstanding)`` once at the start and after each trial ends.
+
+    Before anything is written: ``out`` must be new, empty, a grid folder of matsmi's (marked,
+    or written by an earlier matsmi) of this same grid, with no damaged result, and not in use
+    by another run; a cluster address must answer. SIGINT and SIGTERM stop the grid and its
+    workers (module docstring)."""
     out = Path(out)
-    check_output_dir(out)
-    ray = connect_ray(ray_address, workers) if ray_address is not None else None
-    _check_grid_file(grid, out)
+    output = _output_dir(grid, out)
+    output.check()
+    if ray_address is not None:
+        require_ray()
+        check_ray_address(ray_address)
+    write_grid_file = not _saved_grid_matches(grid, out)
     specs = trial_specs(grid)
     done = [s for s in specs if (trial_dir(out, s["id"]) / RESULT).exists()]
     for spec in done:  # a damaged result is refused now, not after the others have run
-        read_result(trial_dir(out, spec["id"]) / RESULT)
-    todo = [s for s in specs if s not in done]
-    report = GridReport(total=len(specs), skipped=len(done))
+        path = trial_dir(out, spec["id"]) / RESULT
+        check_result_of(read_result(path), spec, path)
+    output.claim()
+    with _grid_lock(out):
+        ray = None
+        if ray_address is not None:
+            owned = not require_ray().is_initialized()
+            ray = connect_ray(ray_address, workers)
+        try:
+            if write_grid_file:
+                _write_grid_file(grid, out)
+            todo = [s for s in specs if s not in done]
+            return _run_trials(todo, len(specs), out, workers, ray, on_update)
+        finally:
+            if ray is not None and owned:
+                ray.shutdown()
+
+
+def _run_trials(
+    todo: list[dict],
+    total: int,
+    out: Path,
+    workers: int | None,
+    ray,
+    on_update: Callable[[GridReport, int], None] | None,
+) -> GridReport:
+    """Run the unfinished trials ``todo`` of a grid of ``total``, stopping on a signal."""
+    report = GridReport(total=total, skipped=total - len(todo))
     started = time.perf_counter()
     if on_update is not None:
         on_update(report, len(todo))
     if todo:
-        if ray is not None:
-            stream = _ray(todo, out, ray)
-        else:
-            stream = _local(todo, out, workers or os.cpu_count() or 1)
-        for spec, outcome, outstanding in stream:
-            if isinstance(outcome, BaseException):
-                report.failed[spec["id"]] = f"{type(outcome).__name__}: {outcome}"
+        with _stop_signals() as stop:
+            if ray is not None:
+                stream = _ray(todo, out, ray, stop)
             else:
-                report.finished.append(spec["id"])
-            if on_update is not None:
-                on_update(report, outstanding)
+                stream = _local(todo, out, workers or os.cpu_count() or 1, stop)
+            with closing(stream):  # closed (its workers stopped) before the signal acts
+                for spec, outcome, outstanding in stream:
+                    if isinstance(outcome, BaseException):
+                        report.failed[spec["id"]] = f"{type(outcome).__name__}: {outcome}"
+                    else:
+                        report.finished.append(spec["id"])
+                    if on_update is not None:
+                        on_update(report, outstanding)
     report.seconds = time.perf_counter() - started
     return report
 
@@ -247,5 +588,5 @@ def load_results(grid: GridConfig, out: Path) -> list[dict[str, Any]]:
     for spec in trial_specs(grid):
         path = trial_dir(out, spec["id"]) / RESULT
         if path.exists():
-            results.append(read_result(path))
+            results.append(check_result_of(read_result(path), spec, path))
     return results

@@ -6,21 +6,80 @@ that same set). :func:`run_trial` needs nothing but its spec and a directory, so
 same in a local worker process or as a Ray task; it writes ``result.json`` atomically as its
 last act, so a trial either has its whole result or none. A learned trial that was killed
 resumes from its run's last checkpoint.
+
+One process owns a trial at a time: :func:`run_trial` holds an exclusive ``flock`` on the
+trial's lock file (:data:`TRIAL_LOCK`) from start to end, and refuses a trial whose lock another
+process holds (:class:`TrialBusy`). The kernel releases a lock when its holder dies, so a
+crashed or killed owner never leaves a trial stuck; the file itself stays (removing a lock file
+races with the next holder), its text naming the last owner for the message.
 """
 
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import socket
 import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
+
+try:
+    import fcntl
+except ImportError:  # not POSIX: no advisory locks, one run at a time is the user's to keep
+    fcntl = None
 
 from matsmi.files import atomic_write_bytes
 from matsmi.reproduce.grid import GridConfig
 
 RESULT = "result.json"
+TRIAL_LOCK = ".trial.lock"
+"""The lock file in a trial's directory (module docstring)."""
+
+
+class TrialBusy(RuntimeError):
+    """Another live process holds the trial's lock: it is running that trial now."""
+
+
+def _owner_text() -> str:
+    started = time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime())
+    return json.dumps({"pid": os.getpid(), "host": socket.gethostname(), "started": started})
+
+
+def lock_owner(path: Path) -> str:
+    """Who holds (or last held) the lock file ``path``, as its text names them: "pid 12 on
+    host h, started 2026-01-02 03:04:05 UTC", or "an unknown process" for a file without a
+    readable owner."""
+    try:
+        doc = json.loads(Path(path).read_bytes())
+        return f"pid {int(doc['pid'])} on host {doc['host']}, started {doc['started']}"
+    except (OSError, ValueError, TypeError, KeyError, RecursionError):
+        return "an unknown process"
+
+
+@contextmanager
+def exclusive_lock(path: Path, busy: Callable[[str], BaseException]) -> Iterator[None]:
+    """Hold an exclusive ``flock`` on ``path`` (created if need be) for the block, its text
+    naming this process; raise ``busy(owner)`` at once when another process holds it. No-op
+    where ``fcntl`` is missing."""
+    if fcntl is None:
+        yield
+        return
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise busy(lock_owner(path)) from None
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, _owner_text().encode(), 0)
+        yield
+    finally:
+        os.close(fd)  # releases the lock
 
 
 def speed_tag(speed_mps: float) -> str:
@@ -99,12 +158,30 @@ def _train(spec: dict[str, Any], run_dir: Path) -> int | None:
 
 
 def run_trial(spec: dict[str, Any], trial_dir: str) -> dict[str, Any]:
-    """Run one trial into ``trial_dir`` and return its result (also written to result.json)."""
+    """Run one trial into ``trial_dir`` and return its result (also written to result.json),
+    owning the trial's lock throughout; a trial another process is running is refused
+    (:class:`TrialBusy`), and one that another process finished meanwhile is not run again:
+    its result is returned."""
+
+    def busy(owner: str) -> TrialBusy:
+        return TrialBusy(
+            f"trial {spec['id']} is being run by another process ({owner}): it is not run "
+            "twice; wait for that process to end (or stop it) and rerun"
+        )
+
+    folder = Path(trial_dir)
+    with exclusive_lock(folder / TRIAL_LOCK, busy):
+        if (folder / RESULT).is_file():
+            from matsmi.reproduce.runner import read_result
+
+            return read_result(folder / RESULT)
+        return _run_owned_trial(spec, folder)
+
+
+def _run_owned_trial(spec: dict[str, Any], folder: Path) -> dict[str, Any]:
     from matsmi.evaluation.evaluate import evaluate
 
     started = time.perf_counter()
-    folder = Path(trial_dir)
-    folder.mkdir(parents=True, exist_ok=True)
     result: dict[str, Any] = {
         key: spec[key] for key in ("id", "kind", "policy", "target_speed", "seed")
     }
