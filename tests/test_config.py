@@ -50,7 +50,7 @@ def test_yaml_file_scenario(tmp_path):
 @pytest.mark.parametrize(
     ("overrides", "message"),
     [
-        ({"target_speed": -1.0}, r"target_speed=-1\.0 is not allowed: must be a finite number > 0"),
+        ({"target_speed": -1.0}, r"target_speed=-1\.0 is not allowed: must be a speed in m/s, > 0"),
         ({"max_speed_mps": -4.0}, r"max_speed_mps=-4\.0 .*> 0"),
         ({"max_steps": 0}, r"max_steps=0 is not allowed: must be an integer >= 1"),
         ({"max_steps": 2.5}, r"max_steps=2\.5 .*integer"),
@@ -59,9 +59,9 @@ def test_yaml_file_scenario(tmp_path):
         ({"sonar": "laser"}, r"sonar='laser' .*one of disk, sector_scan"),
         ({"drift": "wind"}, r"drift='wind' .*one of library, field, synthetic"),
         ({"observation": "pixels"}, r"observation='pixels' .*one of coords, matsmi"),
-        ({"position_noise_m": -1.0}, r"position_noise_m=-1\.0 .*>= 0"),
+        ({"position_noise_m": -1.0}, r"position_noise_m=-1\.0 .*from 0 to 1e\+07 \(metres\)"),
         ({"beam_width_deg": 400.0}, r"beam_width_deg=400\.0 .*\(0, 360\]"),
-        ({"cell_m": 0.0}, r"cell_m=0\.0 .*> 0"),
+        ({"cell_m": 0.0}, r"cell_m=0\.0 .*from 0\.001 to 1e\+07"),
         ({"cell_m": 50_000.0}, r"cell_m=50000\.0 .*must not exceed area_m=20000"),
         ({"features": "blur"}, r"features='blur' .*one of rays, sectors"),
         ({"drift": "field"}, r"field_path=None .*drift=field needs field_path"),

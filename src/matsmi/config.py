@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import numbers
 from dataclasses import dataclass, field, fields
 from importlib import resources
 from pathlib import Path
@@ -48,6 +49,42 @@ MAX_EPISODES = 10_000_000
 MAX_NUM_ENVS = 100_000
 """Most environments stepped together."""
 
+# Seeds and episode ids: the range the generator (matsmi.sim.rng) tells apart.
+MAX_SEED = 2**63 - 1
+"""Largest seed. The generator hashes a seed modulo 2**64 (seed 2**64 would draw seed 0's
+episodes); checkpoints and tensors hold it as a signed 64-bit integer, hence 2**63 - 1."""
+MAX_EPISODE_ID = 2**62
+"""Largest episode id a world starts. Ids are signed 64-bit integers that grow by ``num_envs``
+with every episode an environment runs: this leaves room for every later episode of a world
+(at most MAX_EPISODES of up to MAX_NUM_ENVS environments) without wrapping to negative."""
+
+# Plausible ranges of the physical quantities (docs/design.md, "The world"). Each keeps every
+# product the simulator forms (squared distances, move = speed x step, ping = 2 range / sound
+# speed) far inside float64, and each is generous for any real search.
+MIN_LENGTH_M, MAX_LENGTH_M = 1e-3, 1e7
+"""Lengths (area side, sonar and modem ranges, separation, noise, spread, cell side): from a
+millimetre to 10 000 km, more than any ocean basin."""
+MIN_AREA_M = 1.0
+"""The smallest search area side: one metre."""
+MAX_SPEED_MPS = 100.0
+"""Speeds (AUVs, target speed classes, wind, the slowest library window): AUVs fly 1-5 m/s and
+ocean currents rarely pass 3 m/s; 100 m/s is far beyond any vehicle or current."""
+MIN_STEP_S, MAX_STEP_S = 1e-3, 86_400.0
+"""Time step: from a millisecond to a day (the paper's step is 2 minutes)."""
+MAX_DURATION_S = 1e9
+"""Time scales (window stride, Ornstein-Uhlenbeck time): up to about 31 years."""
+MAX_SOUND_SPEED_MPS = 1e4
+"""Speed of sound: water's is about 1 500 m/s, steel's about 6 000 m/s."""
+MAX_OFFSET_M = 4.1e7
+"""Offsets in a current field's frame (field_center_m): the Earth's circumference."""
+MAX_DIFFUSIVITY_M2PS = 1e4
+"""Horizontal diffusivity: the largest ocean eddy diffusivities are about 1e4 m^2/s."""
+MAX_SPEED_FRACTION = 100.0
+"""Fractions of a speed (leeway, tidal axes, noise std): at most 100 times it."""
+MAX_REWARD = 1e9
+"""Magnitude of every reward weight, so that the sums over agents, steps and episodes stay
+finite."""
+
 
 def _bytes(n: float) -> str:
     """A byte count in words: ``14.4 GB``."""
@@ -61,9 +98,24 @@ def _bytes(n: float) -> str:
 # each raises ConfigError "<name>=<value> is not allowed: <what is allowed>".
 
 
+MAX_VALUE_TEXT = 200
+"""Most characters of a refused value an error message quotes (a value may be huge)."""
+
+
+def value_text(value: Any) -> str:
+    """``repr(value)``, cut to MAX_VALUE_TEXT characters: a refusal stays one readable line."""
+    try:
+        text = repr(value)
+    except (RecursionError, ValueError):  # nested too deeply, or an int too long to print
+        text = f"<a {type(value).__name__}>"
+    if len(text) > MAX_VALUE_TEXT:
+        text = f"{text[: MAX_VALUE_TEXT - 30]}... ({len(text)} characters)"
+    return text
+
+
 def require(ok: bool, name: str, value: Any, allowed: str) -> None:
     if not ok:
-        raise ConfigError(f"{name}={value!r} is not allowed: {allowed}")
+        raise ConfigError(f"{name}={value_text(value)} is not allowed: {allowed}")
 
 
 def is_number(value: Any) -> bool:
@@ -90,6 +142,53 @@ def check_non_negative(name: str, value: Any) -> None:
 
 def check_finite(name: str, value: Any) -> None:
     require(is_number(value), name, value, "must be a finite number")
+
+
+def check_range(name: str, value: Any, least: float, most: float, why: str = "") -> None:
+    """A finite number in [least, most] (one of the plausible ranges above, named in ``why``)."""
+    require(
+        is_number(value) and least <= value <= most,
+        name,
+        value,
+        f"must be a number from {least:g} to {most:g}" + (f" ({why})" if why else ""),
+    )
+
+
+def check_magnitude(name: str, value: Any, most: float, why: str = "") -> None:
+    """A finite number in [-most, most]."""
+    check_range(name, value, -most, most, why)
+
+
+def check_length(name: str, value: Any, least: float = MIN_LENGTH_M) -> None:
+    """A length in metres in [least, MAX_LENGTH_M]."""
+    check_range(name, value, least, MAX_LENGTH_M, "metres")
+
+
+def check_speed(name: str, value: Any) -> None:
+    """A speed in m/s in (0, MAX_SPEED_MPS]."""
+    require(
+        is_number(value) and 0 < value <= MAX_SPEED_MPS,
+        name,
+        value,
+        f"must be a speed in m/s, > 0 and at most {MAX_SPEED_MPS:g}",
+    )
+
+
+def is_integer(value: Any) -> bool:
+    """An integer of Python or numpy (never a boolean: numpy's is no ``numbers.Integral``)."""
+    return isinstance(value, numbers.Integral) and not isinstance(value, bool)
+
+
+def check_seed(name: str, value: Any) -> int:
+    """A seed the generator tells apart from every other: an integer in [0, MAX_SEED]."""
+    require(
+        is_integer(value) and 0 <= value <= MAX_SEED,
+        name,
+        value,
+        f"must be an integer from 0 to {MAX_SEED} (2**63 - 1; the generator would draw larger "
+        "seeds' episodes from smaller ones)",
+    )
+    return int(value)
 
 
 def check_int(name: str, value: Any, least: int = 1, most: int | None = None) -> None:
@@ -232,21 +331,21 @@ class EnvConfig:
     futures (its centroid's offset, alive fraction, share about to leave D, spread; ours)."""
 
     def __post_init__(self) -> None:
-        check_positive("area_m", self.area_m)
+        check_length("area_m", self.area_m, MIN_AREA_M)
         check_int("num_agents", self.num_agents)
-        check_positive("step_s", self.step_s)
-        check_positive("max_speed_mps", self.max_speed_mps)
-        check_non_negative("min_separation_m", self.min_separation_m)
+        check_range("step_s", self.step_s, MIN_STEP_S, MAX_STEP_S, "seconds")
+        check_speed("max_speed_mps", self.max_speed_mps)
+        check_length("min_separation_m", self.min_separation_m, 0.0)
         check_choice("sonar", self.sonar, SONAR_MODELS)
-        check_positive("sonar_range_m", self.sonar_range_m)
+        check_length("sonar_range_m", self.sonar_range_m)
         require(
             is_number(self.beam_width_deg) and 0 < self.beam_width_deg <= 360,
             "beam_width_deg",
             self.beam_width_deg,
             "must be in (0, 360]",
         )
-        check_positive("sound_speed_mps", self.sound_speed_mps)
-        check_non_negative("position_noise_m", self.position_noise_m)
+        check_range("sound_speed_mps", self.sound_speed_mps, 1.0, MAX_SOUND_SPEED_MPS, "m/s")
+        check_length("position_noise_m", self.position_noise_m, 0.0)
         check_steps("max_steps", self.max_steps)
         check_choice("observation", self.observation, OBSERVATIONS)
         for name in (
@@ -257,7 +356,7 @@ class EnvConfig:
             "observe_start",
         ):
             check_bool(name, getattr(self, name))
-        check_non_negative("start_spread_m", self.start_spread_m)
+        check_length("start_spread_m", self.start_spread_m, 0.0)
         self._check_starts()
         self._check_spread()
 
@@ -383,9 +482,10 @@ class DriftConfig:
         check_choice("drift", self.drift, DRIFT_MODELS)
         self._check_speed_choices()
         if self.target_speed is not None:
-            check_positive("target_speed", self.target_speed)
+            check_speed("target_speed", self.target_speed)
         for name in ("tracks", "library", "field_path"):
             check_path(name, getattr(self, name))
+        self._check_track_sources()
         for name in ("field_u_var", "field_v_var", "field_angle_var"):
             value = getattr(self, name)
             require(
@@ -407,19 +507,34 @@ class DriftConfig:
             "drift=synthetic needs a target_speed in m/s",
         )
         check_steps("window_steps", self.window_steps)
-        check_positive("window_stride_s", self.window_stride_s)
-        check_positive("min_window_speed_mps", self.min_window_speed_mps)
-        for name in ("field_center_m", "wind_mps"):
-            object.__setattr__(self, name, check_pair(name, getattr(self, name)))
-        for name in (
-            "leeway_frac",
-            "diffusivity_m2ps",
-            "tide_major_frac",
-            "tide_minor_frac",
-            "ou_sigma_frac",
+        check_range("window_stride_s", self.window_stride_s, MIN_STEP_S, MAX_DURATION_S, "seconds")
+        check_speed("min_window_speed_mps", self.min_window_speed_mps)
+        for name, most, unit in (
+            ("field_center_m", MAX_OFFSET_M, "m"),
+            ("wind_mps", MAX_SPEED_MPS, "m/s"),
         ):
-            check_non_negative(name, getattr(self, name))
-        check_positive("ou_tau_s", self.ou_tau_s)
+            pair = check_pair(name, getattr(self, name))
+            for k, c in enumerate(pair):
+                check_magnitude(f"{name}[{k}]", c, most, unit)
+            object.__setattr__(self, name, pair)
+        for name in ("leeway_frac", "tide_major_frac", "tide_minor_frac", "ou_sigma_frac"):
+            check_range(name, getattr(self, name), 0.0, MAX_SPEED_FRACTION, "a fraction of a speed")
+        check_range("diffusivity_m2ps", self.diffusivity_m2ps, 0.0, MAX_DIFFUSIVITY_M2PS, "m^2/s")
+        check_range("ou_tau_s", self.ou_tau_s, MIN_STEP_S, MAX_DURATION_S, "seconds")
+
+    def _check_track_sources(self) -> None:
+        """Tracks and a track library are read by library drift only: refuse them under any
+        other drift, where they would be ignored without a word."""
+        if self.drift == "library":
+            return
+        for name, what in (("tracks", "a tracks CSV"), ("library", "a track library")):
+            require(
+                getattr(self, name) is None,
+                name,
+                getattr(self, name),
+                f"drift={self.drift} reads no {what}; only drift=library drifts along tracks "
+                f"(set drift=library, or leave {name} out)",
+            )
 
     def _check_speed_choices(self) -> None:
         choices = self.target_speed_choices
@@ -428,10 +543,10 @@ class DriftConfig:
         require(
             isinstance(choices, (list, tuple))
             and len(choices) >= 1
-            and all(is_number(c) and c > 0 for c in choices),
+            and all(is_number(c) and 0 < c <= MAX_SPEED_MPS for c in choices),
             "target_speed_choices",
             choices,
-            "must be a list of positive speeds in m/s, like [1, 2, 3]",
+            f"must be a list of speeds in m/s, > 0 and at most {MAX_SPEED_MPS:g}, like [1, 2, 3]",
         )
         require(
             self.drift == "library",
@@ -468,13 +583,13 @@ class MapConfig:
     """Acoustic-modem range: maps merge only between AUVs this close; None = always shared."""
 
     def __post_init__(self) -> None:
-        check_positive("cell_m", self.cell_m)
+        check_length("cell_m", self.cell_m)
         check_int("map_memory_steps", self.map_memory_steps, 1, 2**31 - 1)
         check_int("visual_cells", self.visual_cells, 1, 4096)
         check_choice("features", self.features, FEATURE_MODES)
         check_bool("preallocate", self.preallocate)
         if self.comm_range_m is not None:
-            check_positive("comm_range_m", self.comm_range_m)
+            check_length("comm_range_m", self.comm_range_m)
 
 
 @dataclass(frozen=True)
@@ -515,7 +630,7 @@ class RewardConfig:
             "step_penalty",
             "exit_penalty",
         ):
-            check_finite(name, getattr(self, name))
+            check_magnitude(name, getattr(self, name), MAX_REWARD)
         check_bool("shared_reward", self.shared_reward)
         check_choice("reward", self.reward, REWARDS)
         check_int("belief_samples", self.belief_samples, 1, 1 << 20)
@@ -837,8 +952,8 @@ class TrainConfig:
         check_int("hidden", self.hidden, 1, 4096)
         check_int("buffer_size", self.buffer_size, 1, 10**8)
         check_int("batch_size", self.batch_size, 1, self.buffer_size)
-        check_int("seed", self.seed, 0, 2**63 - 1)
-        check_int("eval_seed", self.eval_seed, 0, 2**63 - 1)
+        check_seed("seed", self.seed)
+        check_seed("eval_seed", self.eval_seed)
         check_int("learning_starts", self.learning_starts, 0)
         check_int("torch_threads", self.torch_threads, 1, 256)
         for name in ("actor_lr", "critic_lr", "reward_scale", "max_grad_norm"):

@@ -129,6 +129,9 @@ class SearchPlan:
 
 def fly_step(pos_m: np.ndarray, actions: np.ndarray, max_move_m: float, area_m: float):
     """One step of commanded moves [B, N, 2] from ``pos_m`` [B, N, 2], as the world does it."""
+    from matsmi.sim.world import tame_actions
+
+    actions = tame_actions(actions)
     norm = np.sqrt(np.einsum("bnk,bnk->bn", actions, actions))  # [B, N]
     move = actions * (max_move_m / np.maximum(norm, 1.0))[..., None]
     return np.minimum(np.maximum(pos_m + move, 0.0), area_m)

@@ -38,6 +38,7 @@ import numpy as np
 
 from matsmi.config import ScenarioConfig
 from matsmi.errors import DataError
+from matsmi.memory import check_fits
 from matsmi.sim import rng
 from matsmi.sim.statedict import load_arrays, save_arrays
 
@@ -104,6 +105,10 @@ def _check_window_bytes(tracks: TrackSet, step_s: float, length: int, stride: in
             f"drift windows ({total:.3g} for all tracks); a world builds at most "
             f"{MAX_WINDOW_BYTES:,}: use shorter tracks, a larger step_s or window_stride_s"
         )
+    # At the peak the windows are held three times: the list cut, np.stack's float64 copy and
+    # the float32 result (2.5 times the float64 total).
+    setting = "window_stride_s (a larger one), step_s (a larger one) or max_steps"
+    check_fits({"drift windows": (2.5 * total, setting)}, "cutting the drift windows")
 
 
 def _check_float32(windows: list, owners: list, tracks: TrackSet) -> None:

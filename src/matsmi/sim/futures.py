@@ -19,11 +19,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from matsmi.config import ScenarioConfig
+from matsmi.config import ScenarioConfig, check_int, check_steps
+from matsmi.memory import check_sample_bytes
 from matsmi.sim import rng
 
 PLANNING_EPISODE_OFFSET = 1 << 40
 """First episode id of planning samples; evaluation episode ids stay below it."""
+MAX_PLANNING_TRACKS = 1 << 30
+"""Most futures one planning sample holds (its size in bytes is checked too)."""
 
 _CHUNK = 4096  # drift models hold per-environment arrays: sample in chunks of this many
 
@@ -67,18 +70,22 @@ class FutureSampler:
     ) -> TargetFutures:
         """The tracks of episodes ``episode_ids`` [K] of ``seed``, ``num_steps`` steps long
         (default the scenario's ``max_steps``)."""
-        ids = np.asarray(episode_ids, dtype=np.int64).reshape(-1)
-        steps = self.config.env.max_steps if num_steps is None else int(num_steps)
+        seed = rng.check_seed("seed", seed)
+        ids = rng.check_episode_ids(np.asarray(episode_ids).reshape(-1))
+        steps = self.config.env.max_steps if num_steps is None else num_steps
+        check_steps("num_steps", steps)
+        check_sample_bytes(len(ids), steps)
         track = np.empty((len(ids), steps + 1, 2))
         for lo in range(0, len(ids), self.chunk):
             part = ids[lo : lo + self.chunk]
-            track[lo : lo + len(part)] = self._sample_chunk(int(seed), part, steps)
+            track[lo : lo + len(part)] = self._sample_chunk(seed, part, steps)
         return TargetFutures(episode_ids=ids, track_m=track)
 
     def planning_sample(self, seed: int, num_tracks: int, num_steps: int | None = None):
         """``num_tracks`` futures from the planning range of episode ids (disjoint from every
-        evaluation episode of ``seed``)."""
-        ids = PLANNING_EPISODE_OFFSET + np.arange(int(num_tracks), dtype=np.int64)
+        evaluation episode of ``seed``); ``num_tracks`` is a whole number >= 1."""
+        check_int("num_tracks", num_tracks, 1, MAX_PLANNING_TRACKS)
+        ids = PLANNING_EPISODE_OFFSET + np.arange(num_tracks, dtype=np.int64)
         return self.sample(seed, ids, num_steps)
 
     def _sample_chunk(self, seed: int, ids: np.ndarray, steps: int) -> np.ndarray:
@@ -102,5 +109,5 @@ def sample_target_futures(
     config: ScenarioConfig, seed: int, episode_ids: np.ndarray, num_steps: int | None = None
 ) -> TargetFutures:
     """One-off :meth:`FutureSampler.sample` (builds the drift model each call)."""
-    ids = np.asarray(episode_ids, dtype=np.int64).reshape(-1)
+    ids = rng.check_episode_ids(np.asarray(episode_ids).reshape(-1))
     return FutureSampler(config, chunk=max(1, min(len(ids), _CHUNK))).sample(seed, ids, num_steps)

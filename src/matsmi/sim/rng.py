@@ -18,6 +18,11 @@ import functools
 
 import numpy as np
 
+from matsmi.config import MAX_EPISODE_ID, MAX_SEED, check_seed
+from matsmi.errors import ConfigError
+
+__all__ = ["MAX_EPISODE_ID", "MAX_SEED", "check_episode_ids", "check_seed", "normal", "uniform"]
+
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 _MUL1 = np.uint64(0xBF58476D1CE4E5B9)
 _MUL2 = np.uint64(0x94D049BB133111EB)
@@ -29,6 +34,31 @@ _BITS_53 = np.uint64(11)
 EPISODE = 1  # target start, drift window, rotation, sonar phase: drawn once at reset
 NOISE = 2  # position-sensor noise, drawn every step
 DRIFT = 3  # drift noise (Ornstein-Uhlenbeck, random walk), drawn every step
+
+
+def check_episode_ids(
+    episode_ids, count: int | None = None, name: str = "episode_ids"
+) -> np.ndarray:
+    """``episode_ids`` as int64 [K] (``count`` of them when given), or a ConfigError.
+
+    An id is hashed as a uint64 and held as an int64 that grows by ``num_envs`` with every later
+    episode: ids must be whole and in [0, MAX_EPISODE_ID], never a float that would be cut
+    (1.9 is no id) or an integer that would wrap to negative (2**63).
+    """
+    try:
+        ids = np.asarray(episode_ids)
+    except (OverflowError, ValueError):
+        ids = np.asarray(episode_ids, dtype=object)
+    shape_ok = ids.ndim == 1 and (count is None or len(ids) == count)
+    whole = np.issubdtype(ids.dtype, np.integer)  # object arrays (huge ints) are not
+    if not (shape_ok and whole) or (ids.size and (ids.min() < 0 or ids.max() > MAX_EPISODE_ID)):
+        many = "" if count is None else f"{count} "
+        shown = np.array2string(ids, threshold=6) if ids.size else "[]"
+        raise ConfigError(
+            f"{name} must be {many}non-negative integers of at most {MAX_EPISODE_ID} (2**62), "
+            f"got {shown[:200]}"
+        )
+    return ids.astype(np.int64)
 
 
 def _mix(x: np.ndarray) -> np.ndarray:

@@ -39,7 +39,8 @@ from typing import Any
 import numpy as np
 
 from matsmi.config import ScenarioConfig
-from matsmi.errors import DataError
+from matsmi.errors import ConfigError, DataError
+from matsmi.memory import check_world_memory
 from matsmi.sim import rng, sonar
 from matsmi.sim.drift import make_drift
 from matsmi.sim.exploration import ExplorationMap
@@ -59,19 +60,44 @@ def speed_class_scenarios(config: ScenarioConfig) -> list[ScenarioConfig]:
     return [config.replace(target_speed_choices=None, target_speed=c) for c in choices]
 
 
+LARGE_ACTION = 1e150
+"""Action components beyond this would overflow when squared (1e150**2 = 1e300 is near the
+float64 limit): :func:`tame_actions` shortens such rows first."""
+
+
+def tame_actions(actions: np.ndarray) -> np.ndarray:
+    """``actions`` [B, N, 2] with every row holding a component beyond LARGE_ACTION divided by
+    its largest component: the same direction, length still past 1 (so still scaled back to
+    length 1), and a square that no longer overflows. Ordinary actions are returned as they
+    are, bit for bit."""
+    peak = np.abs(actions).max(axis=-1, keepdims=True)  # [B, N, 1]
+    if not np.count_nonzero(peak > LARGE_ACTION):
+        return actions
+    return np.where(peak > LARGE_ACTION, actions / np.maximum(peak, 1.0), actions)
+
+
+def scaled_moves(actions: np.ndarray, max_move_m: float) -> np.ndarray:
+    """Moves [B, N, 2] of tamed actions: ``action * max_move_m``, an action longer than 1 scaled
+    back to length 1 (docs/design.md, "The world")."""
+    square = actions * actions
+    norm = np.sqrt(square[..., 0] + square[..., 1])  # [B, N]
+    return actions * (max_move_m / np.maximum(norm, 1.0))[..., None]
+
+
 class World:
     """``num_envs`` searches of one scenario, stepped together."""
 
     def __init__(self, config: ScenarioConfig, num_envs: int, seed: int = 0) -> None:
         if not isinstance(num_envs, int) or isinstance(num_envs, bool) or num_envs < 1:
             raise ValueError(f"num_envs={num_envs!r} is not allowed: must be an integer >= 1")
+        check_world_memory(config, num_envs)  # before the first big array
         self.config = config
         e = config.env
         self.num_envs = num_envs
         self.num_agents = e.num_agents
         self.area_m = e.area_m
         self.max_steps = e.max_steps
-        self.seed = int(seed)
+        self.seed = rng.check_seed("seed", seed)
         self._max_move_m = e.max_speed_mps * e.step_s
         self._sep2 = e.min_separation_m**2
         self._range2 = e.sonar_range_m**2
@@ -138,7 +164,7 @@ class World:
         """Start episode ``episode_ids[b]`` (default b) in environment b; later episodes of b
         follow at strides of ``num_envs``. Returns observations [B, N, obs_dim]."""
         if seed is not None:
-            self.seed = int(seed)
+            self.seed = rng.check_seed("seed", seed)
             self.drift.seed = self.seed
         if episode_ids is None:
             self.next_episode_id = np.arange(self.num_envs, dtype=np.int64)
@@ -169,10 +195,8 @@ class World:
 
     @staticmethod
     def _check_ids(episode_ids: np.ndarray, count: int) -> np.ndarray:
-        ids = np.asarray(episode_ids)
-        if ids.shape != (count,) or not np.issubdtype(ids.dtype, np.integer) or (ids < 0).any():
-            raise ValueError(f"episode_ids must be {count} non-negative integers, got {ids!r}")
-        return ids.astype(np.int64)
+        """Whole ids the generator tells apart (:func:`matsmi.sim.rng.check_episode_ids`)."""
+        return rng.check_episode_ids(episode_ids, count)
 
     def _start_episodes(self, env: np.ndarray) -> None:
         """Begin the next episode in environments ``env`` ([K] indices)."""
@@ -296,9 +320,7 @@ class World:
         old_target = self.target_m
         self.target_m = self.drift.step(t_next, old_target, self.episode_id)  # [B, 2]
 
-        square = actions * actions
-        norm = np.sqrt(square[..., 0] + square[..., 1])  # [B, N]
-        move = actions * (self._max_move_m / np.maximum(norm, 1.0))[..., None]  # [B, N, 2]
+        move = scaled_moves(actions, self._max_move_m)  # [B, N, 2]
         if e.auv_in_current:
             move = move + self._current_at_auvs(old_target, t_next) * e.step_s
         proposed = self.pos_m + move
@@ -381,7 +403,7 @@ class World:
             raise ValueError(f"actions must have shape {expected}, got {actions.shape}")
         if np.count_nonzero(np.isfinite(actions)) != actions.size:  # cheaper than .all()
             raise ValueError("actions contain NaN or infinite values")
-        return actions
+        return tame_actions(actions)
 
     def _cancel_collisions(self, proposed_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Cancel the moves that would bring two AUVs closer than min_separation_m.
@@ -476,18 +498,35 @@ class World:
             raise DataError("world state and this world disagree on having a belief sample")
         for name in self._state_names():  # check before anything changes
             array_like(state, name, getattr(self, name))
+        seed = self._check_counters(state)
         self.drift.load_state_dict(state.get("drift"))
         if self.map is not None:
             self.map.load_state_dict(state["map"])
         if self.belief is not None:
             self.belief.load_state_dict(state["belief"])
         load_arrays(self, state, self._state_names())
-        self.seed = int(state["seed"])
+        self.seed = seed
         self.drift.seed = self.seed
         if self._noise is not None:
             self._noise.refill(self.seed, self._envs, self.episode_id, self.t)
         features = state.get("start_features")
         self._start_features = None if features is None else np.asarray(features).copy()
+
+    def _check_counters(self, state: dict[str, Any]) -> int:
+        """The state's seed, after checking it, the episode ids and the steps are counters this
+        world can run on (an edited checkpoint is refused, not wrapped or cut)."""
+        try:
+            seed = rng.check_seed("seed", state.get("seed"))
+            for name in ("episode_id", "next_episode_id"):
+                rng.check_episode_ids(state[name], self.num_envs, name)
+        except ConfigError as exc:
+            raise DataError(f"world state is damaged: {exc}") from None
+        t = np.asarray(state["t"])
+        if not np.issubdtype(t.dtype, np.integer) or t.min() < 0 or t.max() > self.max_steps:
+            raise DataError(
+                f"world state is damaged: t must hold steps from 0 to max_steps={self.max_steps}"
+            )
+        return seed
 
     def memory_bytes(self) -> int:
         """Bytes held in this world's arrays (state, drift windows, exploration map)."""
