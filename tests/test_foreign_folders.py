@@ -193,3 +193,15 @@ def test_a_library_output_that_cannot_be_written_is_refused_before_reading(tmp_p
         done = run("data", "build-library", str(source), "-o", str(output), check=False)
         assert done.returncode == 2 and message in done.stderr
     assert os.listdir(tmp_path) == ["a-file"]
+
+
+def test_plan_never_replaces_a_file_that_is_not_a_plan(tmp_path):
+    mine = tmp_path / "plan.json"
+    mine.write_text('{"my": "notes"}')
+    done = run("plan", *TINY, "--samples", "50", "--out", str(mine), check=False)
+    assert done.returncode == 2
+    assert done.stderr.strip() == (
+        f"error: --out {str(mine)!r} exists and is not a matsmi search plan: matsmi replaces "
+        "only files it wrote; choose another --out or remove it"
+    )
+    assert mine.read_text() == '{"my": "notes"}'

@@ -380,11 +380,12 @@ def plan_cmd(
 
     from matsmi.planning.cache import cached_plan
     from matsmi.planning.optimize import OptimizerSettings
-    from matsmi.planning.plan_file import save_plan
+    from matsmi.planning.plan_file import FORMAT, save_plan
 
     if out.suffix != ".json":
         raise ConfigError(f"--out {str(out)!r} is not allowed: the plan file must end in .json")
     check_output_file(out, "--out")
+    _check_not_a_users_file(out, "--out", FORMAT, "a matsmi search plan")
     config = resolve(scenario, sets, target_speed, tracks)
     settings = OptimizerSettings(rounds=rounds)
     total = settings.ascents * settings.rounds * config.env.num_agents
@@ -400,6 +401,19 @@ def plan_cmd(
         f"{p['optimisation_pod']:.1%} on the {samples} it was optimised on; wrote {out}"
         + (f" (planned before: {cached})" if hit else "")
     )
+
+
+def _check_not_a_users_file(path: Path, what: str, fmt: str, kind: str) -> None:
+    """Refuse an existing ``path`` that is not a file of matsmi's format ``fmt``: matsmi
+    replaces only files it wrote."""
+    if not path.exists():
+        return
+    head = read_json_head(path)
+    if not (isinstance(head, dict) and head.get("format") == fmt):
+        raise ConfigError(
+            f"{what} {str(path)!r} exists and is not {kind}: matsmi replaces only files it "
+            f"wrote; choose another {what} or remove it"
+        )
 
 
 @app.command("render")
