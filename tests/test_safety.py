@@ -235,7 +235,7 @@ def test_render_starts_the_requested_episode_directly(tmp_path):
     [
         ("wind_mps='12'", "wind_mps='12' is not allowed: must be two finite numbers"),
         ("wind_mps=abc", "wind_mps='abc' is not allowed: must be two finite numbers"),
-        ("min_separation_m=true", "min_separation_m=True is not allowed: must be a finite number"),
+        ("min_separation_m=true", "min_separation_m=True is not allowed: must be a number from 0"),
         ("observe_step_fraction=1", "observe_step_fraction=1 is not allowed: true/false"),
         (
             "start_positions_m=5",
@@ -252,7 +252,7 @@ def test_render_starts_the_requested_episode_directly(tmp_path):
             "max_steps=100000000 is not allowed: at most 100000 steps: every drift window would "
             "hold 100000001 positions, 800 MB per window",
         ),
-        ("area_m=" + "9" * 400, "is not allowed: must be a finite number > 0"),
+        ("area_m=" + "9" * 400, "is not allowed: must be a number from 1 to 1e+07"),
         ("name=[1]", "name=[1] is not allowed: must be a short text"),
     ],
 )
@@ -263,7 +263,7 @@ def test_set_values_that_are_refused(text, message):
 
 
 def test_numbers_are_the_numbers_a_user_means():
-    assert override("sonar_range_m=1e9").env.sonar_range_m == 1e9
+    assert override("sonar_range_m=1e6").env.sonar_range_m == 1e6
     assert override("max_steps=1e3").env.max_steps == 1000  # a whole float where an int is
     assert override("wind_mps=[3, -2E1]").drift.wind_mps == (3.0, -20.0)
     train = make_train_config(**dict([parse_override("actor_lr=1e3")]))

@@ -741,7 +741,7 @@ def _apply(base: ScenarioConfig, overrides: dict[str, Any]) -> ScenarioConfig:
         section, _, field_name = key.rpartition(".") if isinstance(key, str) else ("", "", key)
         if field_name not in FIELD_SECTION or (section and FIELD_SECTION[field_name] != section):
             raise ConfigError(
-                f"unknown config key {key!r}; known keys: {', '.join(sorted(FIELD_SECTION))}"
+                f"unknown config key {value_text(key)}; known keys: {', '.join(sorted(FIELD_SECTION))}"
             )
         section = FIELD_SECTION[field_name]
         per_section[section][field_name] = _coerce(section, field_name, value)
@@ -762,7 +762,7 @@ def _flatten(doc: dict[str, Any], where: str) -> dict[str, Any]:
     def put(key: Any, field_name: Any, value: Any) -> None:
         if field_name in given:
             raise ConfigError(
-                f"{where}: {field_name!r} is given twice ({given[field_name]} and {key}): "
+                f"{where}: {value_text(field_name)} is given twice ({given[field_name]} and {key}): "
                 "give each field once"
             )
         given[field_name] = str(key)
@@ -826,8 +826,8 @@ def parse_override(text: str) -> tuple[str, Any]:
     """``key=value`` from the command line; the value is read as YAML (``3``, ``null``, ``[1,2]``)."""
     key, sep, raw = text.partition("=")
     if not sep or not key.strip():
-        raise ConfigError(f"override {text!r} must look like key=value (for example sonar=disk)")
-    return key.strip(), parse_yaml(raw, f"override {text!r}: value")
+        raise ConfigError(f"override {value_text(text)} must look like key=value (for example sonar=disk)")
+    return key.strip(), parse_yaml(raw, f"override {value_text(text)}: value")
 
 
 ALGOS = ("matsmi", "maddpg")
@@ -1024,7 +1024,7 @@ def make_train_config(**values: Any) -> TrainConfig:
     unknown = sorted(set(values) - known)
     if unknown:
         raise ConfigError(
-            f"unknown training key {unknown[0]!r}; known keys: {', '.join(sorted(known))}"
+            f"unknown training key {value_text(unknown[0])}; known keys: {', '.join(sorted(known))}"
         )
     hints = get_type_hints(TrainConfig)
     return TrainConfig(**{k: coerce(hints[k], v) for k, v in values.items()})

@@ -116,17 +116,77 @@ Loader.add_implicit_resolver(
 )
 
 
+MAX_YAML_BYTES = 10_000_000
+"""Largest YAML text matsmi reads (its scenario, grid and run files are a few kB)."""
+MAX_YAML_NODES = 1_000_000
+"""Most values (scalars, lists, mappings) a YAML document may expand to, every alias counted
+as the copy of what it names: a "billion laughs" of nine levels of anchors is under 1 kB of
+text and 10**9 values once expanded."""
+
+
+def _short(value: Any, most: int = 200) -> str:
+    """``repr(value)`` cut to ``most`` characters, for messages."""
+    text = repr(value)
+    return text if len(text) <= most else f"{text[: most - 30]}... ({len(text)} characters)"
+
+
+def _children(node: yaml.Node) -> list[yaml.Node]:
+    if isinstance(node, yaml.SequenceNode):
+        return list(node.value)
+    if isinstance(node, yaml.MappingNode):
+        return [part for pair in node.value for part in pair]
+    return []
+
+
+def _check_expansion(root: yaml.Node, where: str) -> None:
+    """Refuse a composed document that expands to more than MAX_YAML_NODES values, or whose
+    alias names a node that holds it (a cycle). Composing shares aliased nodes, so this walk
+    visits each node once (no recursion: depth is bounded by the composer)."""
+    sizes: dict[int, int] = {}
+    on_path = {id(root)}
+    stack = [(root, iter(_children(root)))]
+    while stack:
+        node, pending = stack[-1]
+        for child in pending:
+            if id(child) in sizes:
+                continue
+            if id(child) in on_path:
+                raise ConfigError(f"{where}: an alias refers to a value that holds it (a cycle)")
+            on_path.add(id(child))
+            stack.append((child, iter(_children(child))))
+            break
+        else:
+            stack.pop()
+            on_path.discard(id(node))
+            size = 1 + sum(sizes[id(c)] for c in _children(node))
+            if size > MAX_YAML_NODES:
+                raise ConfigError(
+                    f"{where}: expands to more than {MAX_YAML_NODES:,} values (anchors and "
+                    "aliases repeat what they name): write the values out, far fewer of them"
+                )
+            sizes[id(node)] = size
+
+
 def parse_yaml(data: str | bytes, where: str) -> Any:
-    """The plain data in one YAML document; ``where`` names it in every error message."""
+    """The plain data in one YAML document; ``where`` names it in every error message.
+
+    The text is at most MAX_YAML_BYTES and its expansion at most MAX_YAML_NODES values
+    (checked on the composed document, before any value is built)."""
+    if len(data) > MAX_YAML_BYTES:
+        raise ConfigError(f"{where}: {len(data):,} bytes of YAML, more than {MAX_YAML_BYTES:,}")
     try:
         loader = Loader(data)  # derives from SafeLoader: plain data only, never objects
         try:
-            return loader.get_single_data()
+            node = loader.get_single_node()
+            if node is None:
+                return None
+            _check_expansion(node, where)
+            return loader.construct_document(node)
         finally:
             loader.dispose()
     except _DuplicateKey as exc:
         raise ConfigError(
-            f"{where}: key {exc.key!r} is given twice (lines {exc.first_line} and "
+            f"{where}: key {_short(exc.key)} is given twice (lines {exc.first_line} and "
             f"{exc.again_line}): give each key once"
         ) from None
     except yaml.reader.ReaderError as exc:
@@ -134,7 +194,7 @@ def parse_yaml(data: str | bytes, where: str) -> Any:
             f"{where}: not a YAML text file (it must be UTF-8 or UTF-16 text): {exc}"
         ) from None
     except yaml.YAMLError as exc:
-        raise ConfigError(f"{where}: not valid YAML: {exc}") from None
+        raise ConfigError(f"{where}: not valid YAML: {' '.join(str(exc).split())}") from None
     except RecursionError:
         raise ConfigError(f"{where}: not valid YAML: nested too deeply") from None
 
