@@ -512,3 +512,154 @@ def test_an_unusable_site_folder_is_refused_before_any_work(tmp_path, evaluated)
         write_report([evaluated["spiral"]], a_file / "site")
     with pytest.raises(ConfigError, match="is the directory being reported"):
         write_report([evaluated["spiral"]], evaluated["spiral"])
+
+
+# ------------------------------------------------------------ plan files and hostile text
+@pytest.fixture(scope="module")
+def plan_path(tmp_path_factory) -> Path:
+    """A small search plan of the tiny scenario (as tests/test_plan.py makes one)."""
+    from matsmi.planning.cache import plan_scenario
+    from matsmi.planning.optimize import OptimizerSettings
+    from matsmi.planning.plan_file import save_plan
+
+    made = plan_scenario(
+        load_scenario("tiny"),
+        samples=200,
+        seed=0,
+        settings=OptimizerSettings(rounds=1, patrol_insets_m=(1500.0,)),
+    )
+    return save_plan(made, tmp_path_factory.mktemp("plan") / "base_plan.json")
+
+
+@pytest.fixture(scope="module")
+def plan_evaluated(plan_path, tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("plan-eval") / "plan"
+    invoke(
+        "evaluate", "--policy", str(plan_path), "--scenario", "tiny", "--episodes",
+        str(EPISODES), "--seed", "0", "--out", str(out),
+    )  # fmt: skip
+    return out
+
+
+def test_an_evaluated_plan_file_is_reported_and_replayed(plan_evaluated, plan_path, tmp_path):
+    """Every evaluate output is reportable: a plan file's result names the file and its
+    sha256, and the report flies that plan again (it used to refuse the policy name)."""
+    import hashlib
+
+    result = json.loads((plan_evaluated / "results.json").read_text())["results"][0]
+    assert result["policy"] == "plan base_plan.json"
+    assert result["plan_file"] == str(plan_path.resolve())
+    assert result["plan_sha256"] == hashlib.sha256(plan_path.read_bytes()).hexdigest()
+    paths = write_report([plan_evaluated], tmp_path / "site")
+    replay = json.loads(paths[1].read_text())["replay"]["1"]
+    assert replay["methods"] == ["plan base_plan.json"]
+    csv_rows = list(csv.DictReader((plan_evaluated / "episodes.csv").open()))
+    for k in replay["episode_ids"]:  # the plan is flown open-loop: the evaluated episode again
+        ep = replay["episodes"]["plan base_plan.json"][str(k)]
+        assert ep["matches_evaluation"] is True and ep["outcome"] == csv_rows[k]["outcome"]
+
+
+def test_a_plan_file_changed_or_gone_since_its_evaluation(plan_evaluated, plan_path, tmp_path):
+    moved = tmp_path / "plan"
+    shutil.copytree(plan_evaluated, moved)
+    doc = json.loads((moved / "results.json").read_text())
+    changed = tmp_path / "changed.json"
+    changed.write_text(plan_path.read_text() + "\n")
+    doc["results"][0]["plan_file"] = str(changed)
+    (moved / "results.json").write_text(json.dumps(doc))
+    with pytest.raises(DataError, match=r"changed\.json' is not the file evaluated \(its sha256"):
+        write_report([moved], tmp_path / "site")
+    doc["results"][0]["plan_file"] = str(tmp_path / "gone.json")
+    (moved / "results.json").write_text(json.dumps(doc))
+    data = json.loads(write_report([moved], tmp_path / "site")[1].read_text())
+    assert data["replay"]["1"]["methods"] == []
+    assert "gone.json is missing" in data["replay"]["1"]["notes"]["plan base_plan.json"]
+
+
+HOSTILE = (
+    '<a href="https://evil.example">x</a>',
+    "<b>bold</b>",
+    '<span style="color:red;font-size:80px">big</span>',
+)
+
+
+def _rename_policy(folder: Path, old: str, new: str) -> None:
+    """A hand-edited evaluate output: policy ``old`` renamed ``new`` in both its files."""
+    doc = json.loads((folder / "results.json").read_text())
+    for result in doc["results"]:
+        if result["policy"] == old:
+            result["policy"] = new
+    (folder / "results.json").write_text(json.dumps(doc))
+    with (folder / "episodes.csv").open(newline="") as fh:
+        rows = list(csv.reader(fh))
+    for row in rows[1:]:
+        row[0] = new if row[0] == old else row[0]
+    with (folder / "episodes.csv").open("w", newline="") as fh:
+        csv.writer(fh, lineterminator="\n").writerows(rows)
+
+
+def markup_in_plots(browser) -> list[str]:
+    """Elements that markup in a label would make in the plots' SVG: links, bold or styled
+    text (Plotly turns <a>, <b> and <span style> into <a> and styled <tspan>)."""
+    return browser.execute_script(
+        "return Array.from(document.querySelectorAll("
+        "'svg a, svg b, svg span, svg tspan[style]'))"
+        ".map((e) => e.outerHTML.slice(0, 200));"
+    )
+
+
+def plot_texts(browser) -> str:
+    return browser.execute_script(
+        "return Array.from(document.querySelectorAll('svg text')).map((t) => t.textContent)"
+        ".join('\\n');"
+    )
+
+
+def test_hostile_labels_reach_the_page_as_plain_text(
+    browser, evaluated, plan_evaluated, half_grid, tmp_path
+):
+    """Policy names in results.json and a run's config.yaml are shown literally: no link, no
+    bold or styled text in any plot, no console error."""
+    plan_dir, spiral_dir = tmp_path / "plan", tmp_path / "spiral"
+    shutil.copytree(plan_evaluated, plan_dir)
+    shutil.copytree(evaluated["spiral"], spiral_dir)
+    _rename_policy(plan_dir, "plan base_plan.json", HOSTILE[0])
+    _rename_policy(spiral_dir, "spiral", HOSTILE[1])
+    write_report([plan_dir, spiral_dir], tmp_path / "site")
+    open_page(browser, tmp_path / "site")
+    assert markup_in_plots(browser) == []
+    texts = plot_texts(browser)
+    assert HOSTILE[0] in texts and HOSTILE[1] in texts  # legend and replay title, as written
+    cells = [r.find_elements("tag name", "td")[0].text for r in browser.find_elements(
+        "css selector", "#report-table tbody tr")]  # fmt: skip
+    assert cells == list(HOSTILE[:2])
+    assert HOSTILE[1] in browser.find_element("id", "replay-missing").text
+    options = browser.find_elements("css selector", "#replay-method-a option")
+    assert [o.text for o in options] == [HOSTILE[0]]
+    assert browser.find_elements("css selector", "a[href^='https://evil']") == []
+    shoot(browser, tmp_path / "hostile-evaluate.png")
+    assert severe(browser) == []
+
+    grid = tmp_path / "grid"
+    shutil.copytree(half_grid, grid)
+    run_config = grid / "trials" / "matsmi-1mps-seed0" / "run" / "config.yaml"
+    saved = yaml.safe_load(run_config.read_text())
+    saved["scenario"]["drift"]["target_speed"] = HOSTILE[2]
+    run_config.write_text(yaml.safe_dump(saved))
+    write_report([grid], tmp_path / "grid-site")
+    open_page(browser, tmp_path / "grid-site")
+    assert markup_in_plots(browser) == []
+    assert f"MATSMI {HOSTILE[2]} m/s (1 seed)" in plot_texts(browser)
+    shoot(browser, tmp_path / "hostile-grid.png")
+    assert severe(browser) == []
+
+
+def test_the_plain_text_check_finds_markup(browser, site):
+    """The check above can fail: markup handed to Plotly unescaped is found."""
+    open_page(browser, site)
+    browser.execute_script(
+        "const d = document.getElementById('detection-1');"
+        "Plotly.relayout(d, {'title.text': arguments[0]});",
+        "".join(HOSTILE),
+    )
+    assert len(markup_in_plots(browser)) == 3

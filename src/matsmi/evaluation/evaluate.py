@@ -140,11 +140,33 @@ def evaluate(
             "matsmi_version": __version__,
         }
     )
-    if policy_kind(spec) == "run":
-        summary["run_dir"] = str(spec)
+    summary.update(policy_source(spec))
     return Evaluation(
         summary["policy"], records, summary, detection_curve(records, config.env.max_steps)
     )
+
+
+def policy_source(spec: str) -> dict[str, str]:
+    """Where a policy read from a file came from, for a results file to name it again.
+
+    A trained run gives ``run_dir`` (its absolute path) and ``run_sha256`` (the digest of the
+    ``policy.pt`` evaluated); a plan file gives ``plan_file`` and ``plan_sha256``. With them
+    ``matsmi report`` rebuilds the very policy evaluated, from any directory, and refuses a
+    file of that name whose contents changed. A named policy (planner, oracle, pretrained)
+    needs neither: ``{}``.
+    """
+    import hashlib
+
+    kind = policy_kind(spec)
+    if kind == "run":
+        path_key, digest_key, contents = "run_dir", "run_sha256", Path(spec) / "policy.pt"
+    elif kind == "plan":
+        path_key, digest_key, contents = "plan_file", "plan_sha256", Path(spec)
+    else:
+        return {}
+    with contents.open("rb") as fh:
+        digest = hashlib.file_digest(fh, "sha256").hexdigest()
+    return {path_key: str(Path(spec).resolve()), digest_key: digest}
 
 
 def reference_curves(config: ScenarioConfig) -> dict[str, np.ndarray]:

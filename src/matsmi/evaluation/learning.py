@@ -25,8 +25,8 @@ def read_run(run_dir: Path) -> tuple[str, dict[str, np.ndarray]]:
     """(label, columns) of a run's metrics.csv; the label is algo and target speed.
 
     A directory that is not a run, a run with no finished episode yet, or a damaged
-    ``metrics.csv`` is a ConfigError naming it (a torn last row of a killed run is skipped: a
-    resume cuts it too).
+    ``metrics.csv`` (a cell that is not a number, or NaN or infinite: named by its line) is a
+    ConfigError naming it (a torn last row of a killed run is skipped: a resume cuts it too).
     """
     import csv
 
@@ -49,19 +49,33 @@ def read_run(run_dir: Path) -> tuple[str, dict[str, np.ndarray]]:
     keys = ("episode", "success", "search_time", "return")
     try:
         rows = list(csv.DictReader(lines))
-        columns = {k: np.array([float(r[k]) for r in rows], dtype=np.float64) for k in keys}
         if rows and rows[0].get("env_steps") is not None:  # runs made before it had no column
-            columns["env_steps"] = np.array([float(r["env_steps"]) for r in rows])
+            keys += ("env_steps",)
+        columns = {k: np.array([float(r[k]) for r in rows], dtype=np.float64) for k in keys}
     except (csv.Error, KeyError, TypeError, ValueError) as exc:
         raise ConfigError(
             f"{str(path)!r} is damaged ({type(exc).__name__}: {exc}): it needs the columns "
             f"{', '.join(keys)} with one number per row"
         ) from None
+    _refuse_non_finite(columns, rows, path)
     if not rows:
         raise ConfigError(
             f"run {str(run_dir)!r} has no finished episode yet (metrics.csv is empty)"
         )
     return label, columns
+
+
+def _refuse_non_finite(columns: dict[str, np.ndarray], rows: list[dict], path: Path) -> None:
+    """A ``nan`` or ``inf`` cell would turn every rolling mean after it into NaN: a curve
+    silently cut from that episode on. Refused with its line (the header is line 1)."""
+    bad = {k: np.flatnonzero(~np.isfinite(v)) for k, v in columns.items()}
+    first = min(((int(b[0]), k) for k, b in bad.items() if b.size), default=None)
+    if first is not None:
+        row, key = first
+        raise ConfigError(
+            f"{str(path)!r} line {row + 2}: {key} is {rows[row][key]!r}, not a finite number: "
+            "the file is damaged (matsmi writes finite numbers only); fix or remove that row"
+        )
 
 
 def episodes_to_fraction(

@@ -23,7 +23,8 @@ from typing import Any
 import numpy as np
 from scipy import stats as sps
 
-from matsmi.config import ALGO_LABELS
+from matsmi.config import ALGO_LABELS, is_number
+from matsmi.errors import DataError
 from matsmi.evaluation.paper import paper_rows
 from matsmi.evaluation.stats import paired_difference
 from matsmi.files import atomic_write_text
@@ -42,21 +43,46 @@ METRICS = (
 )
 
 
+def _number(result: dict[str, Any], key: str, index: int | None = None) -> float:
+    """A summary number of a trial. Only a damaged ``result.json`` holds a non-finite one (or
+    no number at all); it is refused by trial and key, never printed as "nan"."""
+    value = result["summary"][key] if index is None else result["summary"][key][index]
+    if not is_number(value):
+        name = key if index is None else f"{key}[{index}]"
+        raise DataError(
+            f"trial {result['id']}: its summary's {name} is {value!r}, not a finite number: "
+            "remove its result.json and run `matsmi reproduce` again"
+        )
+    return float(value)
+
+
 def _metrics(result: dict[str, Any]) -> dict[str, float | None]:
-    s = result["summary"]
     values = {
-        "assr": s["assr"],
-        "assr_ci95_lo": s["assr_ci95"][0],
-        "assr_ci95_hi": s["assr_ci95"][1],
-        "ast": s["ast"],
-        "ast_ci95_lo": s["ast_ci95"][0],
-        "ast_ci95_hi": s["ast_ci95"][1],
-        "ast_success_only": s["ast_success_only"],
-        "failures_left_area": s["failures_left_area"],
+        "assr": _number(result, "assr"),
+        "assr_ci95_lo": _number(result, "assr_ci95", 0),
+        "assr_ci95_hi": _number(result, "assr_ci95", 1),
+        "ast": _number(result, "ast"),
+        "ast_ci95_lo": _number(result, "ast_ci95", 0),
+        "ast_ci95_hi": _number(result, "ast_ci95", 1),
+        "ast_success_only": None
+        if result["summary"]["ast_success_only"] is None
+        else _number(result, "ast_success_only"),
+        "failures_left_area": _number(result, "failures_left_area"),
     }
     if result["kind"] == "learned":
-        values["episodes_to_95pct_assr"] = result["episodes_to_95pct_assr"]
+        values["episodes_to_95pct_assr"] = _episodes_to_95(result)
     return values
+
+
+def _episodes_to_95(result: dict[str, Any]) -> int | None:
+    """A learned trial's convergence episode, None for never; refused when not a count."""
+    value = result["episodes_to_95pct_assr"]
+    if value is not None and not (is_number(value) and value == int(value) and value >= 1):
+        raise DataError(
+            f"trial {result['id']}: episodes_to_95pct_assr is {value!r}, not an episode count "
+            "or null: remove its result.json and run `matsmi reproduce` again"
+        )
+    return None if value is None else int(value)
 
 
 def results_csv(results: Sequence[dict[str, Any]]) -> str:
@@ -101,10 +127,10 @@ def mean_interval(values: Sequence[float]) -> tuple[float, float, float]:
 
 def _cell(results: list[dict[str, Any]], key: str, scale: float, digits: int) -> str:
     if len(results) == 1:
-        s = results[0]["summary"]
-        mean, lo, hi = s[key], *s[f"{key}_ci95"]
+        r = results[0]
+        mean, lo, hi = (_number(r, key), _number(r, f"{key}_ci95", 0), _number(r, f"{key}_ci95", 1))
     else:
-        mean, lo, hi = mean_interval([r["summary"][key] for r in results])
+        mean, lo, hi = mean_interval([_number(r, key) for r in results])
         top = 1.0 if key == "assr" else results[0]["summary"]["max_steps"]
         lo, hi = max(lo, 0.0), min(hi, top)  # a t-interval over few seeds can overshoot
     return f"{scale * mean:.{digits}f} [{scale * lo:.{digits}f}, {scale * hi:.{digits}f}]"
@@ -169,7 +195,7 @@ def _convergence(grid: GridConfig, by: dict) -> list[str]:
             runs = sorted(by.get((algo, v), []), key=lambda r: r["seed"])
             if not runs:
                 continue
-            hits = [r["episodes_to_95pct_assr"] for r in runs]
+            hits = [_episodes_to_95(r) for r in runs]
             per = ", ".join(
                 f"seed {r['seed']}: {h if h is not None else 'never'}"
                 for r, h in zip(runs, hits, strict=True)

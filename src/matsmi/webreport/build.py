@@ -41,13 +41,13 @@ def site_dir(site: Path) -> OutputDir:
 def check_site(site: Path, dirs: list[Path]) -> None:
     """Refuse an output folder that is a file, lies inside a file, cannot be written, holds
     files matsmi did not write, or is one of the reported directories; before any work."""
-    site_dir(site).check(whole=True)
     for d in dirs:
         if d.exists() and site.resolve() == d.resolve():
             raise ConfigError(
                 f"--out {str(site)!r} is the directory being reported: give the site a folder "
                 f"of its own (e.g. {str(d / 'report')!r})"
             )
+    site_dir(site).check(whole=True)
 
 
 def _cell(data: MethodData, max_steps: int, paper: tuple[str, str] | None) -> dict[str, Any]:
@@ -236,6 +236,13 @@ def _asset(name: str) -> str:
     return (resources.files("matsmi.webreport") / "assets" / name).read_text(encoding="utf-8")
 
 
+def report_json(report: dict[str, Any]) -> str:
+    """The report's JSON text. Never NaN or Infinity (not JSON: a browser's JSON.parse fails
+    and the page stays blank): the readers refuse non-finite input, and ``allow_nan=False``
+    makes a non-finite number that slipped through a ValueError here, not a blank page."""
+    return json.dumps(report, separators=(",", ":"), allow_nan=False)
+
+
 def page_html(report: dict[str, Any]) -> str:
     """index.html: the page's script, style and data inline; Plotly beside it."""
     title = f"matsmi report: {report['source']['kind']} {report['source']['name']}"
@@ -244,7 +251,7 @@ def page_html(report: dict[str, Any]) -> str:
         "STYLE": _asset("report.css"),
         "SCRIPT": _asset("report.js"),
         # "<" escaped: the JSON can never close its <script> element
-        "DATA": json.dumps(report, separators=(",", ":")).replace("<", "\\u003c"),
+        "DATA": report_json(report).replace("<", "\\u003c"),
     }
     return re.sub(
         r"%%(TITLE|STYLE|SCRIPT|DATA)%%", lambda m: parts[m.group(1)], _asset("index.html")
@@ -258,7 +265,7 @@ def write_site(report: dict[str, Any], site: Path) -> list[Path]:
 
     with site_dir(site).replace() as staging:
         atomic_write_text(staging / "plotly.min.js", get_plotlyjs())
-        atomic_write_text(staging / "report.json", json.dumps(report, separators=(",", ":")))
+        atomic_write_text(staging / "report.json", report_json(report))
         atomic_write_text(staging / "index.html", page_html(report))
     return [Path(site) / name for name in SITE_FILES]
 

@@ -10,21 +10,33 @@ directories make one report when they share a scenario and episode set (one targ
 each, or several policies at one speed).
 
 Every refusal names the file or the trial that is missing; nothing is ever written here.
+
+Every number read here is finite: JSON has no NaN or Infinity (Python's reader takes them
+anyway), so a file holding one, or a ``nan`` cell in ``results.csv``, is refused with the file
+and key, and the page's JSON can never be invalid. The only missing values are the documented
+nulls (``ast_success_only`` when nothing was found, a paper value the paper has none of).
+
+An evaluate result of a trained run names it by absolute path (``run_dir``) and by the
+sha256 of the ``policy.pt`` evaluated (``run_sha256``); a plan file's, by ``plan_file`` and
+``plan_sha256``. A relative path (older files) is taken relative to the evaluate directory; a
+run or plan whose file is not the one evaluated is refused, and one that is gone is reported
+without its replay (and, for a run, its learning curves).
 """
 
 from __future__ import annotations
 
 import csv
+import hashlib
 import json
+import math
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from matsmi import __version__
-from matsmi.config import ALGO_LABELS, ScenarioConfig, load_scenario, speed_text
+from matsmi.config import ALGO_LABELS, ScenarioConfig, is_int, is_number, load_scenario, speed_text
 from matsmi.errors import ConfigError, DataError
 from matsmi.webreport.episodes import EPISODES_CSV, read_episodes_csv
 
@@ -74,11 +86,106 @@ class Source:
     notes: list[str]
 
 
-def _read_json(path: Path) -> Any:
+RERUN_EVALUATE = "run `matsmi evaluate --out` again"
+RERUN_REPRODUCE = "remove that trial's result.json and run `matsmi reproduce` again"
+
+
+def non_finite_key(doc: Any) -> str | None:
+    """Where the first NaN or infinite number in plain data sits (``results[0].assr``), or
+    None; iterative, so data nested as deep as a reader allows is walked too."""
+    stack: list[tuple[str, Any]] = [("", doc)]
+    while stack:
+        where, value = stack.pop()
+        if isinstance(value, float) and not math.isfinite(value):
+            return f"{where or 'the top level'} ({value})"
+        if isinstance(value, dict):
+            items = [(f"{where}.{k}" if where else str(k), v) for k, v in value.items()]
+        elif isinstance(value, list):
+            items = [(f"{where}[{i}]", v) for i, v in enumerate(value)]
+        else:
+            continue
+        stack.extend(reversed(items))
+    return None
+
+
+def read_json_data(path: Path, rerun: str) -> Any:
+    """The plain data of a JSON file matsmi wrote, every number in it finite."""
     try:
-        return json.loads(path.read_text())
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise DataError(f"{str(path)!r} cannot be read as JSON ({exc})") from None
+        doc = json.loads(path.read_bytes())
+    except OSError as exc:
+        raise DataError(f"{str(path)!r} cannot be read ({exc.strerror or exc})") from None
+    except (ValueError, RecursionError) as exc:
+        reason = "nested too deeply" if isinstance(exc, RecursionError) else str(exc)
+        raise DataError(f"{str(path)!r} cannot be read as JSON ({reason}); {rerun}") from None
+    refuse_non_finite(doc, str(path), rerun)
+    return doc
+
+
+def refuse_non_finite(doc: Any, where: str, rerun: str) -> None:
+    bad = non_finite_key(doc)
+    if bad is not None:
+        raise DataError(
+            f"{where!r}: {bad} is not a finite number (JSON has no NaN or infinity); {rerun}"
+        )
+
+
+def _shown(value: Any) -> str:
+    """A value for an error line: short, and never a deep structure printed whole."""
+    if isinstance(value, dict | list):
+        return f"a {'mapping' if isinstance(value, dict) else 'list'} of {len(value)}"
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def _take(doc: dict, key: str, where: str, rerun: str, ok, wanted: str) -> Any:
+    """``doc[key]`` if ``ok`` accepts it, else a DataError naming where, the key and the value."""
+    if key not in doc:
+        raise DataError(f"{where} has no {key!r}; {rerun}")
+    value = doc[key]
+    if not ok(value):
+        raise DataError(f"{where}: {key} is {_shown(value)}, not {wanted}; {rerun}")
+    return value
+
+
+def _within(lo: float, hi: float):
+    return lambda v: is_number(v) and lo <= v <= hi
+
+
+def _interval(inside):
+    return lambda v: (
+        isinstance(v, list) and len(v) == 2 and all(inside(x) for x in v) and v[0] <= v[1]
+    )
+
+
+def _curve(length: int):
+    fraction = _within(0.0, 1.0)
+    return lambda v: isinstance(v, list) and len(v) == length and all(fraction(x) for x in v)
+
+
+def _text(v: Any) -> bool:
+    return isinstance(v, str) and v != ""
+
+
+def _digest(v: Any) -> bool:
+    return isinstance(v, str) and len(v) == 64 and all(c in "0123456789abcdef" for c in v)
+
+
+def check_summary(summary: Any, where: str, rerun: str, max_steps: int) -> dict[str, Any]:
+    """An evaluation summary's numbers as Table 1 shows them: ASSR and its interval in
+    [0, 1], AST and its interval in [0, max_steps] steps, AST of successes or null (nothing
+    found), the fraction of failures that left D."""
+    if not isinstance(summary, dict):
+        raise DataError(f"{where}: the summary is {_shown(summary)}, not a mapping; {rerun}")
+    fraction, steps = _within(0.0, 1.0), _within(0.0, float(max_steps))
+    ranges = f"a number of steps in [0, {max_steps}]"
+    _take(summary, "assr", where, rerun, fraction, "a number in [0, 1]")
+    _take(summary, "assr_ci95", where, rerun, _interval(fraction), "an interval [lo, hi] in [0, 1]")
+    _take(summary, "ast", where, rerun, steps, ranges)
+    _take(summary, "ast_ci95", where, rerun, _interval(steps), f"an interval [lo, hi] of {ranges}")
+    if summary.get("ast_success_only") is not None:
+        _take(summary, "ast_success_only", where, rerun, steps, f"null or {ranges}")
+    _take(summary, "failures_left_area", where, rerun, fraction, "a number in [0, 1]")
+    return summary
 
 
 def _check_version(version: Any, path: Path, rerun: str) -> None:
@@ -128,35 +235,47 @@ def read_source(dirs: list[Path]) -> Source:
 
 
 # ------------------------------------------------------------------ reproduce
-def _grid(doc: Any, path: Path):
-    from matsmi.reproduce.grid import GridConfig
+def read_grid_file(path: Path):
+    """A reproduce run's ``grid.yaml``: the YAML read as every matsmi file is (duplicate keys
+    refused), the grid checked by the grid module's own rules, the version this one's."""
+    from matsmi.files import read_yaml
+    from matsmi.reproduce.grid import GridConfig, grid_from_mapping
 
+    doc = read_yaml(path)
     if not isinstance(doc, dict) or not isinstance(doc.get("grid"), dict):
         raise DataError(f"{str(path)!r} holds no grid mapping")
-    known = {f.name for f in fields(GridConfig)}
+    _check_version(doc.get("matsmi_version"), path, "run `matsmi reproduce` again")
     values = doc["grid"]
-    missing = sorted(known - set(values))
-    if missing or set(values) - known:
+    missing = sorted({f.name for f in fields(GridConfig)} - set(values))
+    if missing:  # this version writes every key: a missing one would silently read a default
         raise DataError(
-            f"{str(path)!r} does not hold a grid of this matsmi version "
-            f"(missing keys: {', '.join(missing) or 'none'}; unknown: "
-            f"{', '.join(sorted(set(values) - known)) or 'none'})"
+            f"{str(path)!r} does not hold a whole grid (missing keys: {', '.join(missing)}); "
+            "run `matsmi reproduce` again"
         )
-    return GridConfig(**{k: tuple(v) if isinstance(v, list) else v for k, v in values.items()})
+    try:
+        return grid_from_mapping(values, str(path), path.parent.name)
+    except ConfigError as exc:
+        raise DataError(str(exc)) from None
 
 
 def _csv_summaries(path: Path) -> dict[str, dict[str, Any]]:
-    """trial id -> the summary fields ``results.csv`` keeps."""
+    """trial id -> the summary fields ``results.csv`` keeps (every value finite or empty)."""
     if not path.is_file():
         return {}
     rows: dict[str, dict[str, float | None]] = {}
     try:
         with path.open(newline="") as fh:
-            for row in csv.DictReader(fh):
+            for line, row in enumerate(csv.DictReader(fh), start=2):
                 value = row["value"]
-                rows.setdefault(row["trial"], {})[row["metric"]] = (
-                    float(value) if value != "" else None
-                )
+                number = float(value) if value != "" else None
+                if number is not None and not math.isfinite(number):
+                    raise DataError(
+                        f"{str(path)!r} line {line}: {row['metric']} of trial {row['trial']} "
+                        f"is {value!r}, not a finite number; run `matsmi reproduce` again"
+                    )
+                rows.setdefault(row["trial"], {})[row["metric"]] = number
+    except DataError:
+        raise
     except (KeyError, ValueError, csv.Error, UnicodeDecodeError) as exc:
         raise DataError(f"{str(path)!r} is not a matsmi results.csv ({exc})") from None
     out = {}
@@ -191,42 +310,75 @@ def _pretrained_twin(spec: dict[str, Any]) -> str | None:
     saved_train, saved_scenario = run_configs_from_dict(
         tensorfile.load(path, "policy file")["config"], str(path)
     )
-    train = make_train_config(**spec["train"])
-    config = scenario_at(spec["scenario"], spec["train_scenario_set"], spec["target_speed"])
+    try:
+        train = make_train_config(**spec["train"])
+        config = scenario_at(spec["scenario"], spec["train_scenario_set"], spec["target_speed"])
+    except ConfigError as exc:
+        raise DataError(
+            f"{GRID_FILE}: trial {spec['id']}'s training settings are refused ({exc}): fix "
+            "train_set, algo_set or scenario_set and run `matsmi reproduce` again"
+        ) from None
     same = saved_train == train and (
         saved_scenario.to_dict() == training_scenario(train, config).to_dict()
     )
     return name if same else None
 
 
+def _trial_result(path: Path) -> dict[str, Any]:
+    """A trial's ``result.json`` through the grid's own reader, of this version, finite."""
+    from matsmi.reproduce.runner import read_result
+
+    result = read_result(path)
+    refuse_non_finite(result, str(path), RERUN_REPRODUCE)
+    _check_version(result["summary"].get("matsmi_version"), path, "run `matsmi reproduce` again")
+    return result
+
+
+def _check_trial(result: dict[str, Any], where: str, max_steps: int, grid) -> None:
+    """What the report reads of a trial's result, against its grid: the summary, one found
+    flag per evaluation episode, a detection curve of max_steps + 1 fractions."""
+    rerun = "run `matsmi reproduce` again" if result.get("from_csv") else RERUN_REPRODUCE
+    check_summary(result["summary"], where, rerun, max_steps)
+    if result.get("from_csv"):
+        return
+    episodes = grid.eval_episodes
+    _take(
+        result,
+        "found",
+        where,
+        rerun,
+        lambda v: isinstance(v, list) and len(v) == episodes and all(x in (0, 1) for x in v),
+        f"a list of {episodes} found flags (eval_episodes of the grid)",
+    )
+    if "detection_curve" in result:
+        _take(
+            result,
+            "detection_curve",
+            where,
+            rerun,
+            _curve(max_steps + 1),
+            f"a list of {max_steps + 1} fractions (steps 0..max_steps)",
+        )
+
+
 def read_reproduce(out: Path) -> Source:
     """A ``matsmi reproduce`` directory: its grid, finished trials, or results.csv."""
     from matsmi.reproduce.trials import RESULT, scenario_at, trial_dir, trial_specs
 
-    grid_path = out / GRID_FILE
-    try:
-        doc = yaml.safe_load(grid_path.read_text())
-    except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
-        raise DataError(f"{str(grid_path)!r} cannot be read ({exc})") from None
-    grid = _grid(doc, grid_path)
-    _check_version(doc.get("matsmi_version"), grid_path, "run `matsmi reproduce` again")
+    grid = read_grid_file(out / GRID_FILE)
     from_csv = _csv_summaries(out / "results.csv")
     notes: list[str] = []
     results: dict[str, dict[str, Any]] = {}
+    where: dict[str, str] = {}  # trial id -> the file its result came from, for error lines
     missing: list[str] = []
     for spec in trial_specs(grid):
         path = trial_dir(out, spec["id"]) / RESULT
         if path.is_file():
-            result = _read_json(path)
-            try:
-                _check_version(
-                    result["summary"]["matsmi_version"], path, "run `matsmi reproduce` again"
-                )
-            except (KeyError, TypeError):
-                raise DataError(f"{str(path)!r} is not a matsmi trial result") from None
-            results[spec["id"]] = result
+            results[spec["id"]] = _trial_result(path)
+            where[spec["id"]] = repr(str(path))
         elif spec["id"] in from_csv:
             results[spec["id"]] = {"summary": from_csv[spec["id"]], "from_csv": True}
+            where[spec["id"]] = f"{str(out / 'results.csv')!r} trial {spec['id']}"
         else:
             missing.append(spec["id"])
     if not results:
@@ -249,6 +401,9 @@ def read_reproduce(out: Path) -> Source:
         if not any(s["target_speed"] == v and s["id"] in results for s in trial_specs(grid)):
             continue  # nothing finished here (a speed every trial refused builds no scenario)
         config = scenario_at(grid.scenario, grid.scenario_set, v)
+        for s in trial_specs(grid):
+            if s["target_speed"] == v and s["id"] in results:
+                _check_trial(results[s["id"]], where[s["id"]], config.env.max_steps, grid)
         methods: dict[str, MethodData] = {}
         for method in (*grid.algos, *grid.planners):
             here = [
@@ -312,18 +467,132 @@ def _comparable(config: ScenarioConfig) -> dict[str, Any]:
     return d
 
 
+def read_results_json(path: Path) -> tuple[ScenarioConfig, list[dict[str, Any]]]:
+    """The scenario and the results of an evaluate directory's ``results.json``, each value
+    the report reads checked: a refusal names the file, the result and the key."""
+    doc = read_json_data(path, RERUN_EVALUATE)
+    where = repr(str(path))
+    if not isinstance(doc, dict) or not isinstance(doc.get("results"), list):
+        raise DataError(f"{where} has no 'results' list: not a matsmi evaluate output")
+    if not doc["results"]:
+        raise DataError(f"{where} holds no result; {RERUN_EVALUATE}")
+    _check_version(doc.get("matsmi_version"), path, RERUN_EVALUATE)
+    saved = doc.get("config")
+    if not isinstance(saved, dict):
+        raise DataError(f"{where} has no 'config' mapping; {RERUN_EVALUATE}")
+    config = scenario_from_dict(saved, where)
+    max_steps = config.env.max_steps
+    results = []
+    for i, result in enumerate(doc["results"]):
+        here = f"{where} results[{i}]"
+        if not isinstance(result, dict):
+            raise DataError(f"{here} is {_shown(result)}, not a mapping; {RERUN_EVALUATE}")
+        _take(result, "policy", here, RERUN_EVALUATE, _text, "a policy name")
+        _take(result, "seed", here, RERUN_EVALUATE, lambda v: is_int(v) and v >= 0, "a seed >= 0")
+        _take(
+            result, "episodes", here, RERUN_EVALUATE, lambda v: is_int(v) and v >= 1, "a count >= 1"
+        )
+        _check_version(result.get("matsmi_version"), path, RERUN_EVALUATE)
+        check_summary(result, here, RERUN_EVALUATE, max_steps)
+        curve_wanted = f"a list of {max_steps + 1} fractions (steps 0..max_steps)"
+        _take(result, "detection_curve", here, RERUN_EVALUATE, _curve(max_steps + 1), curve_wanted)
+        if "privileged" in result:
+            _take(
+                result,
+                "privileged",
+                here,
+                RERUN_EVALUATE,
+                lambda v: isinstance(v, bool),
+                "true or false",
+            )
+        for path_key, digest_key in (("run_dir", "run_sha256"), ("plan_file", "plan_sha256")):
+            if path_key in result:
+                _take(result, path_key, here, RERUN_EVALUATE, _text, "a path")
+            if digest_key in result:
+                _take(result, digest_key, here, RERUN_EVALUATE, _digest, "a sha256 digest")
+        results.append(result)
+    return config, results
+
+
+def _file_digest(path: Path) -> str:
+    with path.open("rb") as fh:
+        return hashlib.file_digest(fh, "sha256").hexdigest()
+
+
+def _named_policy(name: str) -> bool:
+    """A policy built from its name alone: a planner, the oracle or a shipped policy."""
+    from matsmi.evaluation.evaluate import ORACLE
+    from matsmi.policies.registry import planner_names
+    from matsmi.rl.policy import PRETRAINED
+
+    return name == ORACLE or name in planner_names() or name in PRETRAINED
+
+
+def _policy_from_file(
+    result: dict[str, Any], d: Path, path_key: str, digest_key: str, contents: str | None
+) -> tuple[Path | None, str]:
+    """(the run directory or plan file a result names, or None where it is gone; the note).
+
+    A relative path is taken relative to the evaluate directory ``d``; a file that is there
+    but is not the one evaluated (another sha256) is refused."""
+    saved = Path(result[path_key])
+    located = saved if saved.is_absolute() else d / saved
+    name, what = result["policy"], "run" if path_key == "run_dir" else "plan file"
+    checked = located / contents if contents else located
+    if not checked.is_file():
+        return None, f"not replayed: {checked} is missing"
+    digest = result.get(digest_key)
+    if digest is None:
+        return (
+            located,
+            f"{what} {located} (not checked to be the one evaluated: {RESULTS_JSON} has no {digest_key})",
+        )
+    if _file_digest(checked) != digest:
+        raise DataError(
+            f"{str(d / RESULTS_JSON)!r} evaluated policy {name!r} from {str(located)!r}, but "
+            f"{str(checked)!r} is not the file evaluated (its sha256 differs): it was trained "
+            f"or planned again, or another {what} has that name; {RERUN_EVALUATE}"
+        )
+    return located, f"{what} {located}"
+
+
+def _method_of_result(result: dict[str, Any], d: Path) -> MethodData:
+    """One evaluated policy: its summary and curve, what replays it, its training run."""
+    name = result["policy"]
+    data = MethodData(
+        key=name,
+        label=name,
+        privileged=bool(result.get("privileged")),
+        summaries=[{k: v for k, v in result.items() if k != "detection_curve"}],
+        curve=np.asarray(result["detection_curve"], dtype=np.float64),
+        spec=None,
+    )
+    if "run_dir" in result:
+        run, data.replay_note = _policy_from_file(result, d, "run_dir", "run_sha256", "policy.pt")
+        if run is not None:
+            data.spec = str(run)
+            if (run / "metrics.csv").is_file():
+                data.run_dirs = [run]
+    elif "plan_file" in result:
+        plan, data.replay_note = _policy_from_file(result, d, "plan_file", "plan_sha256", None)
+        data.spec = None if plan is None else str(plan)
+    elif _named_policy(name):
+        data.spec = name
+    else:
+        data.replay_note = (
+            f"not replayed: {RESULTS_JSON} does not say which file policy {name!r} was read "
+            "from (written before matsmi recorded it)"
+        )
+    return data
+
+
 def read_evaluate(dirs: list[Path]) -> Source:
     """``matsmi evaluate --out`` directories: one speed each, or several policies at one speed."""
     speeds: dict[str, SpeedData] = {}
     notes: list[str] = []
     reference: tuple[Path, dict[str, Any]] | None = None
     for d in dirs:
-        path = d / RESULTS_JSON
-        doc = _read_json(path)
-        if not isinstance(doc, dict) or not isinstance(doc.get("results"), list):
-            raise DataError(f"{str(path)!r} has no 'results' list: not a matsmi evaluate output")
-        _check_version(doc.get("matsmi_version"), path, "run `matsmi evaluate --out` again")
-        config = scenario_from_dict(doc.get("config") or {}, str(path))
+        config, results = read_results_json(d / RESULTS_JSON)
         if reference is None:
             reference = (d, _comparable(config))
         elif _comparable(config) != reference[1]:
@@ -343,13 +612,8 @@ def read_evaluate(dirs: list[Path]) -> Source:
         if not per_episode:
             notes.append(f"{d / EPISODES_CSV} is missing: evaluated per-episode outcomes unknown")
         key = speed_text(config.drift.target_speed, config.drift.target_speed_choices)
-        for result in doc["results"]:
-            try:
-                name, seed, episodes = result["policy"], result["seed"], result["episodes"]
-                _check_version(result["matsmi_version"], path, "run `matsmi evaluate` again")
-                curve = np.asarray(result["detection_curve"], dtype=np.float64)
-            except (KeyError, TypeError, ValueError):
-                raise DataError(f"{str(path)!r} holds a result that is not matsmi's") from None
+        for result in results:
+            name, seed, episodes = result["policy"], result["seed"], result["episodes"]
             speed = speeds.setdefault(
                 key, SpeedData(key, config.drift.target_speed, config, seed, episodes, {})
             )
@@ -362,26 +626,14 @@ def read_evaluate(dirs: list[Path]) -> Source:
                 raise ConfigError(
                     f"policy {name!r} at {key} m/s appears twice in {[str(x) for x in dirs]}"
                 )
-            data = MethodData(
-                key=name,
-                label=name,
-                privileged=bool(result.get("privileged")),
-                summaries=[{k: v for k, v in result.items() if k != "detection_curve"}],
-                curve=curve,
-                spec=result.get("run_dir", name),
-                replay_note="trained run" if "run_dir" in result else None,
-            )
-            if "run_dir" in result:
-                run = Path(result["run_dir"])
-                if (run / "metrics.csv").is_file():
-                    data.run_dirs = [run]
-                if not (run / "policy.pt").is_file():
-                    data.spec, data.replay_note = (
-                        None,
-                        f"not replayed: {run / 'policy.pt'} is missing",
-                    )
+            data = _method_of_result(result, d)
             if name in per_episode:
                 rows = per_episode[name]
+                if len(rows["outcome"]) != episodes:
+                    raise DataError(
+                        f"{str(d / EPISODES_CSV)!r} holds {len(rows['outcome'])} episodes of "
+                        f"policy {name!r}, {RESULTS_JSON} {episodes}; {RERUN_EVALUATE}"
+                    )
                 data.outcome = rows["outcome"]
                 data.found = np.array([o == "found" for o in rows["outcome"]])
                 data.search_time = rows["search_time"]

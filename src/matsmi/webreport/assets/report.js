@@ -16,6 +16,12 @@
     if (text !== undefined) node.textContent = text;
     return node;
   }
+  // Plotly reads the text it draws as markup (<a href>, <b>, <span style>, entities): every
+  // text from the data reaches it through plain(), its <, > and & written as entities, which
+  // Plotly shows as the characters themselves. The table, lists and menus set textContent.
+  function plain(text) {
+    return String(text).replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;");
+  }
   function hours(step) { return (step * W.step_s) / 3600.0; }
   function speedText(key) { return key === "native" ? "native speed" : key + " m/s"; }
 
@@ -99,19 +105,19 @@
         const privileged = d.privileged.includes(label);
         traces.push({
           x: curve.map((_, n) => n), y: curve, customdata: curve.map((_, n) => hours(n)),
-          name: label + (privileged ? " (privileged)" : ""), mode: "lines", hovertemplate: hover,
+          name: plain(label + (privileged ? " (privileged)" : "")), mode: "lines", hovertemplate: hover,
           line: { width: 2, color: COLOURS[i++ % COLOURS.length], dash: privileged ? "dot" : "solid" },
         });
       }
       for (const [label, curve] of Object.entries(d.bounds)) {
         traces.push({
           x: curve.map((_, n) => n), y: curve, customdata: curve.map((_, n) => hours(n)),
-          name: label, mode: "lines", hovertemplate: hover,
+          name: plain(label), mode: "lines", hovertemplate: hover,
           line: { width: 1, dash: "dash", color: label.includes("Koopman") ? "grey" : "black" },
         });
       }
       Plotly.newPlot(div, traces, {
-        title: { text: speedText(v) + ", " + d.episodes + " episodes (seed " + d.seed + ")", font: { size: 13 }, x: 0.02, xanchor: "left" },
+        title: { text: plain(speedText(v) + ", " + d.episodes + " episodes (seed " + d.seed + ")"), font: { size: 13 }, x: 0.02, xanchor: "left" },
         xaxis: { title: { text: "step n" }, range: [0, W.max_steps] },
         yaxis: { title: { text: "found by step n" }, range: [0, 1.02] },
         margin: { l: 55, r: 10, t: 40, b: 45 },
@@ -139,7 +145,7 @@
       holder.appendChild(div);
       const traces = [];
       const layout = {
-        title: { text: "training at " + speedText(v), font: { size: 13 }, x: 0.02, xanchor: "left" },
+        title: { text: plain("training at " + speedText(v)), font: { size: 13 }, x: 0.02, xanchor: "left" },
         margin: { l: 55, r: 10, t: 40, b: 45 }, legend: { font: { size: 10 } },
       };
       panels.forEach(([key, title], p) => {
@@ -156,8 +162,9 @@
           }
           traces.push({
             ...common, y: s[key].mean, mode: "lines", line: { width: 1.6, color: colour },
-            name: s.label + " (" + s.seeds + " seed" + (s.seeds > 1 ? "s" : "") + ")", showlegend: p === 0,
-            hovertemplate: s.label + "<br>episode %{x}: %{y:.3f}<extra>" + title + "</extra>",
+            name: plain(s.label + " (" + s.seeds + " seed" + (s.seeds > 1 ? "s" : "") + ")"), showlegend: p === 0,
+            meta: plain(s.label), // in the hover through %{meta}: a label never reads as a template
+            hovertemplate: "%{meta}<br>episode %{x}: %{y:.3f}<extra>" + title + "</extra>",
           });
         });
       });
@@ -273,7 +280,7 @@
     });
     const pad = 0.04 * (W.area_m / KM);
     const layout = {
-      title: { text: D.labels[method] + " · episode " + S.episode, font: { size: 13 }, x: 0.02, xanchor: "left" },
+      title: { text: plain(D.labels[method] + " · episode " + S.episode), font: { size: 13 }, x: 0.02, xanchor: "left" },
       xaxis: { range: [-pad, W.area_m / KM + pad], title: { text: "x (km)" }, constrain: "domain" },
       yaxis: { range: [-pad, W.area_m / KM + pad], title: { text: "y (km)" }, scaleanchor: "x" },
       shapes: shapes, showlegend: true, legend: { orientation: "h", y: -0.12, font: { size: 10 } },
