@@ -527,7 +527,7 @@ class DriftConfig:
         other drift, where they would be ignored without a word."""
         if self.drift == "library":
             return
-        for name, what in (("tracks", "a tracks CSV"), ("library", "a track library")):
+        for name, what in (("tracks", "tracks CSV"), ("library", "track library")):
             require(
                 getattr(self, name) is None,
                 name,

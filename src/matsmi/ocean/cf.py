@@ -15,6 +15,7 @@ cannot be read back (a damaged or truncated file fails only when its values are 
 from __future__ import annotations
 
 import contextlib
+import math
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -22,7 +23,8 @@ import cf_xarray  # noqa: F401  (registers the ``.cf`` accessor)
 import numpy as np
 import xarray as xr
 
-from matsmi.errors import DataError
+from matsmi.errors import ConfigError, DataError
+from matsmi.memory import check_fits
 
 VELOCITY_STANDARD_NAMES = (
     ("eastward_sea_water_velocity", "northward_sea_water_velocity"),
@@ -103,6 +105,26 @@ def open_dataset(path: Path) -> Iterator[xr.Dataset]:
             raise DataError(
                 f"{path.name}: damaged NetCDF: reading its data failed ({err})"
             ) from err
+
+
+def check_read_bytes(path: Path, arrays: dict[str, dict], bytes_per_value: float) -> None:
+    """Refuse, before reading them, arrays (name -> their dimension sizes) whose declared sizes
+    cannot fit in memory.
+
+    A NetCDF header declares its dimensions; a file of a few kB may declare 10**10 values (an
+    HDF5 dataset with no chunk written reads as fill values). ``bytes_per_value`` counts every
+    copy the reader makes of a value (float64 conversion, projections, masks)."""
+    parts = {
+        f"{name} ({', '.join(f'{d}={n}' for d, n in sizes.items())})": (
+            float(math.prod(sizes.values())) * bytes_per_value,
+            "the sizes the file declares (a smaller file, or a subset of it)",
+        )
+        for name, sizes in arrays.items()
+    }
+    try:
+        check_fits(parts, f"{path.name}: reading it")
+    except ConfigError as exc:
+        raise DataError(str(exc)) from None
 
 
 def _every_variable_as_coordinate(ds: xr.Dataset) -> xr.Dataset:

@@ -193,6 +193,9 @@ def _component(
     too, so it is only converted to radians.
     """
     da, time_dim, levels = _surface_slice(ds, name, path)
+    cf.check_read_bytes(
+        path, {repr(name): dict(da.sizes)}, 32.0
+    )  # read, masked, float64, the [T, P] copy
     hdims = tuple(str(d) for d in da.dims if d != time_dim)
     if not 1 <= len(hdims) <= 2:
         raise DataError(f"{path.name}: {name!r} has horizontal dims {hdims}; want one or two")

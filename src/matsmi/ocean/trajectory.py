@@ -62,6 +62,11 @@ def _netcdf_track_arrays(ds: xr.Dataset, path: Path) -> dict:
         why = f"velocity variables {', '.join(velocities[:4])}" if velocities else ""
         axes = f"{lon_name} and {lat_name} are the axes of a grid"
         raise _current_field_refusal(path, f"{why}; {axes}" if why else axes)
+    # Each [trajectory, obs] value is read, converted to float64, projected and masked: about
+    # 64 bytes of arrays at the peak of building a library.
+    names = (lon_name, lat_name, time_name)
+    dims = {str(d): ds.sizes[d] for n in names for d in ds[n].dims}  # the broadcast's
+    cf.check_read_bytes(path, {f"{', '.join(names)}": dims}, 64.0)
     lon, lat, time = xr.broadcast(ds[lon_name], ds[lat_name], ds[time_name])
     if lon.ndim != 2:
         raise DataError(

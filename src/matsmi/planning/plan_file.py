@@ -27,7 +27,15 @@ from typing import Any
 import numpy as np
 
 from matsmi import __version__
-from matsmi.config import OBSERVATION_FIELDS, ScenarioConfig
+from matsmi.config import (
+    OBSERVATION_FIELDS,
+    ScenarioConfig,
+    check_int,
+    check_seed,
+    check_steps,
+    is_number,
+    value_text,
+)
 from matsmi.errors import DataError
 from matsmi.files import atomic_write_text
 from matsmi.planning.routes import SearchPlan, plan_from_json, routes_json
@@ -98,12 +106,7 @@ def read_plan(path: Path) -> PlanFile:
         raise DataError(f"{where} does not exist") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise DataError(f"{where} cannot be read as text: {exc}") from None
-    try:
-        doc = json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise DataError(
-            f"{where} is corrupt: not valid JSON ({exc.msg} at line {exc.lineno})"
-        ) from None
+    doc = _parse_json(text, where)
     if not isinstance(doc, dict) or doc.get("format") != FORMAT:
         raise DataError(f"{where} is not a matsmi search plan (no format {FORMAT!r})")
     if doc.get("format_version") != FORMAT_VERSION:
@@ -124,21 +127,66 @@ def read_plan(path: Path) -> PlanFile:
         max_move_m = float(env["max_speed_mps"]) * float(env["step_s"])
         plan = plan_from_json(doc["routes"], doc["starts_m"], max_move_m, float(env["area_m"]))
         sample = doc["sample"]
+        max_steps = env["max_steps"]
+        check_steps("max_steps", max_steps)
+        check_int("sample tracks", sample["tracks"])
         return PlanFile(
             plan=plan,
             scenario=scenario,
-            samples=int(sample["tracks"]),
-            seed=int(sample["seed"]),
+            samples=sample["tracks"],
+            seed=check_seed("sample seed", sample["seed"]),
             settings=dict(doc.get("optimizer") or {}),
-            predicted=dict(doc["predicted"]),
+            predicted=_check_predicted(doc["predicted"], max_steps),
             start=dict(doc.get("start") or {}),
             history=list(doc.get("history") or []),
             geojson=doc.get("geojson"),
             matsmi_version=str(doc.get("matsmi_version", "")),
             source=str(path),
         )
-    except (KeyError, TypeError, ValueError) as exc:
+    except (KeyError, TypeError, ValueError, OverflowError) as exc:
         raise DataError(f"{where} is corrupt: {exc}") from None
+
+
+def _refuse_constant(name: str) -> None:
+    raise ValueError(f"{name} is not a number a plan file holds (numbers must be finite)")
+
+
+def _parse_json(text: str, where: str) -> Any:
+    """The JSON document of a plan file: NaN and Infinity refused, and so are documents nested
+    too deeply for the decoder or integers too long to read (DataError, one line)."""
+    try:
+        return json.loads(text, parse_constant=_refuse_constant)
+    except json.JSONDecodeError as exc:
+        raise DataError(
+            f"{where} is corrupt: not valid JSON ({exc.msg} at line {exc.lineno})"
+        ) from None
+    except RecursionError:
+        raise DataError(f"{where} is corrupt: nested too deeply to be a plan file") from None
+    except ValueError as exc:  # NaN / Infinity, or an integer of thousands of digits
+        raise DataError(f"{where} is corrupt: {exc}") from None
+
+
+def _check_predicted(predicted: Any, max_steps: int) -> dict[str, Any]:
+    """The plan's prediction: a POD in [0, 1], an expected search time in [0, max_steps], and
+    a POD curve of one fraction per step 0..max_steps (ValueError naming what is wrong)."""
+    if not isinstance(predicted, dict):
+        raise ValueError("'predicted' must be a mapping")
+    for key, most in (("pod", 1.0), ("expected_search_time", float(max_steps))):
+        value = predicted.get(key)
+        if not (is_number(value) and 0.0 <= value <= most):
+            raise ValueError(
+                f"predicted {key}={value_text(value)} must be a number in [0, {most:g}]"
+            )
+    curve = predicted.get("pod_curve")
+    if not isinstance(curve, list) or len(curve) != max_steps + 1:
+        size = len(curve) if isinstance(curve, list) else "no list"
+        raise ValueError(
+            f"predicted pod_curve has {size} points; a scenario of max_steps={max_steps} has "
+            f"{max_steps + 1} (steps 0 to {max_steps})"
+        )
+    if not all(is_number(v) and 0.0 <= v <= 1.0 for v in curve):
+        raise ValueError("predicted pod_curve must hold fractions in [0, 1]")
+    return dict(predicted)
 
 
 def check_plan(plan_file: PlanFile, config: ScenarioConfig) -> list[str]:

@@ -87,7 +87,9 @@ class SearchPlan:
         return pos, act
 
     def check(self, config: ScenarioConfig) -> None:
-        """Refuse a plan the scenario's world would not fly as written (DataError)."""
+        """Refuse a plan the scenario's world would not fly as written (DataError): waypoints
+        not finite, not at whole increasing steps within ``max_steps``, outside D, too fast, or
+        bringing two AUVs too close."""
         e = config.env
         if self.num_agents != e.num_agents:
             raise DataError(
@@ -102,6 +104,13 @@ class SearchPlan:
             steps = w[:, 0]
             if len(w) and (steps[0] < 1 or (np.diff(steps) <= 0).any() or (steps % 1).any()):
                 raise DataError(f"route {i}: waypoint steps must be whole and increasing from 1")
+            late = np.flatnonzero(steps > e.max_steps)
+            if late.size:
+                j = int(late[0])
+                raise DataError(
+                    f"route {i}: waypoint {j} is at step {steps[j]:.0f}, past max_steps="
+                    f"{e.max_steps}: every waypoint lies within the episode"
+                )
             if ((w[:, 1:] < 0) | (w[:, 1:] > e.area_m)).any():
                 raise DataError(f"route {i}: a waypoint lies outside D = [0, {e.area_m:g}]^2 m")
             pts = np.vstack([start, w[:, 1:]])
