@@ -537,7 +537,7 @@ def _policy_from_file(
     but is not the one evaluated (another sha256) is refused."""
     saved = Path(result[path_key])
     located = saved if saved.is_absolute() else d / saved
-    name, what = result["policy"], "run" if path_key == "run_dir" else "plan file"
+    name, what = result["policy"], "trained run" if path_key == "run_dir" else "plan file"
     checked = located / contents if contents else located
     if not checked.is_file():
         return None, f"not replayed: {checked} is missing"
