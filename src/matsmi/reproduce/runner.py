@@ -315,12 +315,23 @@ def _pass_on(signum: int, previous: dict[int, Any]) -> None:
 PR_SET_PDEATHSIG = 1  # <linux/prctl.h>
 
 
+def _worker_exit(signum: int, _frame: Any) -> None:
+    """A worker's SIGTERM: free the semaphores it made (so the resource tracker does not warn
+    of leaked ones) and exit at once; the trial's last checkpoint is what a rerun resumes."""
+    from multiprocessing import util
+
+    util._run_finalizers(0)  # what multiprocessing runs at a normal exit
+    os._exit(128 + signum)
+
+
 def _worker_init(parent_pid: int) -> None:
     """In each local worker, before any trial: ignore SIGINT (a Ctrl-C reaches the whole
-    foreground process group; the parent stops its workers itself, all at once) and ask the
-    kernel for SIGTERM when the parent dies, so a SIGKILLed ``reproduce`` leaves no orphan
-    (Linux only; elsewhere the parent's own stopping is all there is)."""
+    foreground process group; the parent stops its workers itself, all at once), exit
+    cleanly on SIGTERM, and ask the kernel for SIGTERM when the parent dies, so a SIGKILLed
+    ``reproduce`` leaves no orphan (Linux only; elsewhere the parent's own stopping is all
+    there is)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, _worker_exit)
     if not sys.platform.startswith("linux"):
         return
     import ctypes
@@ -346,6 +357,7 @@ def _stop_pool(pool: ProcessPoolExecutor) -> None:
         if process.is_alive():
             process.kill()
             process.join()
+    pool.shutdown(wait=True)  # its thread sees the workers gone, and frees its queues
 
 
 def _local(
