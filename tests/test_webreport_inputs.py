@@ -264,6 +264,14 @@ def test_a_damaged_grid_yaml_is_refused(half_grid, tmp_path, change, message):  
     assert re.search(message, done.stderr), done.stderr
 
 
+def test_a_grid_yaml_written_before_algo_set_is_read(half_grid, tmp_path):  # noqa: F811
+    """As docs/results/paper/grid.yaml: a missing override mapping means no overrides."""
+    grid = _copy(half_grid, tmp_path)
+    _edit_grid(grid, lambda g: g.pop("algo_set"))
+    data = json.loads(write_report([grid], tmp_path / "site")[1].read_text())
+    assert [r["method"] for r in data["table"]["rows"]] == ["matsmi", "spiral", "random"]
+
+
 def test_grid_yaml_with_a_key_given_twice_is_refused(half_grid, tmp_path):  # noqa: F811
     grid = _copy(half_grid, tmp_path)
     text = (grid / "grid.yaml").read_text()

@@ -38,6 +38,18 @@ The JSON (``format: "matsmi-report/1"``; every position in metres, every time in
               found only: outcome "not found", search_time_steps null), matches_evaluation:
               true | false | null}
 
+Every number in the JSON is finite (it is written with ``allow_nan=False``; the readers of
+:mod:`matsmi.webreport.sources` refuse NaN and Infinity in their inputs, naming the file and
+key). ``null`` stands only where a value is missing by its meaning: ``ast_success_only`` when
+no episode was found, ``paper_assr`` / ``paper_ast`` where the paper has no value (the table
+shows "-"), ``detector`` of an episode not found, ``evaluated`` / ``matches_evaluation`` where
+no per-episode outcome was recorded, a ``search_time_steps`` a reproduce trial did not keep.
+
+Every text from the data (policy names, run labels, scenario names) is shown as plain text:
+the table, notes and menus set ``textContent``, and each text handed to Plotly, which reads
+its text as markup (``<a href>``, ``<b>``, ``<span style>``), has its ``<``, ``>`` and ``&``
+written as entities first, so a crafted label shows as written, never as a link or styling.
+
 The exploration map drawn in the replay is not stored: the page recomputes it from ``auv_m``
 by the rule of :mod:`matsmi.sim.exploration` (the shared team map), which a browser test
 checks against :class:`matsmi.sim.exploration.ExplorationMap`.

@@ -235,6 +235,9 @@ def read_source(dirs: list[Path]) -> Source:
 
 
 # ------------------------------------------------------------------ reproduce
+OVERRIDE_KEYS = {"scenario_set", "train_set", "algo_set"}
+
+
 def read_grid_file(path: Path):
     """A reproduce run's ``grid.yaml``: the YAML read as every matsmi file is (duplicate keys
     refused), the grid checked by the grid module's own rules, the version this one's."""
@@ -246,8 +249,10 @@ def read_grid_file(path: Path):
         raise DataError(f"{str(path)!r} holds no grid mapping")
     _check_version(doc.get("matsmi_version"), path, "run `matsmi reproduce` again")
     values = doc["grid"]
-    missing = sorted({f.name for f in fields(GridConfig)} - set(values))
-    if missing:  # this version writes every key: a missing one would silently read a default
+    # every key is written; one missing would silently read a default, except the override
+    # mappings, whose absence (a grid written before the key existed) means "no overrides"
+    missing = sorted({f.name for f in fields(GridConfig)} - set(values) - OVERRIDE_KEYS)
+    if missing:
         raise DataError(
             f"{str(path)!r} does not hold a whole grid (missing keys: {', '.join(missing)}); "
             "run `matsmi reproduce` again"
