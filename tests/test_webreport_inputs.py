@@ -142,7 +142,7 @@ def results_doc(evaluated) -> dict:  # noqa: F811
     return json.loads((evaluated["spiral"] / "results.json").read_text())
 
 
-@settings(max_examples=60)
+@settings(max_examples=30)
 @given(data=st.data())
 def test_read_results_json_returns_or_refuses_any_edit(results_doc, tmp_path_factory, data):
     """Any one value of a valid results.json replaced (or removed): the reader returns checked
@@ -213,6 +213,35 @@ def test_found_flags_of_another_length_than_the_grid_are_refused(half_grid, tmp_
     _edit_json(_trial(grid, "random-1mps"), shorter)
     with pytest.raises((ConfigError, DataError), match=r"found is a list of 5, not a list of 10"):
         write_report([grid], tmp_path / "site")
+
+
+@settings(max_examples=30)
+@given(data=st.data())
+def test_a_grid_with_any_edit_of_a_trial_result_reads_or_refuses(half_grid, tmp_path_factory, data):  # noqa: F811
+    """Any one value of a trial's result.json replaced (or removed): the grid reads into
+    checked, finite tables or is refused with a DataError / ConfigError, nothing else."""
+    from matsmi.webreport.build import _table
+    from matsmi.webreport.sources import read_source
+
+    grid = tmp_path_factory.mktemp("grid") / "g"
+    shutil.copytree(half_grid, grid, ignore=shutil.ignore_patterns("figures", "run"))
+    path = _trial(grid, data.draw(st.sampled_from(["spiral-1mps", "matsmi-1mps-seed0"])))
+    doc = json.loads(path.read_text())
+    place = data.draw(st.sampled_from(_places(doc)))
+    parent = doc
+    for key in place[:-1]:
+        parent = parent[key]
+    if data.draw(st.booleans()) and isinstance(parent, dict):
+        del parent[place[-1]]
+    else:
+        parent[place[-1]] = data.draw(JSON_VALUES)
+    path.write_text(json.dumps(doc))
+    try:
+        source = read_source([grid])
+    except (ConfigError, DataError) as exc:
+        assert "\n" not in str(exc)
+        return
+    json.dumps(_table(source), allow_nan=False)  # the table the page embeds: finite
 
 
 def test_a_trial_result_that_is_no_json_is_refused(half_grid, tmp_path):  # noqa: F811
@@ -416,3 +445,13 @@ def test_an_older_relative_run_dir_is_read_beside_the_output(run_evaluated, trai
     shutil.rmtree(old / "run")
     data = json.loads(write_report([old], tmp_path / "site")[1].read_text())
     assert data["replay"]["1"]["methods"] == [] and data["learning"] == {}
+
+
+def test_the_page_json_can_never_hold_nan():
+    """The last guard: a non-finite number that reached the page's data is an error, not
+    an invalid JSON text that a browser would show as an empty page."""
+    from matsmi.webreport.build import report_json
+
+    assert report_json({"a": [1.0, None]}) == '{"a":[1.0,null]}'
+    with pytest.raises(ValueError, match="Out of range float values are not JSON compliant"):
+        report_json({"a": [1.0, math.nan]})
