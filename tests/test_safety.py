@@ -76,8 +76,10 @@ def test_train_never_replaces_files_of_something_else(tmp_path):
             "train", "--algo", "maddpg", "--scenario", "tiny", "--episodes", "2",
             "--run-dir", run, *TINY_TRAIN,
         )  # fmt: skip
-        assert f"run directory {str(run)!r} holds files that are not a matsmi run's" in message
-        assert "matsmi does not overwrite them: choose another --run-dir" in message
+        assert message == (
+            f"--run-dir {str(run)!r} holds files matsmi did not write ({name}); matsmi writes "
+            "only into a new or empty folder or one it wrote: choose another --run-dir"
+        )
         assert (run / name).read_text() == text
         assert sorted(p.name for p in run.iterdir()) == [name]
 

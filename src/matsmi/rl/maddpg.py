@@ -24,6 +24,7 @@ import copy
 
 import torch
 
+from matsmi import tensorfile
 from matsmi.config import TrainConfig
 from matsmi.rl.networks import Actors, Critics, clip_per_agent, soft_update
 
@@ -125,6 +126,17 @@ class MADDPG:
             "actor_opt": self.actor_opt.state_dict(),
             "critic_opt": self.critic_opt.state_dict(),
         }
+
+    def check_state(self, state: dict, key: str, where: str) -> None:
+        """Refuse (DataError naming ``where`` and the key) a saved state that is not this
+        learner's: networks of another shape or with non-finite weights, optimisers of other
+        settings or moments. Call it before :meth:`load_state_dict`."""
+        for name in ("actors", "critics", "target_actors", "target_critics"):
+            saved = tensorfile.entry(state, name, where, f"{key}.")
+            tensorfile.check_module_state(saved, getattr(self, name), f"{key}.{name}", where)
+        for name in ("actor_opt", "critic_opt"):
+            saved = tensorfile.entry(state, name, where, f"{key}.")
+            tensorfile.check_optimizer_state(saved, getattr(self, name), f"{key}.{name}", where)
 
     def load_state_dict(self, state: dict) -> None:
         self.actors.load_state_dict(state["actors"])

@@ -34,13 +34,15 @@ environments or agents.
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 import torch
 from torch import nn
 
+from matsmi import tensorfile
 from matsmi.config import TrainConfig
-from matsmi.errors import ConfigError
+from matsmi.errors import ConfigError, DataError
 from matsmi.rl.maddpg import NonFiniteLoss
 from matsmi.rl.networks import StackedMLP
 
@@ -151,6 +153,16 @@ class RunningMeanStd:
     def state_dict(self) -> dict:
         return {"mean": self.mean.cpu(), "var": self.var.cpu(), "count": self.count.cpu()}
 
+    @staticmethod
+    def check_state(state: dict, key: str, where: str) -> None:
+        """A saved state a running variance can have: finite float64 scalars, the variance
+        not negative and the count positive (it starts at 1e-4)."""
+        for name, lo in (("mean", -np.inf), ("var", 0.0), ("count", 1e-4)):
+            value = tensorfile.entry(state, name, where, f"{key}.")
+            tensorfile.check_tensor(value, f"{key}.{name}", where, (), torch.float64)
+            if not float(value) >= lo:
+                raise DataError(f"{where}: {key}.{name}={float(value)} is below {lo}")
+
     def load_state_dict(self, state: dict) -> None:
         device = self.mean.device
         self.mean = state["mean"].to(device, torch.float64)
@@ -211,6 +223,19 @@ class Rollout:
             "t": self.t,
             **{f: getattr(self, f)[: self.t].cpu().clone() for f in self.FIELDS},
         }
+
+    def check_state(self, state: dict, key: str, where: str) -> None:
+        """A saved rollout of this shape: ``t`` steps filled (fewer than a full rollout, which
+        is used up at once), each field ``t`` rows of this rollout's, finite, flags 0 or 1."""
+        t = tensorfile.check_int(
+            tensorfile.entry(state, "t", where, f"{key}."), f"{key}.t", where, 0, self.steps - 1
+        )
+        for name in self.FIELDS:
+            value = tensorfile.entry(state, name, where, f"{key}.")
+            shape = (t, *getattr(self, name).shape[1:])
+            tensorfile.check_tensor(value, f"{key}.{name}", where, shape)
+            if name in ("terminated", "done") and not ((value == 0) | (value == 1)).all():
+                raise DataError(f"{where}: {key}.{name} holds values other than 0 and 1")
 
     def load_state_dict(self, state: dict) -> None:
         self.t = int(state["t"])
@@ -347,6 +372,22 @@ class PPO:
             "generator": self.generator.get_state(),
             "rollout": self.rollout.state_dict(),
         }
+
+    def check_state(self, state: dict, key: str, where: str) -> None:
+        """Refuse (DataError naming ``where`` and the key) a saved state that is not this
+        learner's: networks of another shape or non-finite, an optimiser of other settings, a
+        value normaliser, generator or rollout that could not be. Call it before
+        :meth:`load_state_dict`."""
+
+        def part(name: str) -> Any:
+            return tensorfile.entry(state, name, where, f"{key}.")
+
+        for name in ("actor", "critic"):
+            tensorfile.check_module_state(part(name), getattr(self, name), f"{key}.{name}", where)
+        tensorfile.check_optimizer_state(part("opt"), self.opt, f"{key}.opt", where)
+        RunningMeanStd.check_state(part("value_norm"), f"{key}.value_norm", where)
+        tensorfile.check_torch_generator_state(part("generator"), f"{key}.generator", where)
+        self.rollout.check_state(part("rollout"), f"{key}.rollout", where)
 
     def load_state_dict(self, state: dict) -> None:
         self.actor.load_state_dict(state["actor"])

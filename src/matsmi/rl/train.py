@@ -36,9 +36,12 @@ twice: it is run again, identically, since every random state is restored.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import dataclasses
 import io
+import itertools
+import os
 import sys
 import time
 from collections import deque
@@ -62,7 +65,7 @@ from matsmi.config import (
     read_run_config,
 )
 from matsmi.errors import ConfigError, DataError
-from matsmi.files import atomic_write_bytes, atomic_write_text
+from matsmi.files import OutputDir, atomic_write_bytes, atomic_write_text
 from matsmi.policies.rollout import run_episodes
 from matsmi.rl.maddpg import MADDPG
 from matsmi.rl.policy import ActorPolicy
@@ -87,7 +90,15 @@ METRICS_COLUMNS = (
 EVAL_COLUMNS = ("episode", "assr", "ast", "ast_success_only", "left_area")
 WARM_COLUMNS = ("round", "agent_steps", "mse", "off_route_m")
 RUN_CSVS = ("metrics.csv", "evals.csv", "warm_start.csv")
-CHECKPOINT_KEYS = frozenset({"world", "obs", "episode", "env_steps"})
+TB = "tb"
+TB_EVENTS = "events.out.tfevents."
+"""How the names of TensorBoard's event files begin (the only files a run writes in ``tb/``)."""
+RUN_FILES = (RUN_CONFIG, *RUN_CSVS, CHECKPOINT, POLICY, f"{TB}/{TB_EVENTS}")
+"""What a run writes in its directory, checked before any work (``tb/`` must be a folder)."""
+CHECKPOINT_KEYS = frozenset(
+    {"world", "obs", "episode", "env_steps", "torch_rng", "running_return", "running_terms"}
+    | {"recent"}
+)
 """Keys of every checkpoint; each algorithm adds its own (:attr:`Algorithm.STATE_KEYS`)."""
 
 
@@ -126,46 +137,94 @@ def _differences(saved: dict, current: dict, prefix: str = "") -> list[str]:
     return out
 
 
-def _whole_row(line: str, width: int, episodes: int) -> list[str] | None:
-    """A metrics row of ``width`` numbers for an episode in 1..episodes, else None."""
-    try:
-        (row,) = csv.reader([line])
-        values = [float(v) for v in row]
-    except (csv.Error, ValueError):
-        return None
-    if len(values) != width or not values[0].is_integer() or not 1 <= values[0] <= episodes:
-        return None
-    return row
+def _row_problem(row: list[str], columns: tuple[str, ...], finite: bool) -> str | None:
+    """Why a CSV row is not a whole row of ``columns`` numbers with a whole episode (round)
+    number first (``finite``: no NaN or infinity either), or None for a whole one."""
+    if len(row) != len(columns):
+        return f"{len(row)} cells, a row has {len(columns)}"
+    for column, cell in zip(columns, row, strict=True):
+        try:
+            value = float(cell)
+        except ValueError:
+            return f"{column} is {cell!r}, not a number"
+        if finite and not np.isfinite(value):
+            return f"{column} is {cell!r}, not a finite number"
+    if not float(row[0]).is_integer():
+        return f"{columns[0]} is {row[0]!r}, not a whole number"
+    return None
 
 
-def _cut_csv(path: Path, episodes: int, columns: tuple[str, ...]) -> None:
-    """Rewrite ``path`` (atomically) as the header and the whole rows of episodes
-    1..episodes: later rows, and a torn or garbled one (a kill mid-write, a damaged file), are
-    cut, not kept."""
+def _rows_up_to(path: Path, episode: int, columns: tuple[str, ...], every: bool) -> list[list[str]]:
+    """The rows of a run's CSV up to the checkpoint's ``episode``, each checked, in order; with
+    ``every`` (metrics.csv) they must be episodes 1..episode, one each, and finite. The lines
+    after the last of them were written after the checkpoint (the last one maybe torn or
+    garbled by a kill), so they are left out and the resumed run writes them again; a line
+    that is not a whole row before it is a DataError naming the file, the line and the cell."""
+    where = f"{path.name} {str(path)!r}"
     if not path.exists():
-        return
+        if every and episode > 0:
+            raise DataError(f"{where} is missing: the checkpoint is at episode {episode}")
+        return []
     text = path.read_bytes().decode("utf-8", errors="replace")
     lines = text.splitlines()
     if lines and not text.endswith("\n"):
         lines.pop()  # written up to the kill: its last number may be cut short
-    kept = [row for line in lines if (row := _whole_row(line, len(columns), episodes))]
+    try:
+        header, *rows = list(csv.reader(lines)) or [list(columns)]
+    except csv.Error as exc:
+        raise DataError(f"{where} is not a CSV file ({exc})") from None
+    if tuple(header) != columns:
+        raise DataError(f"{where}: its columns are {header}, a run's are {list(columns)}")
+    problems = [_row_problem(row, columns, finite=every) for row in rows]
+    kept = [i for i, bad in enumerate(problems) if bad is None and float(rows[i][0]) <= episode]
+    last = max(kept, default=-1)
+    for i in range(last):
+        if problems[i] is not None:
+            raise DataError(f"{where} line {i + 2}: {problems[i]}")
+    numbers = [int(float(row[0])) for row in rows[: last + 1]]
+    if every and numbers != list(range(1, episode + 1)):
+        raise DataError(
+            f"{where} does not hold episodes 1..{episode} once each, in order, as the "
+            f"checkpoint's episode={episode} needs (it holds {len(numbers)} rows up to it)"
+        )
+    if any(b <= a for a, b in itertools.pairwise(numbers)) or (numbers and numbers[0] < 0):
+        raise DataError(f"{where}: its episodes are not in increasing order")
+    return rows[: last + 1]
+
+
+def _write_rows(path: Path, columns: tuple[str, ...], rows: list[list[str]]) -> None:
+    """Rewrite ``path`` (atomically) as the header and ``rows``: the file cut back to the
+    checkpoint."""
+    if not path.exists():
+        return
     out = io.StringIO()
-    csv.writer(out).writerows([list(columns), *kept])  # the \r\n rows that _append_row writes
+    csv.writer(out).writerows([list(columns), *rows])  # the \r\n rows that _append_row writes
     atomic_write_bytes(path, out.getvalue().encode())
 
 
-def _check_run_dir(run_dir: Path) -> None:
-    """Refuse a directory that holds a ``config.yaml`` or ``metrics.csv`` of something other
-    than a matsmi run: matsmi replaces only files it wrote."""
-    if not (run_dir / RUN_CONFIG).exists() and not (run_dir / "metrics.csv").exists():
-        return
+def _is_run_folder(path: Path) -> bool:
+    """A run folder an earlier matsmi wrote before folders were marked: its ``config.yaml`` is
+    one matsmi's own reader accepts."""
     try:
-        read_run_config(run_dir)
-    except ConfigError as exc:
-        raise ConfigError(
-            f"run directory {str(run_dir)!r} holds files that are not a matsmi run's ({exc}); "
-            "matsmi does not overwrite them: choose another --run-dir"
-        ) from None
+        read_run_config(path)
+    except ConfigError:
+        return False
+    return True
+
+
+def run_output(run_dir: Path) -> OutputDir:
+    """The run directory as an output folder of its own kind (:class:`matsmi.files.OutputDir`):
+    matsmi trains only into a new or empty folder, or one that is a run's already."""
+    return OutputDir(Path(run_dir), "train", "--run-dir", legacy=_is_run_folder)
+
+
+def _check_appendable(run_dir: Path) -> None:
+    """The CSVs a resumed run appends to must be writable (a rename replaces a read-only file,
+    an append does not)."""
+    for name in RUN_CSVS:
+        path = run_dir / name
+        if path.is_file() and not os.access(path, os.W_OK):
+            raise ConfigError(f"{str(path)!r} cannot be written: the file is read-only")
 
 
 class Algorithm(Protocol):
@@ -205,6 +264,11 @@ class Algorithm(Protocol):
         """Whether a checkpoint now is small and clean (no partial rollout)."""
 
     def state_dict(self) -> dict: ...
+
+    def check_state(self, state: dict, env_steps: int, where: str) -> None:
+        """Refuse (DataError naming ``where`` and the key) a checkpoint whose algorithm part
+        this algorithm could not be at after ``env_steps`` (already checked) environment
+        steps: networks of another shape, counters out of reach, RNG states that are not."""
 
     def load_state_dict(self, state: dict) -> None: ...
 
@@ -264,6 +328,23 @@ class MADDPGAlgorithm:
             "updates": self.updates,
         }
 
+    def check_state(self, state: dict, env_steps: int, where: str) -> None:
+        self.learner.check_state(state["learner"], "learner", where)
+        _check_buffer_state(state["buffer"], self.buffer, env_steps, where)
+        tensorfile.check_torch_generator_state(
+            tensorfile.entry(state, "sample_gen", where), "sample_gen", where
+        )
+        tensorfile.check_numpy_generator_state(
+            tensorfile.entry(state, "noise_rng", where),
+            "noise_rng",
+            where,
+            self.noise_rng.bit_generator.state,
+        )
+        credit = tensorfile.entry(state, "update_credit", where)
+        tensorfile.check_real(credit, "update_credit", where, 0.0, 1.0)
+        most = int(env_steps // self.cfg.num_envs * self.cfg.updates_per_step) + 1
+        tensorfile.check_int(tensorfile.entry(state, "updates", where), "updates", where, 0, most)
+
     def load_state_dict(self, state: dict) -> None:
         self.learner.load_state_dict(state["learner"])
         self.buffer.load_state_dict(state["buffer"])
@@ -308,12 +389,51 @@ class PPOAlgorithm:
     def state_dict(self) -> dict:
         return {"learner": self.learner.state_dict(), "updates": self.updates}
 
+    def check_state(self, state: dict, env_steps: int, where: str) -> None:
+        self.learner.check_state(state["learner"], "learner", where)
+        # every world step fills one rollout slot, every full rollout makes one update
+        steps = self.learner.rollout.steps
+        filled = env_steps // self.learner.rollout.obs.shape[1] - state["learner"]["rollout"]["t"]
+        updates = tensorfile.entry(state, "updates", where)
+        if filled < 0 or filled % steps or type(updates) is not int or updates != filled // steps:
+            raise DataError(
+                f"{where}: updates={updates!r} does not match env_steps={env_steps} and "
+                f"learner.rollout.t (one update per {steps} world steps of every environment)"
+            )
+
     def load_state_dict(self, state: dict) -> None:
         self.learner.load_state_dict(state["learner"])
         self.updates = state["updates"]
 
     def policy_module(self) -> torch.nn.Module:
         return self.learner.actor
+
+
+def _check_buffer_state(state: Any, buffer: ReplayBuffer, env_steps: int, where: str) -> None:
+    """A saved replay buffer that this run's buffer is after ``env_steps`` environment steps
+    (one transition each): the configured capacity, ``min(env_steps, capacity)`` transitions
+    of this run's shapes, finite, and the cursor where they end."""
+
+    def part(name: str) -> Any:
+        return tensorfile.entry(state, name, where, "buffer.")
+
+    expected = {
+        "capacity": buffer.capacity,
+        "size": min(env_steps, buffer.capacity),
+        "cursor": env_steps % buffer.capacity,
+    }
+    for name, value in expected.items():
+        saved = part(name)
+        if isinstance(saved, bool) or not isinstance(saved, int) or saved != value:
+            raise DataError(
+                f"{where}: buffer.{name} is {saved!r}, where this run (buffer_size="
+                f"{buffer.capacity}, env_steps={env_steps}) has {value}"
+            )
+    for name in ("obs", "next_obs", "actions", "rewards", "terminated"):
+        shape = (expected["size"], *getattr(buffer, name).shape[1:])
+        value = tensorfile.check_tensor(part(name), f"buffer.{name}", where, shape)
+    if not ((value == 0) | (value == 1)).all():
+        raise DataError(f"{where}: buffer.terminated holds values other than 0 and 1")
 
 
 def make_algorithm(cfg: TrainConfig, num_agents: int, obs_dim: int) -> Algorithm:
@@ -366,6 +486,32 @@ class Trainer:
             "env_steps": self.env_steps,
             "recent": list(self.recent),
         }
+
+    def check_state(self, state: dict, where: str) -> None:
+        """Refuse (DataError naming ``where`` and the key) a checkpoint this run could not have
+        written: every counter in the range the config allows and consistent with the others,
+        every array of this run's shape and finite, every RNG state one its generator takes.
+        Nothing changes; the world's part is checked by :meth:`World.load_state_dict`, which
+        also refuses before it changes anything."""
+        cfg, world = self.cfg, self.world
+        b, n, d = cfg.num_envs, world.num_agents, world.obs_dim
+        episode = tensorfile.check_int(state["episode"], "episode", where, 0, cfg.episodes)
+        # each episode takes at least one step and at most max_steps
+        most = world.max_steps * (episode + b)
+        env_steps = tensorfile.check_int(state["env_steps"], "env_steps", where, episode, most)
+        if env_steps % b:
+            raise DataError(f"{where}: env_steps={env_steps} is not a multiple of num_envs={b}")
+        tensorfile.check_tensor(state["obs"], "obs", where, (b, n, d))
+        tensorfile.check_tensor(
+            state["running_return"], "running_return", where, (b,), torch.float64
+        )
+        terms = (b, len(TERMS))
+        tensorfile.check_tensor(
+            state["running_terms"], "running_terms", where, terms, torch.float64
+        )
+        _check_recent(state["recent"], world.max_steps, where)
+        tensorfile.check_torch_generator_state(state["torch_rng"], "torch_rng", where)
+        self.algo.check_state(state, env_steps, where)
 
     def load_state_dict(self, state: dict) -> None:
         self.algo.load_state_dict(state)
@@ -465,6 +611,17 @@ class Trainer:
         return float(arr[:, 0].mean()), float(arr[:, 1].mean())
 
 
+def _check_recent(recent: Any, max_steps: int, where: str) -> None:
+    """The last (up to) 100 episodes' (success, search time) pairs."""
+    if not isinstance(recent, list | tuple) or len(recent) > 100:
+        raise DataError(f"{where}: recent is not a list of at most 100 episodes")
+    for i, pair in enumerate(recent):
+        ok = isinstance(pair, list | tuple) and len(pair) == 2 and isinstance(pair[0], bool)
+        if not ok:
+            raise DataError(f"{where}: recent.{i} is {pair!r}, not (success, search_time)")
+        tensorfile.check_int(pair[1], f"recent.{i}.search_time", where, 0, max_steps)
+
+
 def _append_row(path: Path, columns: tuple[str, ...], row: dict) -> None:
     new = not path.exists()
     with path.open("a", newline="") as fh:
@@ -484,10 +641,11 @@ def load_checkpoint(run_dir: Path, keys: frozenset[str] = frozenset()) -> dict:
     except DataError as exc:
         raise ResumeError(f"cannot resume {str(run_dir)!r}: {exc}") from None
     needed = CHECKPOINT_KEYS | keys
-    if not isinstance(state, dict) or not set(state) >= needed:
+    have = set(state) if isinstance(state, dict) else set()
+    if not have >= needed:
         raise ResumeError(
             f"cannot resume {str(run_dir)!r}: {CHECKPOINT} is not a matsmi checkpoint "
-            f"(it lacks {', '.join(sorted(needed - set(state or {})))})"
+            f"(it lacks {', '.join(sorted(needed - have))})"
         )
     return state
 
@@ -497,14 +655,100 @@ def has_checkpoint(run_dir: Path) -> bool:
     return (Path(run_dir) / CHECKPOINT).is_file()
 
 
-def _clear_unsaved_run(run_dir: Path) -> None:
-    """Remove what a run killed (or stopped) before its first checkpoint left behind: the
-    files of that run alone, so it can start again from episode 0."""
-    import shutil
+def _unsaved_files(run_dir: Path) -> list[Path]:
+    """What a run killed (or stopped) before its first checkpoint left behind, and nothing
+    else: its files, TensorBoard's event files in ``tb/``, and the temporary files of its
+    atomic writes (:func:`matsmi.files.atomic_write_bytes` names them ``.<name>.*.matsmi-tmp``)."""
+    names = (RUN_CONFIG, *RUN_CSVS, POLICY, CHECKPOINT)
+    found = [run_dir / name for name in names if (run_dir / name).is_file()]
+    for name in names:
+        found += [p for p in run_dir.glob(f".{name}.*.matsmi-tmp") if p.is_file()]
+    if (run_dir / TB).is_dir():
+        found += [p for p in (run_dir / TB).glob(f"{TB_EVENTS}*") if p.is_file()]
+    return found
 
-    for name in (*RUN_CSVS, POLICY, CHECKPOINT + ".tmp", POLICY + ".tmp"):
-        (run_dir / name).unlink(missing_ok=True)
-    shutil.rmtree(run_dir / "tb", ignore_errors=True)
+
+def _clear_unsaved_run(run_dir: Path, files: list[Path]) -> None:
+    """Remove ``files`` (:func:`_unsaved_files`) so the run starts again from episode 0; a
+    ``tb/`` left empty goes too, one that holds anything else stays."""
+    for path in files:
+        path.unlink(missing_ok=True)
+    with contextlib.suppress(OSError):
+        (run_dir / TB).rmdir()
+
+
+def _check_same_config(run_dir: Path, config: dict) -> None:
+    """The run's ``config.yaml`` must be the one this resume would write."""
+    if not (run_dir / RUN_CONFIG).is_file():
+        raise ResumeError(
+            f"cannot resume {str(run_dir)!r}: it has no config.yaml (not a matsmi run)"
+        )
+    try:
+        saved = read_run_config(run_dir)
+    except ConfigError as exc:
+        raise ResumeError(f"cannot resume {str(run_dir)!r}: {exc}") from None
+    # a run made before a training key existed ran with that key's default
+    saved_train = {**dataclasses.asdict(TrainConfig()), **saved["train"]}
+    diffs = _differences(
+        {**saved, "train": saved_train, "matsmi_version": None},
+        {**config, "matsmi_version": None},
+    )
+    if diffs:
+        raise ResumeError(
+            f"cannot resume {str(run_dir)!r}: its config differs: " + "; ".join(diffs)
+        )
+
+
+def _resume(trainer: Trainer, output: OutputDir, config: dict) -> None:
+    """Restore the run's checkpoint into ``trainer`` and cut its CSVs back to it. Everything
+    read (the config, every number of the checkpoint, every row kept) is checked first: a
+    damaged or edited file is one ResumeError naming it and its key, and then nothing in the
+    run directory has changed."""
+    run_dir = Path(output.path)
+    _check_same_config(run_dir, config)
+    state = load_checkpoint(run_dir, trainer.algo.STATE_KEYS)
+    where = f"checkpoint {str(run_dir / CHECKPOINT)!r}"
+    try:
+        trainer.check_state(state, where)
+        episode = state["episode"]
+        metrics = _rows_up_to(run_dir / "metrics.csv", episode, METRICS_COLUMNS, every=True)
+        evals = _rows_up_to(run_dir / "evals.csv", episode, EVAL_COLUMNS, every=False)
+        trainer.load_state_dict(state)  # the world checks its own part before it changes
+    except DataError as exc:
+        raise ResumeError(
+            f"cannot resume {str(run_dir)!r}: {exc}; it is damaged or not this run's: "
+            "train into a new --run-dir"
+        ) from None
+    _check_appendable(run_dir)
+    output.claim()
+    _write_rows(run_dir / "metrics.csv", METRICS_COLUMNS, metrics)
+    _write_rows(run_dir / "evals.csv", EVAL_COLUMNS, evals)
+
+
+def _start(trainer: Trainer, output: OutputDir, config: dict) -> None:
+    """Begin the run from episode 0: in a new or empty folder, or in a run's folder that
+    holds no checkpoint (killed before its first one), whose run files alone are removed."""
+    run_dir = Path(output.path)
+    if has_checkpoint(run_dir):
+        raise ConfigError(
+            f"run directory {str(run_dir)!r} already holds a run: pass --resume to continue "
+            "it, or choose another directory"
+        )
+    unsaved = _unsaved_files(run_dir)
+    output.claim()
+    if unsaved:
+        _clear_unsaved_run(run_dir, unsaved)
+        from tqdm import tqdm
+
+        tqdm.write(
+            f"{run_dir}: no checkpoint was saved there, so the run starts again from episode 0",
+            file=sys.stderr,
+        )
+    atomic_write_text(run_dir / RUN_CONFIG, yaml.safe_dump(config, sort_keys=False))
+    if trainer.cfg.warm_start != "none":
+        for row in trainer.warm_start():
+            _append_row(run_dir / "warm_start.csv", WARM_COLUMNS, row)
+        _append_row(run_dir / "evals.csv", EVAL_COLUMNS, trainer.evaluate())
 
 
 def train(
@@ -515,58 +759,27 @@ def train(
     resume: bool = False,
     progress: bool = True,
 ) -> Trainer:
-    """Train (or resume) a run to ``train_cfg.episodes`` finished episodes."""
+    """Train (or resume) a run to ``train_cfg.episodes`` finished episodes.
+
+    Before any work, ``run_dir`` must be a folder matsmi may train into (:func:`run_output`:
+    new, empty, or a run's) where every file the run writes can be written (a directory named
+    ``policy.pt`` or a file named ``tb`` is refused); with ``resume`` and a checkpoint, that
+    checkpoint is checked whole (:func:`_resume`). Each refusal is a ConfigError and leaves the
+    folder as it was."""
     from torch.utils.tensorboard import SummaryWriter
     from tqdm import tqdm
 
     run_dir = Path(run_dir)
+    output = run_output(run_dir).check(RUN_FILES)
     # One thread per training process by default: `matsmi reproduce` runs one process per core,
     # and a second thread each would oversubscribe them (docs/benchmarks.md, learner sections).
     torch.set_num_threads(train_cfg.torch_threads)
     trainer = Trainer(train_cfg, scenario, run_dir)
     config = run_config(train_cfg, trainer.scenario)
-    config_path = run_dir / "config.yaml"
     if resume and has_checkpoint(run_dir):
-        if not config_path.is_file():
-            raise ResumeError(
-                f"cannot resume {str(run_dir)!r}: it has no config.yaml (not a matsmi run)"
-            )
-        try:
-            saved = read_run_config(run_dir)
-        except ConfigError as exc:
-            raise ResumeError(f"cannot resume {str(run_dir)!r}: {exc}") from None
-        # a run made before a training key existed ran with that key's default
-        saved_train = {**dataclasses.asdict(TrainConfig()), **saved["train"]}
-        diffs = _differences(
-            {**saved, "train": saved_train, "matsmi_version": None},
-            {**config, "matsmi_version": None},
-        )
-        if diffs:
-            raise ResumeError(
-                f"cannot resume {str(run_dir)!r}: its config differs: " + "; ".join(diffs)
-            )
-        trainer.load_state_dict(load_checkpoint(run_dir, trainer.algo.STATE_KEYS))
-        _cut_csv(run_dir / "metrics.csv", trainer.episode, METRICS_COLUMNS)
-        _cut_csv(run_dir / "evals.csv", trainer.episode, EVAL_COLUMNS)
+        _resume(trainer, output, config)
     else:
-        _check_run_dir(run_dir)
-        if has_checkpoint(run_dir):
-            raise ConfigError(
-                f"run directory {str(run_dir)!r} already holds a run: pass --resume to continue it, or choose another directory"
-            )
-        if any((run_dir / name).exists() for name in RUN_CSVS) or (resume and config_path.exists()):
-            # Killed (or stopped) before its first checkpoint: nothing of it can be resumed.
-            _clear_unsaved_run(run_dir)
-            tqdm.write(
-                f"{run_dir}: no checkpoint was saved there, so the run starts again from episode 0",
-                file=sys.stderr,
-            )
-        run_dir.mkdir(parents=True, exist_ok=True)
-        atomic_write_text(config_path, yaml.safe_dump(config, sort_keys=False))
-        if train_cfg.warm_start != "none":
-            for row in trainer.warm_start():
-                _append_row(run_dir / "warm_start.csv", WARM_COLUMNS, row)
-            _append_row(run_dir / "evals.csv", EVAL_COLUMNS, trainer.evaluate())
+        _start(trainer, output, config)
     writer = SummaryWriter(
         log_dir=str(run_dir / "tb"), purge_step=trainer.episode if resume else None
     )
