@@ -8,14 +8,28 @@ plan's POD on the second (a plan's POD on the sample it was optimised on is opti
 keyed by a SHA-256 of everything the plan depends on: the resolved scenario, the sample size and
 seed, the optimiser's settings and the matsmi version, so a second call is a file read. The
 cache directory is ``$MATSMI_CACHE_DIR``, else ``$XDG_CACHE_HOME/matsmi``, else
-``~/.cache/matsmi``; a cached file that fails to load (damaged) is planned again.
+``~/.cache/matsmi``.
+
+The cache never ends a plan in a traceback:
+
+* an entry that cannot be used (unreadable, not a plan, edited: NaN or a text where a number
+  belongs, a plan for another sample) is planned again, with a warning on stderr, and replaced;
+* a cache that cannot be written (read-only, under a file, ``/dev/null``, a directory where the
+  entry goes) is reported before the work, with a warning on stderr, and the plan is made and
+  used without being kept;
+* two processes planning one key at once both succeed: each writes its own temporary file
+  and renames it over the entry (:func:`matsmi.files.atomic_write_bytes`); the last one wins,
+  and both entries are the same plan.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+import math
 import os
+import sys
+import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
@@ -23,12 +37,14 @@ import numpy as np
 
 from matsmi import __version__
 from matsmi.config import ScenarioConfig, check_int
-from matsmi.errors import DataError
+from matsmi.errors import ConfigError, DataError
+from matsmi.files import check_output_file
 from matsmi.planning.objective import PlanningSample, evaluate_plan, prepare_sample
 from matsmi.planning.optimize import OptimizerSettings, optimize_plan, spiral_positions
 from matsmi.planning.plan_file import (
     FLIGHT_FREE_FIELDS,
     PlanFile,
+    check_plan,
     read_plan,
     routes_geojson,
     save_plan,
@@ -133,6 +149,71 @@ def plan_scenario(
     )
 
 
+def _warn(message: str) -> None:
+    """A warning line on stderr that leaves a running progress bar whole."""
+    from tqdm import tqdm
+
+    tqdm.write(f"warning: {message}", file=sys.stderr)
+
+
+def _check_predicted(plan_file: PlanFile, config: ScenarioConfig, samples: int, seed: int) -> None:
+    """Refuse (DataError) an entry whose numbers a caller prints or flies but which its
+    checksum alone does not vouch for: the prediction's numbers, its POD curve, the sample."""
+    if (plan_file.samples, plan_file.seed) != (samples, seed):
+        raise DataError(f"it was planned on {plan_file.samples} futures of seed {plan_file.seed}")
+    predicted = plan_file.predicted
+    for key in ("pod", "spiral_pod", "optimisation_pod", "expected_search_time"):
+        value = predicted.get(key)
+        top = config.env.max_steps if key == "expected_search_time" else 1.0
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise DataError(f"predicted {key} is {value!r}, not a number")
+        if not (math.isfinite(value) and 0.0 <= value <= top):
+            raise DataError(f"predicted {key} is {value!r}, not a number from 0 to {top:g}")
+    curve = predicted.get("pod_curve")
+    if not isinstance(curve, list) or len(curve) != config.env.max_steps + 1:
+        raise DataError("its predicted POD curve is not one value per step")
+    if not all(
+        isinstance(v, (int, float)) and not isinstance(v, bool) and 0.0 <= v <= 1.0 for v in curve
+    ):
+        raise DataError("its predicted POD curve holds values that are not from 0 to 1")
+
+
+def _read_entry(path: Path, config: ScenarioConfig, samples: int, seed: int) -> PlanFile | None:
+    """The cache entry at ``path`` if there is a usable one; a damaged one is None (planned
+    again), with a warning naming what is wrong."""
+    if not path.is_file():
+        return None
+    try:
+        plan_file = read_plan(path)
+        check_plan(plan_file, config)
+        _check_predicted(plan_file, config, samples, seed)
+    except (ValueError, TypeError, KeyError, AttributeError, OverflowError, RecursionError) as exc:
+        _warn(f"plan cache entry {str(path)!r} is damaged ({exc}): planning it again")
+        return None
+    return plan_file
+
+
+def _unwritable(path: Path) -> str | None:
+    """Why the cache entry ``path`` cannot be written, or None where it can (nothing is
+    created)."""
+    try:
+        check_output_file(path, "plan cache entry")
+    except ConfigError as exc:
+        return str(exc)
+    return None
+
+
+def _as_read_back(plan_file: PlanFile) -> PlanFile:
+    """The plan as a cache read would give it (written and read back, so a plan used
+    uncached flies exactly as the cached one would), from a private temporary folder; the plan
+    itself where not even that can be written."""
+    try:
+        with tempfile.TemporaryDirectory(prefix="matsmi-plan-") as folder:
+            return read_plan(save_plan(plan_file, Path(folder) / "plan.json"))
+    except OSError:
+        return plan_file
+
+
 def cached_plan(
     config: ScenarioConfig,
     *,
@@ -141,16 +222,28 @@ def cached_plan(
     settings: OptimizerSettings | None = None,
     on_step: Callable[[dict], None] | None = None,
 ) -> tuple[PlanFile, Path, bool]:
-    """(plan, its cache file, whether it was read from the cache)."""
+    """(plan, its cache file, whether it was read from the cache). A damaged entry is planned
+    again; an unwritable cache is warned of before the work and the plan used uncached
+    (module docstring); the path is then where the entry would have been."""
     settings = settings or OptimizerSettings()
     path = cache_dir() / "plans" / f"{plan_key(config, samples, seed, settings)}.json"
-    if path.is_file():
-        try:
-            return read_plan(path), path, True
-        except DataError:
-            pass  # a damaged cache entry: plan again and overwrite it
+    cached = _read_entry(path, config, samples, seed)
+    if cached is not None:
+        return cached, path, True
+    problem = _unwritable(path)
+    if problem is not None:
+        _warn(
+            f"{problem}; the plan is made and used without being cached (set MATSMI_CACHE_DIR to a writable folder to keep it)"
+        )
     plan_file = plan_scenario(
         config, samples=samples, seed=seed, settings=settings, on_step=on_step
     )
-    save_plan(plan_file, path)
-    return read_plan(path), path, False
+    if problem is None:
+        try:
+            save_plan(plan_file, path)
+            return read_plan(path), path, False
+        except (OSError, DataError) as exc:  # the cache changed during the work
+            _warn(
+                f"plan cache entry {str(path)!r} cannot be written ({exc}): the plan is used without being cached"
+            )
+    return _as_read_back(plan_file), path, False

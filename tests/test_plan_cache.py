@@ -1,0 +1,195 @@
+"""The plan cache when it cannot be used: a damaged entry is planned again, an unwritable cache
+is warned of before the work and the plan used uncached, and two writers of one key both
+succeed."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import multiprocessing
+import os
+from pathlib import Path
+
+import pytest
+from cli_helpers import run
+
+from matsmi.config import load_scenario
+from matsmi.planning import cache
+from matsmi.planning.cache import cached_plan, plan_key, plan_scenario
+from matsmi.planning.optimize import OptimizerSettings
+from matsmi.planning.plan_file import read_plan, save_plan
+
+SMALL = OptimizerSettings(rounds=1, patrol_insets_m=(1500.0,))
+SAMPLES = 40
+
+
+@pytest.fixture(scope="module")
+def planned():
+    """The tiny scenario and a small plan of it (planned once for the module)."""
+    config = load_scenario("tiny")
+    return config, plan_scenario(config, samples=SAMPLES, settings=SMALL)
+
+
+@pytest.fixture
+def plans(planned, monkeypatch, capsys):
+    """Planning replaced by the module's plan; each call records what stderr held by then."""
+    _, plan_file = planned
+    calls: list[str] = []
+
+    def plan(*args, **kwargs):
+        calls.append(capsys.readouterr().err)
+        return plan_file
+
+    monkeypatch.setattr(cache, "plan_scenario", plan)
+    return calls
+
+
+def _entry(tmp_path: Path, config) -> Path:
+    key = plan_key(config, SAMPLES, 0, SMALL)
+    return tmp_path / "cache" / "plans" / f"{key}.json"
+
+
+def _tree(folder: Path) -> list[str]:
+    return sorted(str(p.relative_to(folder)) for p in folder.rglob("*"))
+
+
+def _unwritable_cache(tmp_path: Path, kind: str) -> Path:
+    if kind == "dev-null":
+        return Path("/dev/null")
+    if kind == "under-a-file":
+        (tmp_path / "a-file").write_text("mine")
+        return tmp_path / "a-file" / "cache"
+    if os.geteuid() == 0:  # root writes through file modes: /proc refuses even root
+        return Path("/proc/matsmi-cache")
+    folder = tmp_path / "read-only"
+    folder.mkdir(mode=0o555)
+    return folder
+
+
+@pytest.mark.parametrize("kind", ["dev-null", "under-a-file", "read-only"])
+def test_an_unwritable_cache_is_warned_of_before_the_work_and_the_plan_used(
+    planned, plans, monkeypatch, capsys, tmp_path, kind
+):
+    config, plan_file = planned
+    folder = _unwritable_cache(tmp_path, kind)
+    monkeypatch.setenv("MATSMI_CACHE_DIR", str(folder))
+    before = _tree(tmp_path)
+    got, path, hit = cached_plan(config, samples=SAMPLES, settings=SMALL)
+    assert not hit and got.predicted == plan_file.predicted
+    assert len(plans) == 1
+    warning = plans[0].strip()  # stderr before the planning began
+    assert warning.startswith(f"warning: plan cache entry {str(path)!r} cannot be written: ")
+    assert warning.endswith(
+        "; the plan is made and used without being cached (set MATSMI_CACHE_DIR to a "
+        "writable folder to keep it)"
+    )
+    assert capsys.readouterr().err == ""  # one warning only
+    assert _tree(tmp_path) == before
+
+
+def test_an_entry_that_is_a_directory_is_left_alone_and_the_plan_used(
+    planned, plans, monkeypatch, tmp_path
+):
+    config, _ = planned
+    monkeypatch.setenv("MATSMI_CACHE_DIR", str(tmp_path / "cache"))
+    entry = _entry(tmp_path, config)
+    (entry / "inside").mkdir(parents=True)
+    _, path, hit = cached_plan(config, samples=SAMPLES, settings=SMALL)
+    assert path == entry and not hit and entry.is_dir() and (entry / "inside").is_dir()
+    assert (
+        plans[0]
+        .strip()
+        .startswith(
+            f"warning: plan cache entry {str(entry)!r} is a directory: give the path of a file; "
+            "the plan is made and used without being cached"
+        )
+    )
+
+
+def _nan_pod(text: str) -> str:
+    doc = json.loads(text)
+    doc["predicted"]["pod"] = float("nan")
+    return json.dumps(doc)
+
+
+def _edited(plan_file, **predicted) -> str:
+    """An entry edited consistently: its checksum matches what it holds."""
+    edited = dataclasses.replace(plan_file, predicted={**plan_file.predicted, **predicted})
+    return json.dumps(edited.document())
+
+
+@pytest.mark.parametrize(
+    ("damage", "named"),
+    [
+        (lambda text, plan: "{not json", ["not valid JSON"]),
+        (lambda text, plan: _nan_pod(text), ["NaN"]),
+        (lambda text, plan: _edited(plan, pod="high"), ["pod", "'high'"]),
+        (lambda text, plan: _edited(plan, pod=7.0), ["pod", "7.0"]),
+        (lambda text, plan: _edited(plan, pod_curve=[0.5]), ["curve"]),
+        (
+            lambda text, plan: json.dumps(dataclasses.replace(plan, samples=3).document()),
+            ["planned on 3 futures of seed 0"],
+        ),
+    ],
+)
+def test_a_damaged_entry_is_planned_again_and_replaced(
+    planned, plans, monkeypatch, capsys, tmp_path, damage, named
+):
+    config, plan_file = planned
+    monkeypatch.setenv("MATSMI_CACHE_DIR", str(tmp_path / "cache"))
+    entry = _entry(tmp_path, config)
+    save_plan(plan_file, entry)
+    entry.write_text(damage(entry.read_text(), plan_file))
+    _, path, hit = cached_plan(config, samples=SAMPLES, settings=SMALL)
+    assert path == entry and not hit and len(plans) == 1
+    assert plans[0].startswith(f"warning: plan cache entry {str(entry)!r} is damaged (")
+    assert plans[0].strip().endswith("): planning it again")
+    assert all(word.lower() in plans[0].lower() for word in named), plans[0]  # what is wrong
+    again, _, hit = cached_plan(config, samples=SAMPLES, settings=SMALL)
+    assert hit and len(plans) == 1 and again.predicted == plan_file.predicted
+    assert capsys.readouterr().err == ""
+
+
+def test_two_writers_of_one_key_both_succeed(planned, monkeypatch, tmp_path):
+    """Processes that plan one key and finish at the same moment write the entry together
+    (a few rounds, as a race shows only sometimes): every one succeeds."""
+    config, plan_file = planned
+    monkeypatch.setenv("MATSMI_CACHE_DIR", str(tmp_path / "cache"))
+    context = multiprocessing.get_context("fork")
+    writers, rounds = 4, 5
+    entry = _entry(tmp_path, config)
+    for _ in range(rounds):
+        together = context.Barrier(writers)
+
+        def plan(*args, together=together, **kwargs):
+            together.wait(timeout=30)
+            return plan_file
+
+        monkeypatch.setattr(cache, "plan_scenario", plan)
+
+        def write() -> None:
+            warnings: list[str] = []
+            cache._warn = warnings.append  # in this child only: a writer that fell back warns
+            _, path, hit = cached_plan(config, samples=SAMPLES, settings=SMALL)
+            os._exit(0 if (path, hit, warnings) == (entry, False, []) else 3)
+
+        processes = [context.Process(target=write) for _ in range(writers)]
+        for process in processes:
+            process.start()
+        for process in processes:
+            process.join(timeout=60)
+        assert [p.exitcode for p in processes] == [0] * writers
+        assert read_plan(entry).predicted == plan_file.predicted
+        assert [p.name for p in entry.parent.iterdir()] == [entry.name]  # no temporary left
+        entry.unlink()
+
+
+def test_cli_plan_with_an_unwritable_cache_writes_the_plan_and_warns(
+    planned, plans, monkeypatch, tmp_path
+):
+    monkeypatch.setenv("MATSMI_CACHE_DIR", "/dev/null")
+    out = tmp_path / "plan.json"
+    proc = run("plan", "--scenario", "tiny", "--samples", str(SAMPLES), "--out", str(out))
+    assert read_plan(out).predicted == planned[1].predicted
+    assert "warning: plan cache entry '/dev/null/plans/" in plans[0] + proc.stderr
+    assert "wrote" in proc.stdout
