@@ -455,3 +455,15 @@ def test_the_page_json_can_never_hold_nan():
     assert report_json({"a": [1.0, None]}) == '{"a":[1.0,null]}'
     with pytest.raises(ValueError, match="Out of range float values are not JSON compliant"):
         report_json({"a": [1.0, math.nan]})
+
+
+def test_a_documented_null_is_carried_not_refused(evaluated, tmp_path):  # noqa: F811
+    """ast_success_only is null when no episode was found (the AST of successes is then
+    undefined): read, and carried to the page as null, while a NaN there is refused."""
+    folder = _copy(evaluated["spiral"], tmp_path)
+    _edit_json(folder / "results.json", _set("ast_success_only", None))
+    data = json.loads(write_report([folder], tmp_path / "site")[1].read_text())
+    assert data["table"]["rows"][0]["cells"]["1"]["ast_success_only"] is None
+    _edit_json(folder / "results.json", _set("ast_success_only", math.nan))
+    with pytest.raises(DataError, match=r"results\[0\]\.ast_success_only \(nan\)"):
+        write_report([folder], tmp_path / "site")
