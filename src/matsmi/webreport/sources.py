@@ -548,10 +548,8 @@ def _policy_from_file(
         return None, f"not replayed: {checked} is missing"
     digest = result.get(digest_key)
     if digest is None:
-        return (
-            located,
-            f"{what} {located} (not checked to be the one evaluated: {RESULTS_JSON} has no {digest_key})",
-        )
+        unchecked = f"not checked to be the one evaluated: {RESULTS_JSON} has no {digest_key}"
+        return located, f"{what} {located} ({unchecked})"
     if _file_digest(checked) != digest:
         raise DataError(
             f"{str(d / RESULTS_JSON)!r} evaluated policy {name!r} from {str(located)!r}, but "
