@@ -139,7 +139,31 @@ def _write_grid_file(grid: GridConfig, out: Path) -> None:
     )
 
 
-RESULT_KEYS = ("id", "kind", "policy", "target_speed", "seed", "summary", "found")
+RESULT_KEYS = (
+    "id",
+    "kind",
+    "policy",
+    "target_speed",
+    "seed",
+    "summary",
+    "found",
+    "detection_curve",
+    "seconds",
+    "host",
+)
+SUMMARY_KEYS = (
+    "episodes",
+    "max_steps",
+    "assr",
+    "assr_ci95",
+    "ast",
+    "ast_ci95",
+    "ast_success_only",
+    "failures_left_area",
+    "matsmi_version",
+)
+"""The fields of a result and of its summary that results.csv, Table 1, the figures and the
+web report read (:func:`read_result` checks each)."""
 
 
 class _BadResult(ValueError):
@@ -153,7 +177,10 @@ def _refuse_constant(name: str) -> float:
 def _number(value: Any, where: str, low: float = -math.inf, high: float = math.inf) -> float:
     ok = isinstance(value, (int, float)) and not isinstance(value, bool)
     if not ok or not low <= value <= high:
-        bounds = "" if (low, high) == (-math.inf, math.inf) else f" from {low:g} to {high:g}"
+        if high < math.inf:
+            bounds = f" from {low:g} to {high:g}"
+        else:
+            bounds = f" >= {low:g}" if low > -math.inf else ""
         raise _BadResult(f"{where} is {value!r}, not a number{bounds}")
     return float(value)
 
@@ -184,18 +211,21 @@ def _check_summary(summary: Any) -> None:
     """The summary fields that results.csv, Table 1 and the web report use."""
     if not isinstance(summary, dict) or not summary:
         raise _BadResult("summary is not a mapping of the evaluation's metrics")
-    _integer(summary.get("episodes"), "summary.episodes", 1)
-    max_steps = _integer(summary.get("max_steps"), "summary.max_steps", 1)
-    _number(summary.get("assr"), "summary.assr", 0.0, 1.0)
-    _numbers(summary.get("assr_ci95"), "summary.assr_ci95", 2, 0.0, 1.0)
-    _number(summary.get("ast"), "summary.ast", 0.0, max_steps)
-    _numbers(summary.get("ast_ci95"), "summary.ast_ci95", 2, 0.0, max_steps)
-    if summary.get("ast_success_only") is not None:
+    missing = [k for k in SUMMARY_KEYS if k not in summary]
+    if missing:
+        raise _BadResult(f"its summary lacks {', '.join(missing)}")
+    _integer(summary["episodes"], "summary.episodes", 1)
+    max_steps = _integer(summary["max_steps"], "summary.max_steps", 1)
+    _number(summary["assr"], "summary.assr", 0.0, 1.0)
+    _numbers(summary["assr_ci95"], "summary.assr_ci95", 2, 0.0, 1.0)
+    _number(summary["ast"], "summary.ast", 0.0, max_steps)
+    _numbers(summary["ast_ci95"], "summary.ast_ci95", 2, 0.0, max_steps)
+    if summary["ast_success_only"] is not None:
         _number(summary["ast_success_only"], "summary.ast_success_only", 0.0, max_steps)
     for key in ("failures_left_area", "failures_time_limit"):
         if key in summary:
             _number(summary[key], f"summary.{key}", 0.0, 1.0)
-    _text(summary.get("matsmi_version"), "summary.matsmi_version")
+    _text(summary["matsmi_version"], "summary.matsmi_version")
 
 
 def _check_result(result: Any) -> None:
@@ -223,10 +253,9 @@ def _check_result(result: Any) -> None:
     _numbers(found, "found", summary["episodes"], 0, 1)
     if not all(v in (0, 1) for v in found):
         raise _BadResult("found holds values other than 0 and 1")
-    curve = result.get("detection_curve")
-    _numbers(curve, "detection_curve", summary["max_steps"] + 1, 0.0, 1.0)
-    _number(result.get("seconds"), "seconds", 0.0)
-    _text(result.get("host"), "host")
+    _numbers(result["detection_curve"], "detection_curve", summary["max_steps"] + 1, 0.0, 1.0)
+    _number(result["seconds"], "seconds", 0.0)
+    _text(result["host"], "host")
 
 
 def read_result(path: Path) -> dict[str, Any]:
