@@ -15,8 +15,10 @@ SRC = Path(__file__).resolve().parents[1] / "src" / "matsmi"
 # Layer of each top-level module or package of matsmi (lower numbers are imported by higher).
 LAYERS = {
     "errors": 0,
+    "extras": 0,
     "files": 0,
     "config": 0,
+    "memory": 0,
     "tensorfile": 0,
     "ocean": 1,
     "sim": 2,

@@ -151,3 +151,24 @@ def test_a_netcdf_declaring_huge_dimensions_is_refused_before_reading(tmp_path):
         r"\(trajectory=100000, obs=100000\) alone needs .*; lower the sizes the file declares",
     ):
         build_library(path, tmp_path / "lib.npz")
+
+
+@pytest.mark.parametrize(
+    "overrides",
+    [
+        {},
+        {"observation": "matsmi", "observe_belief": True, "observe_start": True},
+        {"observe_step_fraction": True, "observe_target_speed": True, "num_agents": 2},
+        {"cell_m": 333.0, "sonar_range_m": 1234.0},
+    ],
+)
+def test_the_sizes_written_out_here_are_the_simulators(overrides):
+    from matsmi.sim import exploration
+    from matsmi.sim.observations import ObservationBuilder
+
+    config = PAPER.replace(**overrides)
+    assert memory.obs_dim(config) == ObservationBuilder(config).obs_dim
+    e, m = config.env, config.map
+    assert memory.grid_cells(e.area_m, m.cell_m) == exploration.grid_cells(e.area_m, m.cell_m)
+    reach = exploration.sonar_reach(e.sonar_range_m, m.cell_m)
+    assert memory.sonar_reach(e.sonar_range_m, m.cell_m) == reach

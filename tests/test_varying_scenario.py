@@ -40,7 +40,7 @@ def test_speed_choices_replace_the_single_speed_class():
 
 
 def test_bad_varying_settings_are_refused():
-    with pytest.raises(ConfigError, match=r"must be a list of positive speeds in m/s"):
+    with pytest.raises(ConfigError, match=r"must be a list of speeds in m/s, > 0 and at most 100"):
         load_scenario("tiny", target_speed_choices=[1, -2])
     with pytest.raises(ConfigError, match=r"needs drift=library \(drift=synthetic"):
         load_scenario("tiny", drift="synthetic", target_speed_choices=[1, 2])

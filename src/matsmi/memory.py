@@ -13,7 +13,8 @@ The estimates count the arrays a run holds at its peak, temporaries of one step 
 are meant to be within a factor of about 2 of the truth for the big arrays (tests/test_memory.py
 compares them with tracemalloc's peak), not exact. Drift windows are checked where the tracks
 are cut (the drift model checks them against the same bound), and current fields where a
-NetCDF file declares its sizes (:mod:`matsmi.ocean`). numpy only: no torch import.
+NetCDF file declares its sizes (:mod:`matsmi.ocean`). Plain Python, below the simulator
+(no numpy, no torch).
 """
 
 from __future__ import annotations
@@ -73,10 +74,30 @@ def check_fits(parts: dict[str, tuple[float, str]], what: str) -> float:
 # ------------------------------------------------------------------------------ parts
 
 
-def _obs_dim(config: Any) -> int:
-    from matsmi.sim.observations import ObservationBuilder
+def obs_dim(config: Any) -> int:
+    """Values of one agent's observation (matsmi.sim.observations.ObservationBuilder: its own
+    and the others' coordinates, then 8 map features, 6 belief features, its start, the step
+    fraction and the speed class, each when observed). Written out here, as this module sits
+    below the simulator; tests/test_memory.py checks it against the builder."""
+    e = config.env
+    return (
+        2 * e.num_agents
+        + 8 * (e.observation == "matsmi")
+        + 6 * e.observe_belief
+        + 2 * e.observe_start
+        + e.observe_step_fraction
+        + e.observe_target_speed
+    )
 
-    return ObservationBuilder(config).obs_dim
+
+def grid_cells(area_m: float, cell_m: float) -> int:
+    """Map cells per side (matsmi.sim.exploration.grid_cells)."""
+    return max(1, math.ceil(area_m / cell_m - 1e-9))
+
+
+def sonar_reach(sonar_range_m: float, cell_m: float) -> int:
+    """Cells from an AUV's cell to the farthest its sonar explores (matsmi.sim.exploration)."""
+    return math.floor(sonar_range_m / cell_m + 0.5 + 1e-9)
 
 
 def _needs_map(config: Any) -> bool:
@@ -91,8 +112,6 @@ def map_parts(config: Any, num_envs: int) -> dict[str, tuple[float, str]]:
     sonar range in cells, as int64 indices, a table of them and a hit mask."""
     if not _needs_map(config):
         return {}
-    from matsmi.sim.exploration import grid_cells, sonar_reach
-
     e, m = config.env, config.map
     b, n = float(num_envs), float(e.num_agents)
     side = float(grid_cells(e.area_m, m.cell_m))
@@ -128,7 +147,7 @@ def world_parts(config: Any, num_envs: int) -> dict[str, tuple[float, str]]:
     """Every big array of a World of ``num_envs`` environments of ``config``."""
     e = config.env
     b, n = float(num_envs), float(e.num_agents)
-    state = b * n * (2 * 8 * 12) + _OBS_COPIES * b * n * _obs_dim(config) * 8
+    state = b * n * (2 * 8 * 12) + _OBS_COPIES * b * n * obs_dim(config) * 8
     if e.position_noise_m > 0:
         state += b * (64 if num_envs <= 16 else 16) * 2 * n * 8
     return {
@@ -171,7 +190,7 @@ def training_parts(train: Any, config: Any) -> dict[str, tuple[float, str]]:
     from matsmi.config import PPO_ALGOS
 
     scenario = config.replace(observation=train.observation())
-    d, n = float(_obs_dim(scenario)), float(config.env.num_agents)
+    d, n = float(obs_dim(scenario)), float(config.env.num_agents)
     if train.algo in PPO_ALGOS:
         rows = float(train.rollout_steps) * float(train.num_envs)
         size = 2.0 * rows * (n * (2 * d + 2 + 3) + 2) * 4
