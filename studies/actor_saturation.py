@@ -1,7 +1,7 @@
 """How saturated a trained policy's actions are, and how often its AUVs bump the walls
 (docs/results.md, "BenchMARL check").
 
-    python studies/actor_saturation.py POLICY... [--target-speed 1] [--envs 1000] [--steps 60]
+    python -m studies.actor_saturation POLICY... [--target-speed 1] [--envs 1000] [--steps 60]
 
 ``POLICY`` is anything ``matsmi evaluate --policy`` takes that has actors (a run directory, an
 exported BenchMARL policy directory, a ``*-pretrained`` name). Over the first ``--steps`` batch

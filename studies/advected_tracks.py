@@ -1,7 +1,7 @@
 """Drift tracks advected through a real current field, as a tracks CSV for ``--tracks``
 (docs/results.md, "A plan made for one drift model, flown in another").
 
-    python studies/advected_tracks.py FIELD.nc --out tracks.csv [--tracks 200] [--steps 1200]
+    python -m studies.advected_tracks FIELD.nc --out tracks.csv [--tracks 200] [--steps 1200]
 
 Draws ``--tracks`` target futures of the ``drift=field`` scenario over ``FIELD.nc`` (native
 speed, the paper's D centred on the field) through matsmi's public sampler

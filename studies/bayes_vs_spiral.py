@@ -1,7 +1,7 @@
 """Where the Bayesian planner loses to the spiral: success by how close the target starts to
 the edge of D, on the same paired episodes.
 
-    python studies/bayes_vs_spiral.py [--episodes 500] [--out docs/bayes_vs_spiral.json]
+    python -m studies.bayes_vs_spiral [--episodes 500] [--out docs/results/bayes-vs-spiral/bayes_vs_spiral.json]
 
 Every failure in this world is a target that drifts out of D unfound (docs/results.md), so the
 mass that matters most is near the edge. The spiral's first lap runs along the outside of each
@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from matsmi.config import load_scenario
+from matsmi.files import atomic_write_text, check_output_file
 from matsmi.policies.registry import make_policy
 from matsmi.policies.rollout import run_episodes
 from matsmi.sim.world import World
@@ -33,11 +34,15 @@ def main() -> None:
     parser.add_argument("--episodes", type=int, default=500)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--speeds", type=float, nargs="+", default=[1.0, 2.0])
-    parser.add_argument("--out", type=Path, default=Path("docs/bayes_vs_spiral.json"))
+    parser.add_argument("--scenario", default="paper", help="scenario preset (tests: tiny)")
+    parser.add_argument(
+        "--out", type=Path, default=Path("docs/results/bayes-vs-spiral/bayes_vs_spiral.json")
+    )
     args = parser.parse_args()
+    check_output_file(args.out)
     report: dict = {"episodes": args.episodes, "seed": args.seed, "bands_km": BANDS_KM}
     for speed in args.speeds:
-        config = load_scenario("paper", target_speed=speed)
+        config = load_scenario(args.scenario, target_speed=speed)
         area_m = config.env.area_m
         rows = {}
         for name in POLICIES:
@@ -56,11 +61,11 @@ def main() -> None:
                     for k in range(len(BANDS_KM) - 1)
                 ],
                 "found_by_step_50": float((records.found & (records.search_time <= 50)).mean()),
-                "seconds": round(time.perf_counter() - started, 1),
-            }
-            print(speed, name, rows[name], flush=True)
+            }  # no wall-clock in the file: it comes out bit for bit the same on every run
+            print(speed, name, rows[name], f"{time.perf_counter() - started:.1f} s", flush=True)
         report[f"{speed:g}"] = rows
-    args.out.write_text(json.dumps(report, indent=1))
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(args.out, json.dumps(report, indent=1))
     print(f"wrote {args.out}")
 
 

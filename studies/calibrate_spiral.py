@@ -1,6 +1,6 @@
 """Calibration study: which unstated quantities move our spiral toward the paper's spiral column.
 
-    python studies/calibrate_spiral.py [--episodes 1000] [--out docs/calibration.json]
+    python -m studies.calibrate_spiral [--episodes 1000] [--out docs/results/calibration/calibration.json]
 
 The paper's Table 1 spiral column is ASSR 64.5 / 61.0 / 44.5 % and AST 255.8 / 277.1 / 292.1 at
 1 / 2 / 3 m/s, with spreads of about +-6 % and +-25 steps. This sweeps the quantities the paper
@@ -21,6 +21,7 @@ from pathlib import Path
 
 from matsmi.config import load_scenario
 from matsmi.evaluation.paper import PAPER_TABLE1
+from matsmi.files import atomic_write_text, check_output_file
 from matsmi.policies.rollout import run_episodes
 from matsmi.policies.spiral import Spiral
 from matsmi.sim.world import World
@@ -51,14 +52,14 @@ SETTINGS = {
 }
 
 
-def run(setting: dict, speed: float, episodes: int) -> dict:
+def run(setting: dict, speed: float, episodes: int, scenario: str = "paper") -> dict:
     overrides = {
         "target_speed": None if setting.get("native") else speed * setting.get("speed_factor", 1.0)
     }
     for key in ("max_steps", "drift"):
         if key in setting:
             overrides[key] = setting[key]
-    config = load_scenario("paper", **overrides)
+    config = load_scenario(scenario, **overrides)
     world = World(config, num_envs=min(episodes, 1000), seed=0)
     kwargs = {k: setting[k] for k in ("spacing_m", "after", "duration_steps") if k in setting}
     records = run_episodes(world, Spiral(config, world.num_envs, **kwargs), episodes, 0)
@@ -77,14 +78,18 @@ def run(setting: dict, speed: float, episodes: int) -> dict:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--episodes", type=int, default=1000)
-    parser.add_argument("--out", type=Path, default=Path("docs/calibration.json"))
+    parser.add_argument("--scenario", default="paper", help="scenario preset (tests: tiny)")
+    parser.add_argument(
+        "--out", type=Path, default=Path("docs/results/calibration/calibration.json")
+    )
     args = parser.parse_args()
+    check_output_file(args.out)
     start = time.perf_counter()
     results = {}
     print("| setting | 1 m/s ASSR / AST | 2 m/s | 3 m/s | worst distance (paper spreads) |")
     print("| --- | --- | --- | --- | ---: |")
     for name, setting in SETTINGS.items():
-        rows = {v: run(setting, v, args.episodes) for v in (1.0, 2.0, 3.0)}
+        rows = {v: run(setting, v, args.episodes, args.scenario) for v in (1.0, 2.0, 3.0)}
         results[name] = {"setting": setting, "by_speed": rows}
         cells = " | ".join(f"{100 * r['assr']:.1f} % / {r['ast']:.0f}" for r in rows.values())
         worst = max(r["distance"] for r in rows.values())
@@ -92,8 +97,8 @@ def main() -> None:
     paper = " | ".join(f"{100 * a:.1f} % / {t:.0f}" for a, t in PAPER.values())
     print(f"| paper (Table 1) | {paper} | 0 |")
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(
-        json.dumps({"episodes": args.episodes, "seed": 0, "results": results}, indent=1)
+    atomic_write_text(
+        args.out, json.dumps({"episodes": args.episodes, "seed": 0, "results": results}, indent=1)
     )
     print(
         f"\n{args.episodes} episodes per cell, seed 0; {time.perf_counter() - start:.0f} s; wrote {args.out}"

@@ -1,7 +1,7 @@
 """Learned searchers against the planners over training seeds (docs/results.md, "A learned
 searcher from the optimised plan").
 
-    python studies/learned_results.py BASELINE_DIR RUN_EVAL_DIR... [--against spiral optimized]
+    python -m studies.learned_results BASELINE_DIR RUN_EVAL_DIR... [--against spiral optimized]
 
 ``BASELINE_DIR`` is a ``matsmi evaluate --policy all --out DIR`` directory of one target speed
 (its ``episodes.csv`` has every planner; ``--against`` also takes an evaluation directory of
@@ -9,7 +9,8 @@ one policy, e.g. the run an ablation is compared with); each ``RUN_EVAL_DIR`` th
 directory of one training seed's run, on the same episode set. Printed per seed: the ASSR and
 the paired difference to each baseline (mean of found - found over the same episodes, 95 %
 bootstrap interval); then over seeds: the mean and a 95 % t-interval of the per-seed ASSRs and
-differences (the spread between training seeds, which the per-seed intervals do not show).
+differences (the spread between training seeds, which the per-seed intervals do not show: the
+t-interval of :func:`matsmi.reproduce.report.mean_interval`, as the reproduce tables use).
 """
 
 from __future__ import annotations
@@ -17,20 +18,15 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-import numpy as np
-from plan_results import found_by_policy
-from scipy import stats
-
 from matsmi.evaluation.stats import paired_difference
+from matsmi.reproduce.report import mean_interval
+from studies.plan_results import found_by_policy
 
 
 def over_seeds(values: list[float]) -> str:
     """Mean [95 % t-interval] of per-seed values, in points."""
-    v = 100 * np.asarray(values)
-    if len(v) < 2:
-        return f"{v.mean():.1f}"
-    half = stats.t.ppf(0.975, len(v) - 1) * v.std(ddof=1) / np.sqrt(len(v))
-    return f"{v.mean():.1f} [{v.mean() - half:.1f}, {v.mean() + half:.1f}]"
+    mean, lo, hi = (100 * v for v in mean_interval(values))
+    return f"{mean:.1f}" if len(values) < 2 else f"{mean:.1f} [{lo:.1f}, {hi:.1f}]"
 
 
 def main() -> None:

@@ -1,6 +1,6 @@
 """Learning curves against env-steps and wall-clock (Figure 3 style), any algorithms side by side.
 
-    python studies/learning_curves.py RUN_DIR... --out docs/results/learning_curves.png
+    python -m studies.learning_curves RUN_DIR... --out docs/results/learning_curves_1mps.png
 
 Each curve is the training policy's success (with its exploration noise) over the last
 ``--window`` finished episodes of one ``matsmi train`` run (drawn from the first whole window), from its ``metrics.csv``; x is

@@ -1,36 +1,39 @@
 """Tables and figures of docs/results.md, "Optimised search plans", from `matsmi` outputs.
 
-    python studies/plan_results.py paired DIR[+DIR...]...   # policy - spiral, paired, per DIR
-    python studies/plan_results.py figures PLAN.json... --evals DIR... --out docs/results
-    python studies/plan_results.py transfer DIR...          # ASSR of every policy per DIR
+    python -m studies.plan_results paired DIR[+DIR...]...   # policy - spiral, paired, per DIR
+    python -m studies.plan_results figures PLAN.json... --evals DIR... --out docs/results/plans
+    python -m studies.plan_results transfer DIR...          # ASSR of every policy per DIR
 
-``DIR`` is a ``matsmi evaluate --out DIR`` directory (its ``episodes.csv``, ``results.json``
-and ``detection_curves.json``); ``PLAN.json`` a ``matsmi plan`` file. Paired differences are
-the mean of (found by the policy - found by spiral) over the same episodes, with the 95 %
-bootstrap interval of :func:`matsmi.evaluation.stats.paired_difference`.
+``DIR`` is a ``matsmi evaluate --out DIR`` directory, read with matsmi's own readers (its
+``episodes.csv`` through :func:`matsmi.webreport.episodes.read_episodes_csv`, its ``results.json``
+through :func:`matsmi.webreport.sources.read_results_json`); ``PLAN.json`` a ``matsmi plan``
+file. Paired differences are the mean of (found by the policy - found by spiral) over the same
+episodes, with the 95 % bootstrap interval of :func:`matsmi.evaluation.stats.paired_difference`.
 """
 
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 from pathlib import Path
 
 import numpy as np
 
 from matsmi.evaluation.stats import paired_difference
+from matsmi.webreport.episodes import read_episodes_csv
+from matsmi.webreport.sources import read_results_json
 
 
 def found_by_policy(directory: Path) -> dict[str, np.ndarray]:
     """policy -> found [E] in episode-id order, from ``directory/episodes.csv``."""
-    rows: dict[str, list[tuple[int, bool]]] = {}
-    with (directory / "episodes.csv").open() as fh:
-        for row in csv.DictReader(fh):
-            rows.setdefault(row["policy"], []).append(
-                (int(row["episode_id"]), row["outcome"] == "found")
-            )
-    return {p: np.array([f for _, f in sorted(r)]) for p, r in rows.items()}
+    episodes = read_episodes_csv(directory / "episodes.csv")
+    return {p: np.array([o == "found" for o in e["outcome"]]) for p, e in episodes.items()}
+
+
+def curves_by_policy(directory: Path) -> dict[str, np.ndarray]:
+    """policy -> fraction found by step n [max_steps + 1], from ``directory/results.json``."""
+    _, results = read_results_json(directory / "results.json")
+    return {r["policy"]: np.asarray(r["detection_curve"]) for r in results}
 
 
 def paired(groups: list[str]) -> None:
@@ -57,7 +60,7 @@ def paired(groups: list[str]) -> None:
 
 def transfer(directories: list[Path]) -> None:
     for d in directories:
-        results = json.loads((d / "results.json").read_text())["results"]
+        _, results = read_results_json(d / "results.json")
         shown = ", ".join(f"{r['policy']} {100 * r['assr']:.1f}" for r in results)
         print(f"{d.name}: {shown}")
 
@@ -98,8 +101,8 @@ def figures(plans: list[Path], evals: list[Path], out: Path) -> None:
     fig.savefig(out / "plan_routes.png", dpi=90)
     fig, axes = plt.subplots(1, len(docs), figsize=(5 * len(docs), 4), squeeze=False)
     for ax, doc, directory in zip(axes[0], docs, evals, strict=True):
-        curves = json.loads((directory / "detection_curves.json").read_text())
-        step = np.array(curves["step"])
+        curves = curves_by_policy(directory)
+        step = np.arange(len(next(iter(curves.values()))))
         ax.plot(
             step, doc["predicted"]["pod_curve"], "k--", label="optimized, predicted (validation)"
         )
@@ -129,7 +132,7 @@ def main() -> None:
     f = sub.add_parser("figures")
     f.add_argument("plans", nargs="+", type=Path)
     f.add_argument("--evals", nargs="+", type=Path, required=True)
-    f.add_argument("--out", type=Path, default=Path("docs/results"))
+    f.add_argument("--out", type=Path, default=Path("docs/results/plans"))
     args = parser.parse_args()
     if args.what == "paired":
         paired(args.dirs)

@@ -1,0 +1,601 @@
+"""Regenerate a study's data and check it, file by file, against docs/results/manifest.yaml.
+
+    python -m studies.regenerate --list                  # the studies, their pages and commands
+    python -m studies.regenerate STUDY [--check]         # rerun into a scratch folder, compare
+    python -m studies.regenerate STUDY --update          # ... and record: manifest + docs/results
+
+Every episode is a function of (scenario, policy, seed, episode id), so a study's files come out
+bit for bit the same from the same code. The manifest holds, per study, each command and the
+sha256 and size of every file it writes; git keeps only the files a reader reads (tables, plan
+files, the figures the pages embed), the rest is ignored and remade by this command.
+
+A command is written as it is run from the repository root, writing under ``docs/results/``;
+here every argument that starts with ``docs/results/`` is pointed at the scratch folder instead,
+and a file a command reads from there that no earlier command of the study made (a plan of
+another study, say) is copied in from the repository first. Plans for ``--policy optimized`` are
+made afresh in the scratch folder's own plan cache (``MATSMI_CACHE_DIR``) unless ``--cache-dir``
+names one, so a check does not read a plan an older version of the code left in a cache.
+
+``--check`` prints one row per file (match, MISMATCH, missing, new) and exits 1 unless every
+file of every command it ran matches. Steps that need a training run (``needs`` in the
+manifest) are listed and skipped: their files keep the hash they were made with, marked
+``regenerated: false`` with the reason.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import os
+import shlex
+import shutil
+import subprocess
+import sys
+from dataclasses import dataclass, field
+from datetime import UTC, datetime
+from pathlib import Path
+
+import yaml
+
+from matsmi.files import atomic_write_text, read_yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+RESULTS = "docs/results/"
+MANIFEST = ROOT / "docs" / "results" / "manifest.yaml"
+FORMAT = "matsmi-results-manifest/1"
+SKIPPED = {"matsmi-output.json"}  # an output folder's marker: it carries the time it was made
+
+
+@dataclass(frozen=True)
+class Step:
+    """One command and the paths (files or folders, under docs/results/) it writes."""
+
+    command: str
+    outputs: tuple[str, ...]
+    needs: str | None = None  # why this step is not rerun here (a training run, hours), or None
+
+
+@dataclass(frozen=True)
+class Study:
+    page: str
+    about: str
+    steps: tuple[Step, ...] = field(default_factory=tuple)
+
+
+def _speeds(template: str, outputs: tuple[str, ...], needs: str | None = None, **more) -> list:
+    """The step for each target speed V (and each value of any other placeholder)."""
+    steps = []
+    for v in (1, 2, 3):
+        fill = {"V": v, **{k: val for k, val in more.items()}}
+        steps.append(Step(template.format(**fill), tuple(o.format(**fill) for o in outputs), needs))
+    return steps
+
+
+def _evaluate(policy: str, out: str, *extra: str, episodes: int = 1000, json: bool = False) -> Step:
+    where = f"--json {out}" if json else f"--out {out}"
+    tail = " ".join(extra)
+    command = f"matsmi evaluate --policy {policy} {tail} --episodes {episodes} --seed 0 {where}"
+    return Step(" ".join(command.split()), (out,))
+
+
+TRAINING = (
+    "a training run per policy (matsmi train, minutes to an hour each); not rerun by this command"
+)
+PLANS = "docs/results/plans"
+
+
+def _studies() -> dict[str, Study]:
+    planners = [
+        _evaluate("all", f"{RESULTS}plans-{v}mps", f"--target-speed {v}") for v in (1, 2, 3)
+    ]
+    plans = [
+        Step(
+            f"matsmi plan --target-speed {v} --out {PLANS}/plan-{v}mps.json",
+            (f"{PLANS}/plan-{v}mps.json",),
+        )
+        for v in (1, 2, 3)
+    ]
+    plans += [
+        _evaluate(
+            f"{PLANS}/plan-{v}mps.json",
+            f"{PLANS}/plan-file-{v}mps.json",
+            f"--target-speed {v}",
+            json=True,
+        )
+        for v in (1, 2, 3)
+    ]
+    plans += [
+        _evaluate(p, f"{RESULTS}plans20k-{v}mps-{p}", f"--target-speed {v}", episodes=20000)
+        for v in (1, 2, 3)
+        for p in ("spiral", "optimized")
+    ]
+    plans.append(
+        Step(
+            "python -m studies.plan_results figures "
+            + " ".join(f"{PLANS}/plan-{v}mps.json" for v in (1, 2, 3))
+            + " --evals "
+            + " ".join(f"{RESULTS}plans-{v}mps" for v in (1, 2, 3))
+            + f" --out {RESULTS}plans",
+            (f"{PLANS}/plan_routes.png", f"{PLANS}/plan_pod_curves.png"),
+        )
+    )
+    field_nc = "tests/data/maracoos_hfradar_currents_2022-02-21T1200.nc"
+    tracks = f"{PLANS}/advected-maracoos.csv"
+    transfer = [
+        Step(
+            f"matsmi plan --target-speed 1 --set drift=synthetic --out {PLANS}/plan-synthetic-1mps.json",
+            (f"{PLANS}/plan-synthetic-1mps.json",),
+        ),
+        Step(
+            f"matsmi plan --target-speed 1 --set drift=field --set field_path={field_nc} "
+            f"--out {PLANS}/plan-field-1mps.json",
+            (f"{PLANS}/plan-field-1mps.json",),
+        ),
+        Step(f"python -m studies.advected_tracks {field_nc} --out {tracks}", (tracks,)),
+        Step(
+            f"matsmi plan --target-speed 1 --tracks {tracks} --out {PLANS}/plan-advected-1mps.json",
+            (f"{PLANS}/plan-advected-1mps.json",),
+        ),
+    ]
+    drifts = {
+        "synthetic": "--set drift=synthetic",
+        "field": f"--set drift=field --set field_path={field_nc}",
+        "advected": f"--tracks {tracks}",
+    }
+    for name, flags in drifts.items():
+        for policy, label in (
+            ("spiral", "spiral"),
+            (f"{PLANS}/plan-1mps.json", "plan-1mps"),
+            (f"{PLANS}/plan-{name}-1mps.json", f"plan-{name}-1mps"),
+        ):
+            transfer.append(
+                _evaluate(
+                    policy,
+                    f"{PLANS}/transfer-{name}-{label}.json",
+                    "--target-speed 1",
+                    flags,
+                    json=True,
+                )
+            )
+    v = f"{RESULTS}varying"
+    varying = [
+        Step(
+            f"matsmi plan --scenario varying --out {v}/plan-mixture.json",
+            (f"{v}/plan-mixture.json",),
+        ),
+        _evaluate("all", f"{v}/all-1000", "--scenario varying"),
+    ]
+    for policy, label in (
+        ("spiral", "spiral"),
+        ("optimized", "optimized"),
+        ("optimized-per-speed", "optimized-per-speed"),
+        (f"{PLANS}/plan-2mps.json", "plan-2mps"),
+    ):
+        varying.append(_evaluate(policy, f"{v}/e10k-{label}", "--scenario varying", episodes=10000))
+    for policy in ("spiral", "optimized", "optimized-per-speed"):
+        varying.append(
+            _evaluate(
+                policy,
+                f"{v}/e10k-no-spread-{policy}",
+                "--scenario varying --set start_spread_m=0",
+                episodes=10000,
+            )
+        )
+    for at in (1, 2, 3):
+        for made in (1, 2, 3):
+            varying.append(
+                _evaluate(
+                    f"{PLANS}/plan-{made}mps.json",
+                    f"{v}/cross/cross-{at}-{made}.json",
+                    f"--target-speed {at}",
+                    json=True,
+                )
+            )
+    for made in (1, 3):
+        varying.append(
+            _evaluate(
+                f"{PLANS}/plan-{made}mps.json",
+                f"{v}/cross/e10k-at-3-plan-{made}.json",
+                "--target-speed 3",
+                episodes=10000,
+                json=True,
+            )
+        )
+    mappo_flags = (
+        "--set reward=belief --set observe_step_fraction=true --train-set hidden=128 "
+        "--train-set init_action_std=0.2 --train-set warm_start=optimized "
+        "--train-set eval_every=10000 --train-set checkpoint_every=2000"
+    )
+    for s in (0, 1, 2):
+        varying.append(
+            Step(
+                f"matsmi train --algo mappo --scenario varying --num-envs 1024 --episodes 50000 --seed {s} "
+                f"--run-dir runs/mappo-varying-s{s} {mappo_flags} && matsmi evaluate --policy "
+                f"runs/mappo-varying-s{s} --scenario varying --episodes 10000 --seed 0 --out {v}/e10k-mappo-varying-s{s}",
+                (f"{v}/e10k-mappo-varying-s{s}",),
+                TRAINING,
+            )
+        )
+    for variant, change in (
+        ("long-clone", "--train-set warm_rounds=6 --train-set warm_epochs=20"),
+        ("start", "--set observe_start=true --train-set warm_epochs=10"),
+    ):
+        varying.append(
+            Step(
+                f"matsmi train ... {change} --seed 0 --run-dir runs/mappo-varying-{variant}-s0 (the recipe above, one change) "
+                f"&& matsmi evaluate --policy runs/mappo-varying-{variant}-s0 --scenario varying --episodes 10000 "
+                f"--seed 0 --out {v}/e10k-mappo-varying-{variant}-s0",
+                (f"{v}/e10k-mappo-varying-{variant}-s0",),
+                TRAINING,
+            )
+        )
+    mappo = []
+    for speed in (1, 2, 3):
+        for s in (0, 1, 2):
+            mappo.append(
+                Step(
+                    f"matsmi train --algo mappo --target-speed {speed} --num-envs 1024 --episodes 50000 --seed {s} "
+                    f"--run-dir runs/mappo-warm-{speed}-s{s} {mappo_flags} && matsmi evaluate --policy "
+                    f"runs/mappo-warm-{speed}-s{s} --target-speed {speed} --episodes 1000 --seed 0 "
+                    f"--out {RESULTS}mappo-warm-{speed}mps-s{s}",
+                    (f"{RESULTS}mappo-warm-{speed}mps-s{s}",),
+                    TRAINING,
+                )
+            )
+    ablations = {
+        "bc-only": "--episodes 2000",
+        "no-warm": "--train-set warm_start=none",
+        "no-step-fraction": "--train-set warm_start=none --set observe_step_fraction=false",
+        "warm-spiral": "--train-set warm_start=spiral",
+        "paper-reward": "--set reward=paper",
+        "gamma-0.95": "--train-set ppo_gamma=0.95",
+        "ippo": "--algo ippo",
+        "ippo-s1": "--algo ippo --seed 1",
+        "ippo-s2": "--algo ippo --seed 2",
+        "envs-256": "--num-envs 256",
+        "belief-obs": "--set observe_belief=true",
+        "long-finetune-std0.3": "--episodes 300000 --train-set init_action_std=0.3",
+    }
+    for name, change in ablations.items():
+        mappo.append(
+            Step(
+                f"matsmi train (the 1 m/s seed-0 recipe above with {change}) --run-dir runs/abl-{name} "
+                f"&& matsmi evaluate --policy runs/abl-{name} --target-speed 1 --episodes 1000 --seed 0 "
+                f"--out {RESULTS}mappo-ablations/{name}",
+                (f"{RESULTS}mappo-ablations/{name}",),
+                TRAINING,
+            )
+        )
+    mappo.append(
+        Step(
+            "python -m studies.learning_curves runs/mappo-warm-1-s0 runs/abl-no-warm runs/matsmi-1 runs/maddpg-1 "
+            '--labels "MAPPO, warm start from optimized" "MAPPO, no warm start" "MATSMI (paper recipe)" '
+            f'"MADDPG (paper recipe)" --out {RESULTS}learning_curves_1mps.png',
+            (f"{RESULTS}learning_curves_1mps.png",),
+            "four training runs (runs/...), and wall-clock times of this machine",
+        )
+    )
+    paper = [
+        Step(
+            "matsmi reproduce --preset paper --out runs/paper --workers 2 && cp -r runs/paper/{table1.md,"
+            f"results.csv,grid.yaml,timings.csv,figures}} {RESULTS}paper/",
+            (f"{RESULTS}paper",),
+            "18 training runs of 10 000 episodes (32 min with 2 workers here); timings.csv is wall-clock",
+        )
+    ]
+    return {
+        "planners": Study(
+            "docs/results/planners.md",
+            "every planner, the shipped learned policies and the oracle, 1 000 paired episodes at 1, 2, 3 m/s",
+            tuple(planners),
+        ),
+        "bayes-vs-spiral": Study(
+            "docs/results/planners.md",
+            "success by the target's start distance to D's edge: where bayes loses to the spiral",
+            (
+                Step(
+                    f"python -m studies.bayes_vs_spiral --episodes 500 --out {RESULTS}bayes-vs-spiral/bayes_vs_spiral.json",
+                    (f"{RESULTS}bayes-vs-spiral/bayes_vs_spiral.json",),
+                ),
+            ),
+        ),
+        "calibration": Study(
+            "docs/results/calibration.md",
+            "which unstated quantities move our spiral toward the paper's spiral column",
+            (
+                Step(
+                    f"python -m studies.calibrate_spiral --episodes 1000 --out {RESULTS}calibration/calibration.json",
+                    (f"{RESULTS}calibration/calibration.json",),
+                ),
+            ),
+        ),
+        "paper-table1": Study(
+            "docs/results/paper-table1.md",
+            "the paper's Table 1 in our world: MATSMI and MADDPG over 3 training seeds, and the planners",
+            tuple(paper),
+        ),
+        "plans": Study(
+            "docs/results/plans.md",
+            "optimised open-loop search plans against the spiral, on 1 000 and 20 000 paired episodes",
+            tuple(plans),
+        ),
+        "transfer": Study(
+            "docs/results/plans.md",
+            "a plan made for one drift model flown in another (synthetic tide, a real current field)",
+            tuple(transfer),
+        ),
+        "mappo": Study(
+            "docs/results/mappo.md",
+            "MAPPO warm-started from the optimised plan: 3 seeds at 1, 2, 3 m/s, ablations, learning curves",
+            tuple(mappo),
+        ),
+        "varying": Study(
+            "docs/results/varying.md",
+            "a world whose speed class and AUV starts vary per episode: one plan, a plan per class, MAPPO",
+            tuple(varying),
+        ),
+    }
+
+
+STUDIES = _studies()
+
+
+def sha256(path: Path) -> str:
+    digest = hashlib.sha256()
+    with path.open("rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+def output_files(root: Path, outputs: tuple[str, ...]) -> dict[str, Path]:
+    """docs/results/... name -> file under ``root``, for every file the outputs hold."""
+    files = {}
+    for out in outputs:
+        path = root / out[len(RESULTS) :]
+        if path.is_dir():
+            for f in sorted(path.rglob("*")):
+                if f.is_file() and f.name not in SKIPPED:
+                    files[RESULTS + str(f.relative_to(root))] = f
+        elif path.is_file():
+            files[out] = path
+    return files
+
+
+def _pointed(command: str, scratch: Path) -> list[list[str]]:
+    """The command's parts (split at ``&&``) with docs/results/ arguments pointed at ``scratch``."""
+    parts: list[list[str]] = [[]]
+    for arg in shlex.split(command):
+        if arg == "&&":
+            parts.append([])
+            continue
+        if arg.startswith(RESULTS):
+            arg = str(scratch / arg[len(RESULTS) :])
+        elif "=" in arg and arg.split("=", 1)[1].startswith(RESULTS):
+            key, value = arg.split("=", 1)
+            arg = f"{key}={scratch / value[len(RESULTS) :]}"
+        parts[-1].append(arg)
+    return parts
+
+
+def _inputs(command: str) -> list[str]:
+    return [a for a in shlex.split(command) if a.startswith(RESULTS)]
+
+
+def run_study(
+    name: str, scratch: Path, cache_dir: Path | None, log=print
+) -> dict[int, dict[str, Path]]:
+    """Run the study's steps (those that need no training) into ``scratch``; step index -> files."""
+    study = STUDIES[name]
+    if scratch.exists():
+        shutil.rmtree(scratch)
+    scratch.mkdir(parents=True)
+    env = dict(os.environ)
+    env["MATSMI_CACHE_DIR"] = str(cache_dir if cache_dir is not None else scratch / ".plan-cache")
+    env.setdefault("PYTHONHASHSEED", "0")
+    made: set[str] = set()
+    produced: dict[int, dict[str, Path]] = {}
+    for i, step in enumerate(study.steps):
+        if step.needs:
+            continue
+        for arg in _inputs(step.command):
+            if arg in made or arg in step.outputs or any(arg.startswith(o + "/") for o in made):
+                continue
+            source = ROOT / arg
+            target = scratch / arg[len(RESULTS) :]
+            if source.is_file():  # read by the command, made by another study: copy it in
+                target.parent.mkdir(parents=True, exist_ok=True)
+                shutil.copy2(source, target)
+            elif source.is_dir() and not target.exists():
+                shutil.copytree(source, target)
+        for out in step.outputs:
+            (scratch / out[len(RESULTS) :]).parent.mkdir(parents=True, exist_ok=True)
+        log(f"$ {step.command}")
+        for part in _pointed(step.command, scratch):
+            if part[0] == "matsmi":
+                part = [_matsmi(), *part[1:]]
+            elif part[0] == "python":
+                part = [sys.executable, *part[1:]]
+            done = subprocess.run(
+                part, cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True
+            )
+            if done.returncode != 0:
+                tail = "\n".join(done.stdout.splitlines()[-15:])
+                raise SystemExit(
+                    f"regenerate: {' '.join(part)} failed ({done.returncode}):\n{tail}"
+                )
+        produced[i] = output_files(scratch, step.outputs)
+        made.update(step.outputs)
+    return produced
+
+
+def _matsmi() -> str:
+    """The ``matsmi`` script beside this Python (a venv's), else the one on PATH."""
+    beside = Path(sys.executable).parent / "matsmi"
+    return str(beside) if beside.exists() else "matsmi"
+
+
+def read_manifest(path: Path = MANIFEST) -> dict:
+    if not path.exists():
+        return {"format": FORMAT, "studies": {}}
+    doc = read_yaml(path)
+    if not isinstance(doc, dict) or doc.get("format") != FORMAT:
+        raise SystemExit(f"regenerate: {path} is not a {FORMAT} file")
+    return doc
+
+
+def check(name: str, produced: dict[int, dict[str, Path]], manifest: dict, log=print) -> bool:
+    """Print one row per file, manifest against regenerated; True if all match."""
+    entries = manifest["studies"].get(name, {}).get("steps", [])
+    by_command = {e["command"]: e for e in entries}
+    rows, ok = [], True
+    for i, step in enumerate(STUDIES[name].steps):
+        if i not in produced:
+            continue
+        recorded = by_command.get(step.command, {}).get("files", {})
+        for path, f in produced[i].items():
+            got = sha256(f)
+            want = recorded.get(path, {}).get("sha256")
+            state = "new" if want is None else ("match" if want == got else "MISMATCH")
+            ok &= state == "match"
+            rows.append((state, path, (want or "-")[:12], got[:12]))
+        for path in recorded:
+            if path not in produced[i]:
+                ok = False
+                rows.append(("missing", path, recorded[path]["sha256"][:12], "-"))
+    log(f"| {name}: file | manifest | regenerated | state |")
+    log("| --- | --- | --- | --- |")
+    for state, path, want, got in rows:
+        log(f"| {path} | {want} | {got} | {state} |")
+    skipped = [s for s in STUDIES[name].steps if s.needs]
+    matched = sum(r[0] == "match" for r in rows)
+    log(
+        f"{matched} of {len(rows)} files match; {len(skipped)} steps not rerun (they need {skipped[0].needs})"
+        if skipped
+        else f"{matched} of {len(rows)} files match"
+    )
+    return ok
+
+
+def _git(*args: str) -> str:
+    done = subprocess.run(
+        ["git", *args], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True
+    )
+    return done.stdout.strip()
+
+
+def _ignored(paths: list[str]) -> set[str]:
+    if not paths:
+        return set()
+    done = subprocess.run(
+        ["git", "check-ignore", "--no-index", "--stdin"],
+        cwd=ROOT,
+        input="\n".join(paths),
+        stdout=subprocess.PIPE,
+        text=True,
+    )
+    return set(done.stdout.split())
+
+
+def _file_entries(files: dict[str, Path]) -> dict[str, dict]:
+    ignored = _ignored(list(files))
+    return {
+        p: {"sha256": sha256(f), "bytes": f.stat().st_size, "in_git": p not in ignored}
+        for p, f in sorted(files.items())
+    }
+
+
+def update(
+    name: str,
+    produced: dict[int, dict[str, Path]],
+    manifest: dict,
+    path: Path = MANIFEST,
+    results: Path = ROOT / RESULTS,
+    not_rerun: str = "not rerun",
+) -> None:
+    """Record the regenerated files (and the files of steps not rerun, as they are on disk) in the
+    manifest, and copy the regenerated files into ``results`` (docs/results/)."""
+    study = STUDIES[name]
+    old = {e["command"]: e for e in manifest["studies"].get(name, {}).get("steps", [])}
+    steps = []
+    for i, step in enumerate(study.steps):
+        entry: dict = {"command": step.command}
+        if i in produced:
+            for p, f in produced[i].items():
+                target = results / p[len(RESULTS) :]
+                target.parent.mkdir(parents=True, exist_ok=True)
+                shutil.copy2(f, target)
+            entry["regenerated"] = True
+            entry["files"] = _file_entries(produced[i])
+        elif step.command in old and old[step.command].get("files"):
+            entry = dict(old[step.command])
+        else:
+            why = f"needs {step.needs}" if step.needs else not_rerun
+            entry["regenerated"] = False
+            entry["why_not"] = f"{why}; the hashes are those of the files as committed"
+            entry["files"] = _file_entries(output_files(results, step.outputs))
+        steps.append(entry)
+    commit = _git("rev-parse", "--short", "HEAD")
+    manifest = read_manifest(path)  # afresh: another study may have been recorded meanwhile
+    manifest["studies"][name] = {
+        "page": study.page,
+        "about": study.about,
+        "regenerated_at": {
+            "commit": commit,
+            "date": datetime.now(UTC).strftime("%Y-%m-%d"),
+            "command": f"python -m studies.regenerate {name} --update",
+        },
+        "steps": steps,
+    }
+    manifest["studies"] = dict(sorted(manifest["studies"].items()))
+    atomic_write_text(path, yaml.safe_dump(manifest, sort_keys=False, width=200))
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("study", nargs="?", choices=sorted(STUDIES))
+    parser.add_argument(
+        "--check", action="store_true", help="compare with the manifest (the default)"
+    )
+    parser.add_argument(
+        "--update",
+        action="store_true",
+        help="record the new hashes and copy the files into docs/results",
+    )
+    parser.add_argument("--list", action="store_true", help="list the studies and their commands")
+    parser.add_argument(
+        "--record-as-is",
+        metavar="REASON",
+        help="rerun nothing: record the files now in docs/results as not regenerated, for REASON",
+    )
+    parser.add_argument(
+        "--scratch", type=Path, help="folder to regenerate into (default studies/.scratch/STUDY)"
+    )
+    parser.add_argument(
+        "--cache-dir",
+        type=Path,
+        help="plan cache to use (default: a fresh one in the scratch folder)",
+    )
+    args = parser.parse_args(argv)
+    if args.list or args.study is None:
+        for name, study in STUDIES.items():
+            print(f"{name} ({study.page}): {study.about}")
+            for step in study.steps:
+                print(f"    {'[needs training] ' if step.needs else ''}{step.command}")
+        return 0
+    manifest = read_manifest()
+    if args.record_as_is:
+        update(args.study, {}, manifest, not_rerun=args.record_as_is)
+        print(f"recorded {args.study} as it is in {MANIFEST.relative_to(ROOT)}")
+        return 0
+    scratch = args.scratch or ROOT / "studies" / ".scratch" / args.study
+    produced = run_study(args.study, scratch, args.cache_dir)
+    if args.update:
+        update(args.study, produced, manifest)
+        print(f"recorded {args.study} in {MANIFEST.relative_to(ROOT)}")
+        return 0
+    return 0 if check(args.study, produced, manifest) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,218 @@
+"""Smoke test of studies/: every study script runs end to end on the tiny scenario with a few
+episodes (the scripts make docs/results/; nothing else runs them), and the regenerate command
+records a study's files, finds them again bit for bit and reports a changed file."""
+
+from __future__ import annotations
+
+import json
+import re
+import runpy
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+FIELD = ROOT / "tests" / "data" / "maracoos_hfradar_currents_2022-02-21T1200.nc"
+
+
+@pytest.fixture(autouse=True)
+def _studies_importable(monkeypatch, tmp_path):
+    monkeypatch.syspath_prepend(str(ROOT))  # `python -m studies.X` runs from the repository root
+    monkeypatch.setenv("MATSMI_CACHE_DIR", str(tmp_path / "plan-cache"))
+
+
+def study(monkeypatch, capsys, name: str, *args: str) -> str:
+    """``python -m studies.NAME ARGS`` in this process; its stdout."""
+    monkeypatch.setattr(sys, "argv", [name, *args])
+    runpy.run_module(f"studies.{name}", run_name="__main__")
+    return capsys.readouterr().out
+
+
+def matsmi(*args: str) -> None:
+    from typer.testing import CliRunner
+
+    from matsmi.cli import app
+
+    result = CliRunner().invoke(app, list(args))
+    assert result.exit_code == 0, result.output
+
+
+def test_plan_and_learned_results(tmp_path, monkeypatch, capsys):
+    plan = tmp_path / "plan.json"
+    matsmi("plan", "--scenario", "tiny", "--samples", "64", "--rounds", "1", "--out", str(plan))
+    tiny = ("--scenario", "tiny", "--episodes", "8", "--seed", "0")
+    for policy, out in (("spiral", "spiral"), ("random", "random"), (str(plan), "plan")):
+        matsmi("evaluate", "--policy", policy, *tiny, "--out", str(tmp_path / out))
+    spiral, random, planned = (tmp_path / n for n in ("spiral", "random", "plan"))
+    out = study(monkeypatch, capsys, "plan_results", "paired", f"{spiral}+{random}+{planned}")
+    assert "| random |" in out and "| plan plan.json |" in out
+    out = study(monkeypatch, capsys, "plan_results", "transfer", str(spiral), str(planned))
+    assert out.startswith("spiral: spiral ")
+    figures = tmp_path / "figures"
+    study(
+        monkeypatch,
+        capsys,
+        "plan_results",
+        "figures",
+        str(plan),
+        "--evals",
+        str(spiral),
+        "--out",
+        str(figures),
+    )
+    assert (figures / "plan_routes.png").stat().st_size > 0
+    assert (figures / "plan_pod_curves.png").stat().st_size > 0
+    out = study(
+        monkeypatch,
+        capsys,
+        "learned_results",
+        str(spiral),
+        str(random),
+        str(planned),
+        "--against",
+        "spiral",
+    )
+    assert "| mean over 2 seeds [95% t] |" in out
+
+
+def test_spiral_studies(tmp_path, monkeypatch, capsys):
+    out = tmp_path / "bayes.json"
+    study(
+        monkeypatch,
+        capsys,
+        "bayes_vs_spiral",
+        "--scenario",
+        "tiny",
+        "--episodes",
+        "4",
+        "--speeds",
+        "1",
+        "--out",
+        str(out),
+    )
+    report = json.loads(out.read_text())
+    assert set(report["1"]) == {"spiral", "bayes", "random"}
+    out = tmp_path / "calibration.json"
+    study(
+        monkeypatch,
+        capsys,
+        "calibrate_spiral",
+        "--scenario",
+        "tiny",
+        "--episodes",
+        "2",
+        "--out",
+        str(out),
+    )
+    results = json.loads(out.read_text())["results"]
+    assert len(results) == 12 and all(len(r["by_speed"]) == 3 for r in results.values())
+
+
+def test_tracks_saturation_and_learning_curves(tmp_path, monkeypatch, capsys):
+    tracks = tmp_path / "advected.csv"
+    study(
+        monkeypatch,
+        capsys,
+        "advected_tracks",
+        str(FIELD),
+        "--out",
+        str(tracks),
+        "--tracks",
+        "2",
+        "--steps",
+        "5",
+    )
+    assert tracks.read_text().splitlines()[0] == "track_id,time_s,x_m,y_m"
+    assert len(tracks.read_text().splitlines()) == 1 + 2 * 6
+    out = study(
+        monkeypatch, capsys, "actor_saturation", "maddpg-pretrained", "--envs", "4", "--steps", "3"
+    )
+    assert "actions at +-1" in out
+    run = tmp_path / "run"
+    matsmi(
+        "train",
+        "--algo",
+        "maddpg",
+        "--scenario",
+        "tiny",
+        "--episodes",
+        "12",
+        "--num-envs",
+        "4",
+        "--run-dir",
+        str(run),
+    )
+    png = tmp_path / "curves.png"
+    study(monkeypatch, capsys, "learning_curves", str(run), "--window", "4", "--out", str(png))
+    assert png.stat().st_size > 0
+
+
+def test_regenerate_records_checks_and_refuses(tmp_path, monkeypatch, capsys):
+    from studies import regenerate
+
+    tiny = regenerate.Study(
+        "docs/results/tiny.md",
+        "a smoke study",
+        (
+            regenerate.Step(
+                "matsmi evaluate --policy spiral --scenario tiny --episodes 8 --seed 0 "
+                "--out docs/results/tiny-spiral",
+                ("docs/results/tiny-spiral",),
+            ),
+            regenerate.Step(
+                "matsmi train ... (a training run)", ("docs/results/trained",), "a training run"
+            ),
+        ),
+    )
+    monkeypatch.setitem(regenerate.STUDIES, "tiny", tiny)
+    manifest_path, results = tmp_path / "manifest.yaml", tmp_path / "results"
+    produced = regenerate.run_study(
+        "tiny", tmp_path / "scratch", tmp_path / "cache", log=lambda _: None
+    )
+    assert set(produced) == {0}  # the training step is not rerun
+    regenerate.update(
+        "tiny", produced, regenerate.read_manifest(manifest_path), manifest_path, results
+    )
+    manifest = regenerate.read_manifest(manifest_path)
+    steps = manifest["studies"]["tiny"]["steps"]
+    assert steps[0]["regenerated"] is True and steps[1]["regenerated"] is False
+    assert "docs/results/tiny-spiral/episodes.csv" in steps[0]["files"]
+    assert "docs/results/tiny-spiral/matsmi-output.json" not in steps[0]["files"]  # carries a time
+    assert (results / "tiny-spiral" / "table.md").is_file()
+    # What --check does after a rerun (tests/test_evaluation.py and the digests check that a rerun
+    # is bit for bit; here, once, to keep the smoke test short): the recorded files match ...
+    assert regenerate.check("tiny", produced, manifest, log=lambda _: None)
+    again = {0: dict(produced[0])}
+    (again[0]["docs/results/tiny-spiral/table.md"]).write_text("changed\n")  # ... a changed one not
+    lines: list[str] = []
+    assert not regenerate.check("tiny", again, manifest, log=lines.append)
+    assert any("tiny-spiral/table.md" in line and "MISMATCH" in line for line in lines)
+    assert regenerate.main(["--list"]) == 0
+
+
+def _anchor(heading: str) -> str:
+    """GitHub's anchor of a Markdown heading."""
+    text = re.sub(r"[^\w\- ]", "", heading.strip().lower())
+    return text.replace(" ", "-")
+
+
+def test_results_pages_link_to_what_exists():
+    """Every relative link and image of the results pages names a file git keeps (or the
+    manifest lists), and every #anchor a heading of that page."""
+    pages = [ROOT / "docs" / "results.md", *sorted((ROOT / "docs" / "results").glob("*.md"))]
+    manifest = (ROOT / "docs" / "results" / "manifest.yaml").read_text()
+    for page in pages:
+        for target in re.findall(r"\]\(([^)\s]+)\)", page.read_text()):
+            if re.match(r"[a-z]+:", target):
+                continue
+            path, _, anchor = target.partition("#")
+            file = (page.parent / path).resolve() if path else page
+            assert file.exists(), f"{page.name}: {target} does not exist"
+            if not file.is_dir() and file.suffix != ".md":
+                name = file.relative_to(ROOT).as_posix()
+                assert file.suffix in {".png", ".yaml", ".csv", ".json"}, target
+                assert name in manifest or "manifest" in name or file.suffix == ".csv", name
+            if anchor:
+                headings = re.findall(r"^#+ (.*)$", file.read_text(), flags=re.M)
+                assert anchor in {_anchor(h) for h in headings}, f"{page.name}: {target}"
