@@ -467,3 +467,15 @@ def test_a_documented_null_is_carried_not_refused(evaluated, tmp_path):  # noqa:
     _edit_json(folder / "results.json", _set("ast_success_only", math.nan))
     with pytest.raises(DataError, match=r"results\[0\]\.ast_success_only \(nan\)"):
         write_report([folder], tmp_path / "site")
+
+
+@pytest.mark.parametrize(
+    ("saved", "note"),
+    [("a" * 5000, "cannot be read (File name too long)"), ("nowhere", "is missing")],
+)
+def test_a_plan_file_path_that_cannot_be_read_is_not_replayed(evaluated, tmp_path, saved, note):  # noqa: F811
+    folder = _copy(evaluated["spiral"], tmp_path)
+    _edit_json(folder / "results.json", _set("plan_file", saved))
+    data = json.loads(write_report([folder], tmp_path / "site")[1].read_text())
+    assert data["replay"]["1"]["methods"] == []
+    assert note in data["replay"]["1"]["notes"]["spiral"]

@@ -79,6 +79,10 @@ def read_episodes_csv(path: Path) -> dict[str, dict]:
                 rows.setdefault(row["policy"], []).append(
                     (int(row["episode_id"]), row["outcome"], int(row["search_time_steps"]))
                 )
+    except DataError:
+        raise
+    except OSError as exc:
+        raise DataError(f"{str(path)!r} cannot be read ({exc.strerror or exc})") from None
     except (ValueError, csv.Error, UnicodeDecodeError) as exc:
         raise DataError(f"{str(path)!r} is not a matsmi episodes.csv ({exc})") from None
     out = {}

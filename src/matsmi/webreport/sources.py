@@ -281,6 +281,8 @@ def _csv_summaries(path: Path) -> dict[str, dict[str, Any]]:
                 rows.setdefault(row["trial"], {})[row["metric"]] = number
     except DataError:
         raise
+    except OSError as exc:
+        raise DataError(f"{str(path)!r} cannot be read ({exc.strerror or exc})") from None
     except (KeyError, ValueError, csv.Error, UnicodeDecodeError) as exc:
         raise DataError(f"{str(path)!r} is not a matsmi results.csv ({exc})") from None
     out = {}
@@ -544,13 +546,17 @@ def _policy_from_file(
     located = saved if saved.is_absolute() else d / saved
     name, what = result["policy"], "trained run" if path_key == "run_dir" else "plan file"
     checked = located / contents if contents else located
-    if not checked.is_file():
+    try:
+        actual = _file_digest(checked) if checked.is_file() else None
+    except OSError as exc:  # a name too long, a file that cannot be read
+        return None, f"not replayed: {checked} cannot be read ({exc.strerror or exc})"
+    if actual is None:
         return None, f"not replayed: {checked} is missing"
     digest = result.get(digest_key)
     if digest is None:
         unchecked = f"not checked to be the one evaluated: {RESULTS_JSON} has no {digest_key}"
         return located, f"{what} {located} ({unchecked})"
-    if _file_digest(checked) != digest:
+    if actual != digest:
         raise DataError(
             f"{str(d / RESULTS_JSON)!r} evaluated policy {name!r} from {str(located)!r}, but "
             f"{str(checked)!r} is not the file evaluated (its sha256 differs): it was trained "
