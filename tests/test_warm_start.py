@@ -107,15 +107,18 @@ def test_the_critic_learns_alone_after_a_warm_start(tmp_path):
 def test_warm_start_through_the_cli(tmp_path):
     run = tmp_path / "run"
     sets = [f"--train-set={k}={v}" for k, v in WARM.items() if k not in ("algo", "warm_epochs")]
-    result = CliRunner().invoke(
-        app,
-        [
-            "train", "--algo", "mappo", "--scenario", "tiny", "--run-dir", str(run),
-            "--set", "observe_step_fraction=true", "--train-set", "warm_epochs=1", *sets,
-        ],
-    )  # fmt: skip
+    args = [
+        "train", "--algo", "mappo", "--scenario", "tiny", "--run-dir", str(run),
+        "--set", "observe_step_fraction=true", "--train-set", "warm_epochs=1", *sets,
+    ]  # fmt: skip
+    result = CliRunner().invoke(app, args)
     assert result.exit_code == 0, result.output
     assert len(_rows(run / "warm_start.csv")) == 3
+    files = {name: (run / name).read_bytes() for name in ("evals.csv", "warm_start.csv")}
+    assert _rows(run / "evals.csv")[0]["episode"] == "0"  # the cloned actor's evaluation
+    result = CliRunner().invoke(app, [*args, "--resume"])  # of a finished run: nothing to do
+    assert result.exit_code == 0, result.output
+    assert {name: (run / name).read_bytes() for name in files} == files  # episode 0 is kept
 
 
 def test_bad_warm_starts_are_refused():

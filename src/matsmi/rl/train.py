@@ -510,6 +510,7 @@ class Trainer:
             state["running_terms"], "running_terms", where, terms, torch.float64
         )
         _check_recent(state["recent"], world.max_steps, where)
+        _check_world_finite(state["world"], "world", where)
         tensorfile.check_torch_generator_state(state["torch_rng"], "torch_rng", where)
         self.algo.check_state(state, env_steps, where)
 
@@ -609,6 +610,23 @@ class Trainer:
             return (float("nan"), float("nan"))
         arr = np.asarray(self.recent, dtype=np.float64)
         return float(arr[:, 0].mean()), float(arr[:, 1].mean())
+
+
+def _finite(tensor: torch.Tensor) -> bool:
+    return not tensor.is_floating_point() or bool(torch.isfinite(tensor).all())
+
+
+def _check_world_finite(state: Any, key: str, where: str) -> None:
+    """The world's part is a mapping whose numbers are all finite (positions, headings, drift
+    and features: no NaN in a running world); its shapes and counters are the world's own to
+    check (:meth:`World.load_state_dict`)."""
+    if not isinstance(state, dict):
+        raise DataError(f"{where}: {key} is not a mapping")
+    for name, value in state.items():
+        if isinstance(value, dict):
+            _check_world_finite(value, f"{key}.{name}", where)
+        elif isinstance(value, torch.Tensor) and not _finite(value):
+            raise DataError(f"{where}: {key}.{name} holds non-finite values (NaN or infinity)")
 
 
 def _check_recent(recent: Any, max_steps: int, where: str) -> None:
@@ -713,7 +731,10 @@ def _resume(trainer: Trainer, output: OutputDir, config: dict) -> None:
         episode = state["episode"]
         metrics = _rows_up_to(run_dir / "metrics.csv", episode, METRICS_COLUMNS, every=True)
         evals = _rows_up_to(run_dir / "evals.csv", episode, EVAL_COLUMNS, every=False)
-        trainer.load_state_dict(state)  # the world checks its own part before it changes
+        try:
+            trainer.load_state_dict(state)  # the world checks its own part before it changes
+        except DataError as exc:
+            raise DataError(f"{where}: {exc}") from None
     except DataError as exc:
         raise ResumeError(
             f"cannot resume {str(run_dir)!r}: {exc}; it is damaged or not this run's: "
