@@ -10,6 +10,8 @@ import re
 from pathlib import Path
 
 import pytest
+import yaml
+from cli_helpers import run
 from grid_helpers import grid_file
 from hypothesis import given
 from hypothesis import strategies as st
@@ -263,3 +265,56 @@ def test_a_damaged_grid_file_in_the_output_folder_is_one_line(tmp_path, text, pr
         run_grid(load_grid("smoke"), out)
     assert "\n" not in str(err.value)
     assert sorted(p.name for p in out.iterdir()) == ["grid.yaml"]  # nothing written
+
+
+# ------------------------------------------------------------------ the output folder
+def _finished_grid(tmp_path: Path) -> tuple[Path, Path]:
+    """A grid file and an output folder holding every one of its trials' results (so a run
+    there has no work to do), as an earlier matsmi wrote it: grid.yaml, no marker."""
+    grid_path = grid_file(
+        tmp_path, algos=["maddpg"], seeds=[0], target_speeds=[1.0], planners=["spiral"]
+    )
+    grid, out = load_grid(grid_path), tmp_path / "out"
+    for doc in (_learned(), _valid()):
+        path = trial_dir(out, doc["id"]) / RESULT
+        path.parent.mkdir(parents=True)
+        path.write_text(json.dumps(doc))
+    (out / "grid.yaml").write_text(yaml.safe_dump({"grid": grid.to_dict(), "matsmi_version": "0"}))
+    return grid_path, out
+
+
+def _contents(folder: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(folder)): p.read_bytes() for p in folder.rglob("*") if p.is_file()}
+
+
+def test_a_folder_of_the_users_is_refused_and_left_as_it_was(tmp_path):
+    grid_path, _ = _finished_grid(tmp_path)
+    mine = tmp_path / "mine"
+    (mine / "figures").mkdir(parents=True)
+    (mine / "results.csv").write_text("my results\n")
+    (mine / "table1.md").write_text("my table\n")
+    (mine / "figures" / "a.png").write_bytes(b"\x89PNG mine")
+    before = _contents(mine)
+    proc = run("reproduce", "--preset", str(grid_path), "--out", str(mine), check=False)
+    assert proc.returncode == 2
+    assert proc.stderr.strip() == (
+        f"error: --out {str(mine)!r} holds files matsmi did not write (figures, results.csv, "
+        "table1.md); matsmi writes only into a new or empty folder or one it wrote: choose "
+        "another --out"
+    )
+    assert _contents(mine) == before and sorted(p.name for p in mine.iterdir()) == [
+        "figures",
+        "results.csv",
+        "table1.md",
+    ]
+
+
+def test_a_grid_folder_of_an_earlier_matsmi_is_accepted_and_marked(tmp_path):
+    from matsmi.files import MARKER
+
+    grid_path, out = _finished_grid(tmp_path)
+    report = run_grid(load_grid(grid_path), out, workers=1)
+    assert (report.done, report.skipped, report.finished) == (2, 2, [])
+    marker = json.loads((out / MARKER).read_text())
+    assert marker["kind"] == "reproduce"
+    assert run_grid(load_grid(grid_path), out, workers=1).skipped == 2  # marked: accepted again
