@@ -31,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from matsmi.config import check_choice, check_int, check_positive
+from matsmi.config import MAX_EPISODE_STEPS, check_choice, check_int, check_positive
 from matsmi.errors import ConfigError
 
 AFTER = ("reverse", "repeat", "hold")
@@ -71,8 +71,9 @@ def check_spacing(spacing_m: Any) -> float:
 
 
 def check_duration(duration_steps: Any) -> int:
-    """A paced first-pass duration: an integer number of steps >= 1."""
-    check_int("duration_steps", duration_steps)
+    """A paced first-pass duration: an integer number of steps from 1 to MAX_EPISODE_STEPS
+    (pacing hands out the steps one by one, and no episode is longer)."""
+    check_int("duration_steps", duration_steps, 1, MAX_EPISODE_STEPS)
     return int(duration_steps)
 
 
