@@ -1,8 +1,11 @@
 """matsmi: multi-AUV maritime search for moving, invisible objects.
 
 ``make_world`` gives the batched simulator, ``make_env`` a PettingZoo ``ParallelEnv``,
-``make_torchrl_env`` a batched TorchRL environment (needs ``torchrl``); all take a scenario
-preset (``paper`` by default) and keyword overrides of any config field.
+``make_torchrl_env`` a batched TorchRL environment (needs the ``torchrl`` extra); all take a
+scenario preset (``paper`` by default) and keyword overrides of any config field.
+
+``pip install matsmi`` installs what the first two need (numpy, scipy, gymnasium, pettingzoo,
+pyyaml, tqdm); the rest comes in extras, listed in :mod:`matsmi.extras`.
 """
 
 from __future__ import annotations
@@ -45,12 +48,10 @@ def make_torchrl_env(
 ):
     """A TorchRL ``EnvBase`` over a world of ``num_envs`` environments, batch size
     ``[num_envs]`` (:class:`~matsmi.envs.torchrl_env.MatsmiTorchRLEnv`)."""
-    try:
+    from matsmi.extras import requires
+
+    with requires("torchrl", "make_torchrl_env"):
         from matsmi.envs.torchrl_env import MatsmiTorchRLEnv
-    except ModuleNotFoundError as exc:
-        raise ModuleNotFoundError(
-            f"make_torchrl_env needs torchrl ({exc}); install it with pip install torchrl"
-        ) from exc
 
     return MatsmiTorchRLEnv(make_world(num_envs, scenario, seed, **overrides), device=device)
 

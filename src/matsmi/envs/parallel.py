@@ -24,7 +24,7 @@ from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
 from matsmi.config import ScenarioConfig
-from matsmi.render import draw_episode
+from matsmi.extras import requires
 from matsmi.sim.rewards import TERMS
 from matsmi.sim.world import World
 
@@ -155,6 +155,8 @@ class SearchParallelEnv(ParallelEnv):
     def render(self) -> np.ndarray | None:
         if self.render_mode is None:
             return None
+        with requires("report", "render_mode='rgb_array'"):  # matplotlib, not in the core
+            from matsmi.render import draw_episode
         auv = np.stack([h[0] for h in self._history])  # [T, N, 2]
         target = np.stack([h[1] for h in self._history])  # [T, 2]
         recency = None
