@@ -343,11 +343,11 @@ def test_actions_do_not_depend_on_the_true_target(name):
         ),
         (
             lambda: Spiral(PAPER, 1, duration_steps=0),
-            "duration_steps=0 is not allowed: must be an integer >= 1",
+            "duration_steps=0 is not allowed: must be an integer from 1 to 100000",
         ),
         (
             lambda: Spiral(PAPER, 1, duration_steps=2.5),
-            "duration_steps=2.5 is not allowed: must be an integer >= 1",
+            "duration_steps=2.5 is not allowed: must be an integer from 1 to 100000",
         ),
         (
             lambda: Spiral(PAPER, 1, duration_steps=50),
