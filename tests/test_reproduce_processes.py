@@ -229,3 +229,23 @@ def test_grid_interrupted_exits_as_the_shell_reports_the_signal():
     assert GridInterrupted(signal.SIGTERM).code == 143
     assert GridInterrupted(signal.SIGINT).code == 130
     assert str(GridInterrupted(signal.SIGTERM)).startswith("interrupted by SIGTERM: ")
+
+
+@pytest.mark.slow
+def test_sigterm_on_ray_stops_every_task_and_the_ray_instance(tmp_path):
+    pytest.importorskip("ray")
+    grid_path, out = _slow_grid(tmp_path), tmp_path / "out"
+    cmd = [sys.executable, "-m", "matsmi", "reproduce", "--preset", str(grid_path)]
+    cmd += ["--out", str(out), "--workers", "1", "--ray-address", "local"]
+    proc = subprocess.Popen(
+        cmd,
+        stdout=subprocess.DEVNULL,
+        stderr=(tmp_path / "stderr.txt").open("wb"),
+        start_new_session=True,
+    )
+    _wait_training(proc, trial_dir(out, "maddpg-1mps-seed0") / "run")
+    started = _descendants(proc.pid) | _session(proc.pid)
+    proc.send_signal(signal.SIGTERM)
+    assert proc.wait(timeout=60) == 128 + signal.SIGTERM
+    assert _wait_gone(started | _session(proc.pid), seconds=30) == []
+    assert not list((out / "trials").glob(f"*/{RESULT}"))

@@ -309,7 +309,7 @@ def _stop_signals() -> Iterator[_StopRequest]:
     trials look every :data:`POLL_S`, stop the workers and leave by :meth:`_StopRequest.check`.
     On the way out the signal is given back to the handler it had before (so ``matsmi``'s own
     turns it into one line and exit 130 or 143, and Python's default into KeyboardInterrupt),
-    :class:`GridInterrupted` being raised where that handler does not end the process. A
+    :class:`GridInterrupted` being raised where there is none or it returns. A
     signal ignored before stays ignored; off the main thread (where Python delivers no signals)
     nothing is installed."""
     stop = _StopRequest()
@@ -334,9 +334,11 @@ def _stop_signals() -> Iterator[_StopRequest]:
 
 
 def _pass_on(signum: int, previous: dict[int, Any]) -> None:
-    """Hand a stop signal to the handler it had before :func:`_stop_signals`, then make sure
-    the grid stops even where that handler returns."""
-    if signum in previous:
+    """Hand a stop signal to the Python handler it had before :func:`_stop_signals` (so it
+    acts as it would have), then make sure the grid stops even where that handler returns or
+    is the default action (:class:`GridInterrupted`: every ``finally`` above still runs, so a
+    Ray instance of this call is shut down and the locks are let go)."""
+    if callable(previous.get(signum)):
         signal.raise_signal(signum)
     raise GridInterrupted(signum)
 
@@ -536,6 +538,23 @@ def _output_dir(grid: GridConfig, out: Path):
 
 
 @contextmanager
+def _signal_handlers_kept() -> Iterator[None]:
+    """Put back the stop signals' handlers when the block ends: ``ray.init`` installs a SIGTERM
+    handler of its own (exit status 15), where the grid stops Ray itself (:func:`run_grid`)
+    and the signal then acts as it did before."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    kept = {signum: signal.getsignal(signum) for signum in STOP_SIGNALS}
+    try:
+        yield
+    finally:
+        for signum, handler in kept.items():
+            if handler is not None:
+                signal.signal(signum, handler)
+
+
+@contextmanager
 def _grid_lock(out: Path) -> Iterator[None]:
     """Own ``out`` for the block (module docstring), or refuse at once naming its owner."""
 
@@ -581,7 +600,8 @@ def run_grid(
         ray = None
         if ray_address is not None:
             owned = not require_ray().is_initialized()
-            ray = connect_ray(ray_address, workers)
+            with _signal_handlers_kept():
+                ray = connect_ray(ray_address, workers)
         try:
             if write_grid_file:
                 _write_grid_file(grid, out)

@@ -204,5 +204,6 @@ def _run_owned_trial(spec: dict[str, Any], folder: Path) -> dict[str, Any]:
             "host": socket.gethostname(),
         }
     )
-    atomic_write_bytes(folder / RESULT, json.dumps(result).encode())
+    # allow_nan=False: a NaN fails the trial now rather than leaving a result no reader takes
+    atomic_write_bytes(folder / RESULT, json.dumps(result, allow_nan=False).encode())
     return result
