@@ -9,6 +9,7 @@ import re
 import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -41,6 +42,13 @@ def _stat(pid: int) -> tuple[str, int, int] | None:
         return None
     fields = text[text.rindex(")") + 2 :].split()  # after "pid (comm) "
     return fields[0], int(fields[1]), int(fields[3])
+
+
+def _cmdline(pid: int) -> str:
+    try:
+        return Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ").decode()
+    except OSError:
+        return ""
 
 
 def _live(pids) -> list[int]:
@@ -249,3 +257,33 @@ def test_sigterm_on_ray_stops_every_task_and_the_ray_instance(tmp_path):
     assert proc.wait(timeout=60) == 128 + signal.SIGTERM
     assert _wait_gone(started | _session(proc.pid), seconds=30) == []
     assert not list((out / "trials").glob(f"*/{RESULT}"))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    ("signum", "raised"), [(signal.SIGTERM, GridInterrupted), (signal.SIGINT, KeyboardInterrupt)]
+)
+def test_run_grid_in_python_stops_its_workers_on_a_signal(tmp_path, signum, raised):
+    """Called from Python, where SIGTERM has no handler and SIGINT raises KeyboardInterrupt:
+    the workers are stopped first, then the signal acts."""
+    grid, out = load_grid(_slow_grid(tmp_path)), tmp_path / "out"
+    run_dir = trial_dir(out, "maddpg-1mps-seed0") / "run"
+    workers: set[int] = set()
+
+    def signal_when_training() -> None:
+        deadline = time.monotonic() + 300
+        while not (run_dir / "checkpoint.pt").is_file() and time.monotonic() < deadline:
+            time.sleep(0.05)
+        # the pool's workers; not multiprocessing's resource tracker, which serves this
+        # process for as long as it lives
+        workers.update(p for p in _descendants(os.getpid()) if "spawn_main" in _cmdline(p))
+        os.kill(os.getpid(), signum)
+
+    threading.Thread(target=signal_when_training, daemon=True).start()
+    with pytest.raises(raised) as err:
+        run_grid(grid, out, workers=1)
+    if raised is GridInterrupted:
+        assert err.value.code == 143
+    assert workers and _wait_gone(workers) == []
+    assert signal.getsignal(signal.SIGTERM) == signal.SIG_DFL  # the handlers are put back
+    assert signal.getsignal(signal.SIGINT) == signal.default_int_handler
