@@ -436,3 +436,30 @@ def test_rows_after_the_checkpoint_are_cut_and_the_run_goes_on(tmp_path, finishe
     episodes = [line.split(",")[0] for line in (run / "metrics.csv").read_text().splitlines()]
     assert episodes == ["episode", "1", "2", "3", "4", "5", "6"]
     assert (run / "metrics.csv").read_bytes().startswith(good)
+
+
+# ------------------------------------------------ §5: the learner's memory, before any work
+
+
+@pytest.mark.parametrize(
+    ("algo", "sets", "part"),
+    [
+        ("maddpg", {"buffer_size": 10**8}, "its replay buffer alone needs"),
+        ("mappo", {"rollout_steps": 10**5, "num_envs": 10**4}, "its PPO rollout alone needs"),
+    ],
+)
+def test_a_learner_that_cannot_fit_is_refused_before_anything_is_written(
+    tmp_path, monkeypatch, algo, sets, part
+):
+    from matsmi import memory
+
+    monkeypatch.setattr(memory, "MAX_RUN_BYTES", 2**30)  # the same bound on any machine
+    monkeypatch.setattr(memory, "MEMINFO", tmp_path / "no-meminfo")
+    run = tmp_path / "run"
+    cfg = make_train_config(**{**TINY, "algo": algo, **sets})
+    with pytest.raises(ConfigError) as refused:
+        train(cfg, SCENARIO, run, progress=False)
+    message = str(refused.value)
+    assert message.startswith(f"training {algo} with num_envs={cfg.num_envs} would need about ")
+    assert part in message and "more than the 1 GiB matsmi's cap on one run" in message
+    assert not run.exists()

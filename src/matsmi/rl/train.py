@@ -66,6 +66,7 @@ from matsmi.config import (
 )
 from matsmi.errors import ConfigError, DataError
 from matsmi.files import OutputDir, atomic_write_bytes, atomic_write_text
+from matsmi.memory import check_training_memory
 from matsmi.policies.rollout import run_episodes
 from matsmi.rl.maddpg import MADDPG
 from matsmi.rl.policy import ActorPolicy
@@ -446,6 +447,7 @@ class Trainer:
     """Owns one run: its world, algorithm, RNGs and files."""
 
     def __init__(self, train: TrainConfig, scenario: ScenarioConfig, run_dir: Path) -> None:
+        check_training_memory(train, scenario)  # before the first array is built
         self.cfg = train
         self.scenario = training_scenario(train, scenario)
         check_warm_start(train, self.scenario)
