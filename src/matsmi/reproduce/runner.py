@@ -7,17 +7,23 @@ seconds (:func:`check_ray_address`), before anything is written. On a cluster of
 machines, ``out`` must be on a filesystem every node sees: trials write their run directories
 and results there.
 
+``out`` is a grid's own (:class:`matsmi.files.OutputDir`, kind ``reproduce``): new, empty,
+marked as a matsmi grid, or a grid folder an earlier matsmi wrote (then marked); a folder of
+the user's is refused before anything in it changes.
+
 A trial is finished when its ``result.json`` exists (a damaged one is refused by name before
-any trial runs); a rerun submits only the others, and a learned trial that was killed resumes
+any trial runs, :func:`read_result`); a rerun submits only the others, and a learned trial that was killed resumes
 from its checkpoint. A failing trial is reported with its error and the others go on.
 
 Interruptions and two runs at once:
 
 * SIGINT (Ctrl-C) or SIGTERM stops the grid within seconds: queued trials are cancelled, the
   running ones' worker processes terminated (Ray: their tasks force-cancelled, and a Ray
-  instance this call started shut down), and :class:`GridInterrupted` raised, whose exit status
-  is 128 + the signal's number (130 for SIGINT, 143 for SIGTERM) as a shell reports a process
-  that signal ended. A killed trial resumes from its last checkpoint on the next run.
+  instance this call started shut down), then the signal acts as it would have without the
+  grid: ``matsmi`` prints one line and exits 130 (SIGINT) or 143 (SIGTERM); called from
+  Python, SIGINT raises KeyboardInterrupt, and a signal without a Python handler raises
+  :class:`GridInterrupted` (exit status 128 + its number). A killed trial resumes from its
+  last checkpoint on the next run.
 * Local workers also die with their parent (Linux ``PR_SET_PDEATHSIG``), so a SIGKILLed
   ``reproduce`` leaves no orphan training into the grid.
 * One run owns an output folder at a time: an exclusive ``flock`` on :data:`GRID_LOCK` in
@@ -298,7 +304,8 @@ class _StopRequest:
     signum: int | None = None
 
     def check(self) -> None:
-        """Raise (:func:`_stop_signals` says what) once a stop signal has come."""
+        """Leave the loop that waits for trials (GridInterrupted) once a stop signal has come;
+        :func:`_stop_signals` then hands the signal on."""
         if self.signum is not None:
             raise GridInterrupted(self.signum)
 
