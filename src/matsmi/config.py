@@ -826,7 +826,9 @@ def parse_override(text: str) -> tuple[str, Any]:
     """``key=value`` from the command line; the value is read as YAML (``3``, ``null``, ``[1,2]``)."""
     key, sep, raw = text.partition("=")
     if not sep or not key.strip():
-        raise ConfigError(f"override {value_text(text)} must look like key=value (for example sonar=disk)")
+        raise ConfigError(
+            f"override {value_text(text)} must look like key=value (for example sonar=disk)"
+        )
     return key.strip(), parse_yaml(raw, f"override {value_text(text)}: value")
 
 
