@@ -314,3 +314,35 @@ def test_a_paced_pass_longer_than_any_episode_is_refused():
 
     with pytest.raises(ConfigError, match=r"duration_steps=1000000000000 .* from 1 to 100000"):
         check_duration(10**12)
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["evaluate", "--policy", "spiral", "--seed", str(2**64)],
+        ["simulate", "--seed", str(2**63)],
+        ["plan", "--out", "p.json", "--seed", str(2**70)],
+        ["train", "--algo", "maddpg", "--run-dir", "r", "--seed", str(2**64)],
+        ["render", "--policy", "spiral", "--out", "x.png", "--episode", str(2**63)],
+    ],
+)
+def test_cli_seeds_and_episodes_past_the_generators_range_are_refused(args):
+    from typer.testing import CliRunner
+
+    from matsmi.cli import app
+
+    result = CliRunner().invoke(app, args)
+    assert result.exit_code == 2
+    assert f"Invalid value for '{args[-2]}'" in result.output
+    assert "less than or equal to" in result.output
+
+
+def test_a_seed_past_the_range_is_one_error_line():
+    from tests.cli_helpers import run
+
+    done = run("evaluate", "--policy", "spiral", "--seed", str(2**64), check=False, fresh=True)
+    assert done.returncode == 2
+    assert done.stderr.strip() == (
+        f"error: Invalid value for '--seed': Input should be less than or equal to {MAX_SEED} "
+        "(see 'matsmi evaluate --help')"
+    )

@@ -188,7 +188,7 @@ def test_a_library_output_that_cannot_be_written_is_refused_before_reading(tmp_p
     (tmp_path / "a-file").write_text("x")
     for output, message in (
         (tmp_path / "a-file" / "lib.npz", "is a file, not a directory"),
-        (Path("/proc/lib.npz"), "'/proc' is not writable"),
+        (Path("/proc/lib.npz"), "error: library output '/proc/lib.npz' cannot be written"),
     ):
         done = run("data", "build-library", str(source), "-o", str(output), check=False)
         assert done.returncode == 2 and message in done.stderr

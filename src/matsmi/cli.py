@@ -20,6 +20,8 @@ import typer
 
 from matsmi import __version__
 from matsmi.config import (
+    MAX_EPISODE_ID,
+    MAX_SEED,
     check_episodes,
     check_num_envs,
     load_scenario,
@@ -127,7 +129,7 @@ def simulate_cmd(
     target_speed: SpeedOpt = None,
     tracks: TracksOpt = None,
     episodes: Annotated[int, typer.Option(help="Episodes to simulate.", min=1)] = 16,
-    seed: Annotated[int, typer.Option(help="Seed of the episode set.", min=0)] = 0,
+    seed: Annotated[int, typer.Option(help="Seed of the episode set.", min=0, max=MAX_SEED)] = 0,
     num_envs: Annotated[int, typer.Option(help="Environments stepped together.", min=1)] = 16,
     out: Annotated[Path, typer.Option(help="Directory for the picture and summary.")] = Path(
         "out/simulate"
@@ -258,7 +260,8 @@ def evaluate_cmd(
     tracks: TracksOpt = None,
     episodes: Annotated[int, typer.Option(help="Episodes of the fixed episode set.", min=1)] = 1000,
     seed: Annotated[
-        int, typer.Option(help="Seed of the episode set (paired across policies).", min=0)
+        int,
+        typer.Option(help="Seed of the episode set (paired across policies).", min=0, max=MAX_SEED),
     ] = 0,
     num_envs: Annotated[
         int | None,
@@ -365,7 +368,9 @@ def plan_cmd(
     seed: Annotated[
         int,
         typer.Option(
-            help="Seed of the samples (their episode ids never meet an evaluation's).", min=0
+            help="Seed of the samples (their episode ids never meet an evaluation's).",
+            min=0,
+            max=MAX_SEED,
         ),
     ] = 0,
 ) -> None:
@@ -424,8 +429,10 @@ def render_cmd(
     sets: SetOpt = None,
     target_speed: SpeedOpt = None,
     tracks: TracksOpt = None,
-    seed: Annotated[int, typer.Option(help="Seed of the episode set.", min=0)] = 0,
-    episode: Annotated[int, typer.Option(help="Which episode of the set to draw.", min=0)] = 0,
+    seed: Annotated[int, typer.Option(help="Seed of the episode set.", min=0, max=MAX_SEED)] = 0,
+    episode: Annotated[
+        int, typer.Option(help="Which episode of the set to draw.", min=0, max=MAX_EPISODE_ID)
+    ] = 0,
 ) -> None:
     """Draw one episode like the paper's Figures 5-7: paths, swept areas, target track."""
     from matsmi.evaluation.episode_figure import render_policy_episode
@@ -456,7 +463,8 @@ def train_cmd(
         int | None, typer.Option(help="Training episodes (default 10 000, the paper's).", min=1)
     ] = None,
     seed: Annotated[
-        int | None, typer.Option(help="Seed of everything in the run (default 0).", min=0)
+        int | None,
+        typer.Option(help="Seed of everything in the run (default 0).", min=0, max=MAX_SEED),
     ] = None,
     num_envs: Annotated[
         int | None, typer.Option(help="Environments stepped together (default 32).", min=1)
@@ -553,7 +561,6 @@ def build_library_cmd(
     """Turn drifter tracks into a compact track library for ``--set library=FILE``."""
     from matsmi.ocean.library import build_library
 
-    check_output_file(output, "--output")  # before reading: a long build never ends unwritten
     tracks = build_library(source, output, min_speed_mps=min_speed_mps)
     hours = sum(float(t[-1] - t[0]) for t in tracks.time_s) / 3600.0
     typer.echo(f"wrote {output}: {len(tracks.track_ids)} tracks, {hours:.1f} h of drift")

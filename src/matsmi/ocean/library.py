@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from matsmi.errors import ConfigError, DataError
-from matsmi.files import atomic_write_bytes
+from matsmi.files import atomic_write_bytes, check_output_file
 from matsmi.ocean.provenance import existing_file
 from matsmi.ocean.tracks import TrackSet, read_tracks
 
@@ -303,7 +303,7 @@ def check_library_output(path, source=None) -> Path:
             f"library output {str(path)!r} exists and is not a matsmi track library; matsmi "
             "replaces only its own files: choose another name or remove it"
         )
-    return path
+    return check_output_file(path, "library output")  # under a file, read-only, /proc
 
 
 def save_library(tracks: TrackSet, path) -> None:
