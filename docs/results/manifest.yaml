@@ -1,0 +1,658 @@
+format: matsmi-results-manifest/1
+studies:
+  bayes-vs-spiral:
+    page: docs/results/planners.md
+    about: 'success by the target''s start distance to D''s edge: where bayes loses to the spiral'
+    regenerated_at:
+      commit: 509d6b6
+      date: '2026-12-20'
+      command: python -m studies.regenerate bayes-vs-spiral --update
+    steps:
+    - command: python -m studies.bayes_vs_spiral --episodes 500 --out docs/results/bayes-vs-spiral/bayes_vs_spiral.json
+      regenerated: true
+      files:
+        docs/results/bayes-vs-spiral/bayes_vs_spiral.json:
+          sha256: 64495eac3cc32048e10e95ecc3b38d34446baa3bf4034d12fe5eed542e3c82e2
+          bytes: 1638
+          in_git: true
+  calibration:
+    page: docs/results/calibration.md
+    about: which unstated quantities move our spiral toward the paper's spiral column
+    regenerated_at:
+      commit: 4a669dc
+      date: '2026-12-20'
+      command: python -m studies.regenerate calibration --update
+    steps:
+    - command: python -m studies.calibrate_spiral --episodes 1000 --out docs/results/calibration/calibration.json
+      regenerated: true
+      files:
+        docs/results/calibration/calibration.json:
+          sha256: d5c531417743dccfff8def00e8e47f70634a4a6238d1e0037f5d60d2c70c2384
+          bytes: 5678
+          in_git: true
+  mappo:
+    page: docs/results/mappo.md
+    about: 'MAPPO warm-started from the optimised plan: 3 seeds at 1, 2, 3 m/s, ablations, learning curves'
+    regenerated_at:
+      commit: '7234622'
+      date: '2026-12-20'
+      command: python -m studies.regenerate mappo --update
+    steps:
+    - command: matsmi train --algo mappo --target-speed 1 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-warm-1-s0 --set reward=belief --set observe_step_fraction=true --train-set hidden=128
+        --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-warm-1-s0 --target-speed 1
+        --episodes 1000 --seed 0 --out docs/results/mappo-warm-1mps-s0
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/mappo-warm-1mps-s0/episodes.csv:
+          sha256: 0ad9041f04df82eedc432a16b8361380c260ecc9b3fb9994c04787d9153e7db5
+          bytes: 57007
+          in_git: false
+        docs/results/mappo-warm-1mps-s0/results.json:
+          sha256: 376bc29b69e8167122517ccfdf37e32df29249beeca6d2510fdad94c6105fd6c
+          bytes: 8289
+          in_git: true
+        docs/results/mappo-warm-1mps-s0/table.md:
+          sha256: 5557f0dbc12d018a823fff2c4968f996a33c58003810e9460e231b4d00c900c0
+          bytes: 291
+          in_git: true
+    - command: matsmi train --algo mappo --target-speed 1 --num-envs 1024 --episodes 50000 --seed 1 --run-dir runs/mappo-warm-1-s1 --set reward=belief --set observe_step_fraction=true --train-set hidden=128
+        --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-warm-1-s1 --target-speed 1
+        --episodes 1000 --seed 0 --out docs/results/mappo-warm-1mps-s1
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/mappo-warm-1mps-s1/episodes.csv:
+          sha256: 7b7c7942eaf87fa36b02fa0c75cc50ca4403a5d8bb6c8ac54331436ba55bbd83
+          bytes: 59924
+          in_git: false
+        docs/results/mappo-warm-1mps-s1/results.json:
+          sha256: be38ff8878b87579f7b2399954b2da0e008c7ae58bd2b462acba54148bfd4e33
+          bytes: 8474
+          in_git: true
+        docs/results/mappo-warm-1mps-s1/table.md:
+          sha256: 729b70a857d7f0f2650e6199ae1470df38f1ac013bb4c5d6fb1b818c328b47ca
+          bytes: 294
+          in_git: true
+    - command: matsmi train --algo mappo --target-speed 1 --num-envs 1024 --episodes 50000 --seed 2 --run-dir runs/mappo-warm-1-s2 --set reward=belief --set observe_step_fraction=true --train-set hidden=128
+        --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-warm-1-s2 --target-speed 1
+        --episodes 1000 --seed 0 --out docs/results/mappo-warm-1mps-s2
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/mappo-warm-1mps-s2/episodes.csv:
+          sha256: 718946a36e54003e5bf8788ba75f8db48c42219f1efd08e0b7494994a826b466
+          bytes: 60029
+          in_git: false
+        docs/results/mappo-warm-1mps-s2/results.json:
+          sha256: 8751e09d239738c2d5453226e629f3bbda21d047c5f8bd9ad96b19b49ab1ee88
+          bytes: 8424
+          in_git: true
+        docs/results/mappo-warm-1mps-s2/table.md:
+          sha256: b4c7aecfd46cc38159e20ce22d4ec13a717edd228d237138fd369811a195b538
+          bytes: 294
+          in_git: true
+    - command: matsmi train --algo mappo --target-speed 2 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-warm-2-s0 --set reward=belief --set observe_step_fraction=true --train-set hidden=128
+        --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-warm-2-s0 --target-speed 2
+        --episodes 1000 --seed 0 --out docs/results/mappo-warm-2mps-s0
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/mappo-warm-2mps-s0/episodes.csv:
+          sha256: 7425b4a2efeae2b50023e34b4419ad14b06d062e0c6e1b5ac2f9b628825961e0
+          bytes: 60862
+          in_git: false
+        docs/results/mappo-warm-2mps-s0/results.json:
+          sha256: 796ea6fc98375b19a81d966401098292dd0563696a321ac413d5188a7df56535
+          bytes: 8459
+          in_git: true
+        docs/results/mappo-warm-2mps-s0/table.md:
+          sha256: 794ffa0cd9d52689937e196fe8c926ce7ce79790ff385eda1640963846e2e475
+          bytes: 294
+          in_git: true
+    - command: matsmi train --algo mappo --target-speed 2 --num-envs 1024 --episodes 50000 --seed 1 --run-dir runs/mappo-warm-2-s1 --set reward=belief --set observe_step_fraction=true --train-set hidden=128
+        --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-warm-2-s1 --target-speed 2
+        --episodes 1000 --seed 0 --out docs/results/mappo-warm-2mps-s1
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/mappo-warm-2mps-s1/episodes.csv:
+          sha256: fdc990302cc8bf335595d71518f69c0bb5186d76b894de11106bd52f5742ad03
+          bytes: 60922
+          in_git: false
+        docs/results/mappo-warm-2mps-s1/results.json:
+          sha256: ed183830fc403f2bdcdb71bf8b3ee0d5da0b1353fa3062095577ce1ced8a9c19
+          bytes: 8216
+          in_git: true
+        docs/results/mappo-warm-2mps-s1/table.md:
+          sha256: f3eec57afbf7a9501b71337da25903d1ec30f2f25db107b79b5d319f59ab9eaa
+          bytes: 294
+          in_git: true
+    - command: matsmi train --algo mappo --target-speed 2 --num-envs 1024 --episodes 50000 --seed 2 --run-dir runs/mappo-warm-2-s2 --set reward=belief --set observe_step_fraction=true --train-set hidden=128
+        --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-warm-2-s2 --target-speed 2
+        --episodes 1000 --seed 0 --out docs/results/mappo-warm-2mps-s2
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/mappo-warm-2mps-s2/episodes.csv:
+          sha256: 568bacdb9ecd3fee463c2f645afefd34db7b0ffbc522aa2033caba0fd368759d
+          bytes: 60930
+          in_git: false
+        docs/results/mappo-warm-2mps-s2/results.json:
+          sha256: dbe0cbb8a46e2510bc8f3c36dd6a7079be145b08e1b8a998a7d30135d435cd01
+          bytes: 8453
+          in_git: true
+        docs/results/mappo-warm-2mps-s2/table.md:
+          sha256: 7a7a4e64f18dc00ec7cb445b55b07c80b8f0469251820af70a07fe3f59ac1446
+          bytes: 294
+          in_git: true
+    - command: matsmi train --algo mappo --target-speed 3 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-warm-3-s0 --set reward=belief --set observe_step_fraction=true --train-set hidden=128
+        --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-warm-3-s0 --target-speed 3
+        --episodes 1000 --seed 0 --out docs/results/mappo-warm-3mps-s0
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/mappo-warm-3mps-s0/episodes.csv:
+          sha256: 5ca7ebc0d8330a7064a3ca41dcfa1570b9073ecd094e1c95d9553dfdb300e7ca
+          bytes: 61295
+          in_git: false
+        docs/results/mappo-warm-3mps-s0/results.json:
+          sha256: f0f039f82aeb7de7bee43373ba04421d78175eef83428d60999da513bf4f4960
+          bytes: 8419
+          in_git: true
+        docs/results/mappo-warm-3mps-s0/table.md:
+          sha256: 3d5f2cb34cf7083f51a9611f1d6d7e3650e6488493d4b0b3897cf1bdfa45d806
+          bytes: 294
+          in_git: true
+    - command: matsmi train --algo mappo --target-speed 3 --num-envs 1024 --episodes 50000 --seed 1 --run-dir runs/mappo-warm-3-s1 --set reward=belief --set observe_step_fraction=true --train-set hidden=128
+        --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-warm-3-s1 --target-speed 3
+        --episodes 1000 --seed 0 --out docs/results/mappo-warm-3mps-s1
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/mappo-warm-3mps-s1/episodes.csv:
+          sha256: 0d0d88da297bb9b4782a647e68acec86c06dbccf904bcde2bd5c8c07b8732020
+          bytes: 61274
+          in_git: false
+        docs/results/mappo-warm-3mps-s1/results.json:
+          sha256: a1286eb3de2d9724aa88e849ec38d474bfcd92cddb4a6ab93c3a021b810a141a
+          bytes: 8466
+          in_git: true
+        docs/results/mappo-warm-3mps-s1/table.md:
+          sha256: aff865fea0072e07fc6cd096dab43c69d8c8f7acf4d8f5e1e36d18d79bcb2834
+          bytes: 294
+          in_git: true
+    - command: matsmi train --algo mappo --target-speed 3 --num-envs 1024 --episodes 50000 --seed 2 --run-dir runs/mappo-warm-3-s2 --set reward=belief --set observe_step_fraction=true --train-set hidden=128
+        --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-warm-3-s2 --target-speed 3
+        --episodes 1000 --seed 0 --out docs/results/mappo-warm-3mps-s2
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/mappo-warm-3mps-s2/episodes.csv:
+          sha256: 2c17ed44185261753e7e446286c4cf184fa412ed268cff95380a70b0baba5bad
+          bytes: 61286
+          in_git: false
+        docs/results/mappo-warm-3mps-s2/results.json:
+          sha256: df15cd43b86561e646c780af7b918669469da0834dc4d4083c9af58381fa70cf
+          bytes: 8459
+          in_git: true
+        docs/results/mappo-warm-3mps-s2/table.md:
+          sha256: 860f0e8bbae4a7e9e977e12c3e06e0d6ed1b6be9c0f0990aa11989955db3143b
+          bytes: 294
+          in_git: true
+    - command: matsmi train (the 1 m/s seed-0 recipe above with --episodes 2000) --run-dir runs/abl-bc-only && matsmi evaluate --policy runs/abl-bc-only --target-speed 1 --episodes 1000 --seed 0 --out docs/results/mappo-ablations/bc-only
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/mappo-ablations/bc-only/episodes.csv:
+          sha256: 906cc05c614f0a20401efb052a7d6c9d0b721bdd23696376837e93a0438132e6
+          bytes: 52001
+          in_git: false
+        docs/results/mappo-ablations/bc-only/results.json:
+          sha256: c39057e2bdfd8a043b926bb52709859f5077c77ff1614362d51113ad44e992a2
+          bytes: 8435
+          in_git: true
+        docs/results/mappo-ablations/bc-only/table.md:
+          sha256: 1c9608232e533771c3dcb464508d43b516c0af0b253c4ad81fc5d378b8e1bf21
+          bytes: 286
+          in_git: true
+    - command: matsmi train (the 1 m/s seed-0 recipe above with --train-set warm_start=none) --run-dir runs/abl-no-warm && matsmi evaluate --policy runs/abl-no-warm --target-speed 1 --episodes 1000 --seed
+        0 --out docs/results/mappo-ablations/no-warm
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/mappo-ablations/no-warm/episodes.csv:
+          sha256: c2e1daf6d157349ad75bdc56c0e2e6c67995c1b584b699ada27e99be7ab3bf11
+          bytes: 53028
+          in_git: false
+        docs/results/mappo-ablations/no-warm/results.json:
+          sha256: 2e14d737efd7ee9166b2b2add7ec336a89241f15b5ceba3b31d52ded6ea73369
+          bytes: 8440
+          in_git: true
+        docs/results/mappo-ablations/no-warm/table.md:
+          sha256: 78b7d217cc1e7dfc29037881eb44865fcf6cb96e9e87dbe7f61814b69b9ca9da
+          bytes: 286
+          in_git: true
+    - command: matsmi train (the 1 m/s seed-0 recipe above with --train-set warm_start=none --set observe_step_fraction=false) --run-dir runs/abl-no-step-fraction && matsmi evaluate --policy runs/abl-no-step-fraction
+        --target-speed 1 --episodes 1000 --seed 0 --out docs/results/mappo-ablations/no-step-fraction
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/mappo-ablations/no-step-fraction/episodes.csv:
+          sha256: 7861770b5ba5b0e51ab5257252ce3234145505d6d567e94fb495c1cd92b08b56
+          bytes: 62114
+          in_git: false
+        docs/results/mappo-ablations/no-step-fraction/results.json:
+          sha256: 292dd81766969386bafc22e7cd8c047e98830a8351eea0323277237a7c85fd11
+          bytes: 8424
+          in_git: true
+        docs/results/mappo-ablations/no-step-fraction/table.md:
+          sha256: 42b757a7d71ce0b90e1c0699c55aedcfbde372936fa8094b52e80dbdf5061636
+          bytes: 295
+          in_git: true
+    - command: matsmi train (the 1 m/s seed-0 recipe above with --train-set warm_start=spiral) --run-dir runs/abl-warm-spiral && matsmi evaluate --policy runs/abl-warm-spiral --target-speed 1 --episodes
+        1000 --seed 0 --out docs/results/mappo-ablations/warm-spiral
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/mappo-ablations/warm-spiral/episodes.csv:
+          sha256: 12a71712138fb8a0fec8cd2039664f487f74166c97c85e934dd2e2533ba2710a
+          bytes: 54151
+          in_git: false
+        docs/results/mappo-ablations/warm-spiral/results.json:
+          sha256: bf1e39b5e866ab86423fd2de40640db183bcd0358469631bf6d4587200004702
+          bytes: 8328
+          in_git: true
+        docs/results/mappo-ablations/warm-spiral/table.md:
+          sha256: 507eb76c979b06756af430c1b3d259fb6c6928560534895331ead2fdee5c4c49
+          bytes: 288
+          in_git: true
+    - command: matsmi train (the 1 m/s seed-0 recipe above with --set reward=paper) --run-dir runs/abl-paper-reward && matsmi evaluate --policy runs/abl-paper-reward --target-speed 1 --episodes 1000 --seed
+        0 --out docs/results/mappo-ablations/paper-reward
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/mappo-ablations/paper-reward/episodes.csv:
+          sha256: bcdf283bebc6610e4239d088839173e617f3d5558ca7ce2d81037e1597fe977e
+          bytes: 56962
+          in_git: false
+        docs/results/mappo-ablations/paper-reward/results.json:
+          sha256: 692a47f5abca15c6930f291b2f85fcbd39c673d71f833631c69993e0af23cfdf
+          bytes: 8458
+          in_git: true
+        docs/results/mappo-ablations/paper-reward/table.md:
+          sha256: f6d2891a39ba1b91444967ed2cb049c534b9c15cb73ccdfc3c0a9a006af7fd56
+          bytes: 291
+          in_git: true
+    - command: matsmi train (the 1 m/s seed-0 recipe above with --train-set ppo_gamma=0.95) --run-dir runs/abl-gamma-0.95 && matsmi evaluate --policy runs/abl-gamma-0.95 --target-speed 1 --episodes 1000
+        --seed 0 --out docs/results/mappo-ablations/gamma-0.95
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/mappo-ablations/gamma-0.95/episodes.csv:
+          sha256: 32f39049923fd05312d1ca753493bb214a311b24a2502739e99bbea215479f0e
+          bytes: 54929
+          in_git: false
+        docs/results/mappo-ablations/gamma-0.95/results.json:
+          sha256: cace382d750367a245514a86a2c5e24241a2e0fff03607ff2ea5c8d87b2461c9
+          bytes: 8454
+          in_git: true
+        docs/results/mappo-ablations/gamma-0.95/table.md:
+          sha256: 6a595b0f90192f626e72ec89bdfd0cdabd2b3f7bb480f251bd28e4dc7cf3bf98
+          bytes: 289
+          in_git: true
+    - command: matsmi train (the 1 m/s seed-0 recipe above with --algo ippo) --run-dir runs/abl-ippo && matsmi evaluate --policy runs/abl-ippo --target-speed 1 --episodes 1000 --seed 0 --out docs/results/mappo-ablations/ippo
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/mappo-ablations/ippo/episodes.csv:
+          sha256: 99d4ad9f4800b43652b6360dd1f62ae961f1f1d5e9d1059401a2f1789dc93885
+          bytes: 47893
+          in_git: false
+        docs/results/mappo-ablations/ippo/results.json:
+          sha256: 24c624b8fc7b803e68be4f3a5750df4121e24101691879ec0252da89ab9a70ea
+          bytes: 8439
+          in_git: true
+        docs/results/mappo-ablations/ippo/table.md:
+          sha256: d9d3d8adf1b163756e1b0f1d0677b0699427ab6ce3e163ccf1e72cc78f1153e7
+          bytes: 282
+          in_git: true
+    - command: matsmi train (the 1 m/s seed-0 recipe above with --algo ippo --seed 1) --run-dir runs/abl-ippo-s1 && matsmi evaluate --policy runs/abl-ippo-s1 --target-speed 1 --episodes 1000 --seed 0 --out
+        docs/results/mappo-ablations/ippo-s1
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/mappo-ablations/ippo-s1/detection_curves.json:
+          sha256: d53269e16b37f7431827c4513dd7acc5a8193d3bdacbb638bd98c8d544b6eeab
+          bytes: 11228
+          in_git: false
+        docs/results/mappo-ablations/ippo-s1/detection_curves.png:
+          sha256: b2e33596d4e1197a50df15bfb8704ff670cf8b126ead0ea1e3502926f5ea4c5c
+          bytes: 49623
+          in_git: false
+        docs/results/mappo-ablations/ippo-s1/episodes.csv:
+          sha256: 75867a7858cae122249a27f37824df876ab1a8aa5890c3c9eac69073b723e705
+          bytes: 50885
+          in_git: false
+        docs/results/mappo-ablations/ippo-s1/results.json:
+          sha256: 727c97ef99c6f94e2b569d3b48fd29e1bfd729d0d2aaa67d4259243b9f96c4f4
+          bytes: 8606
+          in_git: true
+        docs/results/mappo-ablations/ippo-s1/table.md:
+          sha256: 7fc0b923e4829b17289c546c19955eaf0df451d865e4119d5eddba8c537f627d
+          bytes: 285
+          in_git: true
+    - command: matsmi train (the 1 m/s seed-0 recipe above with --algo ippo --seed 2) --run-dir runs/abl-ippo-s2 && matsmi evaluate --policy runs/abl-ippo-s2 --target-speed 1 --episodes 1000 --seed 0 --out
+        docs/results/mappo-ablations/ippo-s2
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/mappo-ablations/ippo-s2/detection_curves.json:
+          sha256: 28882e62a41c0a9d2c93f373b9ad2c755ab37f024ed9a7ce0a351e11fd8dc481
+          bytes: 11243
+          in_git: false
+        docs/results/mappo-ablations/ippo-s2/detection_curves.png:
+          sha256: c28a746627e45a8b15116c20fda411d5b2e23fd9c67e0c1dac2bea9df75a166a
+          bytes: 50824
+          in_git: false
+        docs/results/mappo-ablations/ippo-s2/episodes.csv:
+          sha256: 16a1227a9cd2acd75d30f84c076abbea4379a4c3834c22a78661856bdc786c25
+          bytes: 51122
+          in_git: false
+        docs/results/mappo-ablations/ippo-s2/results.json:
+          sha256: fb99e478789df350bd9f249648cfb4c789b8b495228b88bad1aea7cd918cfe38
+          bytes: 8631
+          in_git: true
+        docs/results/mappo-ablations/ippo-s2/table.md:
+          sha256: c0d12a47541147942de22818fae4722c898228320d6ef73b9d5e721c6a1502b9
+          bytes: 285
+          in_git: true
+    - command: matsmi train (the 1 m/s seed-0 recipe above with --num-envs 256) --run-dir runs/abl-envs-256 && matsmi evaluate --policy runs/abl-envs-256 --target-speed 1 --episodes 1000 --seed 0 --out
+        docs/results/mappo-ablations/envs-256
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/mappo-ablations/envs-256/episodes.csv:
+          sha256: 60f0075fea54afebc92d432b595ab9e723f3e93a68ce5d87678f79ceafa139dd
+          bytes: 53074
+          in_git: false
+        docs/results/mappo-ablations/envs-256/results.json:
+          sha256: 83e6fa4bcc0c83d1fd3e6a2f6db9826149b5391ed5d46959512a2c57ba9f2e5c
+          bytes: 8426
+          in_git: true
+        docs/results/mappo-ablations/envs-256/table.md:
+          sha256: 7d42b02a37a0b33a13701c1ab374230f6d33cf71627ca6369ce5cbdd5dd5d485
+          bytes: 287
+          in_git: true
+    - command: matsmi train (the 1 m/s seed-0 recipe above with --set observe_belief=true) --run-dir runs/abl-belief-obs && matsmi evaluate --policy runs/abl-belief-obs --target-speed 1 --episodes 1000
+        --seed 0 --out docs/results/mappo-ablations/belief-obs
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/mappo-ablations/belief-obs/detection_curves.json:
+          sha256: 224afd851358fecc92dd65ca93de0ea258b5f9d7b49b9e05cbc27312bc688eb6
+          bytes: 11256
+          in_git: false
+        docs/results/mappo-ablations/belief-obs/detection_curves.png:
+          sha256: afc7365648d24a924ddae3f93763a55f4a325eabb11c0729a5ee0bbaec398fdd
+          bytes: 51366
+          in_git: false
+        docs/results/mappo-ablations/belief-obs/episodes.csv:
+          sha256: 57e6e4b32da0c9aeb41bce83bb4e5a13c967402338d0e19d29344152495cb35e
+          bytes: 55057
+          in_git: false
+        docs/results/mappo-ablations/belief-obs/results.json:
+          sha256: 87c56eca429095492332310c6d85cb2b4795756d4ff1574b06aab78df5f67d88
+          bytes: 8645
+          in_git: true
+        docs/results/mappo-ablations/belief-obs/table.md:
+          sha256: 8ad1c5a565b97f757a1bba6a9ba1e769bd96aaea3188cdeef2b86720bc3ec6c9
+          bytes: 289
+          in_git: true
+    - command: matsmi train (the 1 m/s seed-0 recipe above with --episodes 300000 --train-set init_action_std=0.3) --run-dir runs/abl-long-finetune-std0.3 && matsmi evaluate --policy runs/abl-long-finetune-std0.3
+        --target-speed 1 --episodes 1000 --seed 0 --out docs/results/mappo-ablations/long-finetune-std0.3
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/mappo-ablations/long-finetune-std0.3/detection_curves.json:
+          sha256: 377b86029fe187fa335ddb3718040875b863bcdda3346f6c1a86f9fcdbdb3f2b
+          bytes: 11249
+          in_git: false
+        docs/results/mappo-ablations/long-finetune-std0.3/detection_curves.png:
+          sha256: 81af02dadbeef3e776780da5ab2a2a5f9d353951703fd782c9294868354e31c8
+          bytes: 50844
+          in_git: false
+        docs/results/mappo-ablations/long-finetune-std0.3/episodes.csv:
+          sha256: b20b4f80775758a79e39b51f872c334f61c3900d0f7abeae7c1d9674ddfaa924
+          bytes: 53975
+          in_git: false
+        docs/results/mappo-ablations/long-finetune-std0.3/results.json:
+          sha256: 6e2d53d2f930e958579d7a4973a89798a6f099926f2686c6bd55676462acae51
+          bytes: 8627
+          in_git: true
+        docs/results/mappo-ablations/long-finetune-std0.3/table.md:
+          sha256: aea17151799db48aa07a292562b2ea1c871d99f1abf7e609e72a894e22c2c97b
+          bytes: 288
+          in_git: true
+    - command: python -m studies.learning_curves runs/mappo-warm-1-s0 runs/abl-no-warm runs/matsmi-1 runs/maddpg-1 --labels "MAPPO, warm start from optimized" "MAPPO, no warm start" "MATSMI (paper recipe)"
+        "MADDPG (paper recipe)" --out docs/results/learning_curves_1mps.png
+      regenerated: false
+      why_not: needs four training runs (runs/...), and wall-clock times of this machine; the hashes are those of the files as committed
+      files:
+        docs/results/learning_curves_1mps.png:
+          sha256: 5d979381686f933afca65cd11e824a3e7aaf89186c926bc540a73a1bb648070d
+          bytes: 99967
+          in_git: true
+  paper-table1:
+    page: docs/results/paper-table1.md
+    about: 'the paper''s Table 1 in our world: MATSMI and MADDPG over 3 training seeds, and the planners'
+    regenerated_at:
+      commit: '7234622'
+      date: '2026-12-20'
+      command: python -m studies.regenerate paper-table1 --update
+    steps:
+    - command: matsmi reproduce --preset paper --out runs/paper --workers 2 && cp -r runs/paper/{table1.md,results.csv,grid.yaml,timings.csv,figures} docs/results/paper/
+      regenerated: false
+      why_not: needs 18 training runs of 10 000 episodes (32 min with 2 workers here); timings.csv is wall-clock; the hashes are those of the files as committed
+      files:
+        docs/results/paper/figures/detection-1mps.png:
+          sha256: 25477a5db89dd58e0f1ccdb70efcda64cfecaf65c8bcadbde37c9d4be08dda4d
+          bytes: 71998
+          in_git: false
+        docs/results/paper/figures/detection-2mps.png:
+          sha256: 7e926efb63dba1e58609119ea159a1ca8aa46c4ee9eccf25450b8f313a91a79b
+          bytes: 65267
+          in_git: false
+        docs/results/paper/figures/detection-3mps.png:
+          sha256: 0d8e7855f16e8e90a2534f976f376fd7ae4e08c1ea4abe1a91ca9befb5b485e7
+          bytes: 60963
+          in_git: false
+        docs/results/paper/figures/learning-1mps/fig3_learning_curves.png:
+          sha256: 2012415642d844ca6d7d5de0c092f3e196e30d5ee3c09be40bca2820c3175700
+          bytes: 176808
+          in_git: false
+        docs/results/paper/figures/learning-1mps/fig4_matsmi_vs_maddpg.png:
+          sha256: 457846011ccf8dc5ea2ef9c142beeef02898275099fc6646314fdf2f24cf1a23
+          bytes: 128890
+          in_git: true
+        docs/results/paper/figures/learning-2mps/fig3_learning_curves.png:
+          sha256: 7d960efd20af20b29f9a5ef910303570cb37bcb588239dbbb2b5f9bf5d73558d
+          bytes: 191094
+          in_git: false
+        docs/results/paper/figures/learning-2mps/fig4_matsmi_vs_maddpg.png:
+          sha256: a43812d8dfce0c2515cbb81819110ac2b5afd8158b2076b561a3ab405fa31346
+          bytes: 133532
+          in_git: false
+        docs/results/paper/figures/learning-3mps/fig3_learning_curves.png:
+          sha256: f3029b421e9fcfb2e86bf419a001779ed4a0e39171aa1a00bda883c2c6759e27
+          bytes: 178941
+          in_git: false
+        docs/results/paper/figures/learning-3mps/fig4_matsmi_vs_maddpg.png:
+          sha256: 4665c0fd1680065eb9d813480ce544d1de1354df5622cd1f7e2d7d8afe019ab9
+          bytes: 128801
+          in_git: false
+        docs/results/paper/figures/paths-1mps-bayes.png:
+          sha256: 494b77a37ec289a3eca69f5372c8e7f408ef95733e97cb04ea06e3e24518952f
+          bytes: 49704
+          in_git: false
+        docs/results/paper/figures/paths-1mps-maddpg.png:
+          sha256: 8e360a5110d1194ddb9c79dadc5c2a1b81d5d56d2f5c18299672a622e1892b6e
+          bytes: 90729
+          in_git: false
+        docs/results/paper/figures/paths-1mps-matsmi.png:
+          sha256: a5e4dc8b8e5e59d65db586185cf6751b421ca4eb6ba9665f1daa27f0421060be
+          bytes: 47794
+          in_git: true
+        docs/results/paper/figures/paths-1mps-random.png:
+          sha256: 46473990cbbbf272d09e936195b7d8d3beddb1ca6d9fa071dce5a486e5e82c52
+          bytes: 186259
+          in_git: false
+        docs/results/paper/figures/paths-1mps-spiral.png:
+          sha256: 691c800085c1dd20b19d7f98579fc14e34f5405aec279364dba79d1c0c164642
+          bytes: 48811
+          in_git: false
+        docs/results/paper/figures/paths-1mps-sweep.png:
+          sha256: 06b6251f0908d8f12125897cecbab4eed7f0620843902348cc29dcf53cad1f39
+          bytes: 39926
+          in_git: false
+        docs/results/paper/figures/paths-2mps-bayes.png:
+          sha256: f20a95bc72292351dcf4ba3957d2d65f1a52ecabda56464444059edcede932c1
+          bytes: 51258
+          in_git: false
+        docs/results/paper/figures/paths-2mps-maddpg.png:
+          sha256: 8cd67907f419d7f3786f6777c509e3e7be90f5df8a9ff59677ae65c5d2375402
+          bytes: 43412
+          in_git: false
+        docs/results/paper/figures/paths-2mps-matsmi.png:
+          sha256: 765be5b173d912500457e26c3d12ff16e85ce767e9430febc41bcd0cb000925a
+          bytes: 45512
+          in_git: false
+        docs/results/paper/figures/paths-2mps-random.png:
+          sha256: afcbbbed59fceb0aaf493151685ba1cab5ce4ff8bfabcd1865311a450a89682e
+          bytes: 53603
+          in_git: false
+        docs/results/paper/figures/paths-2mps-spiral.png:
+          sha256: 2e9df479d9ac1545ed514c33b3e50f3a1ef9edcbec51a45e59470d8c53097f4c
+          bytes: 35741
+          in_git: false
+        docs/results/paper/figures/paths-2mps-sweep.png:
+          sha256: b0fbda73c88e25833ba5702ceaf50ce91938fa734e2b25f728afd250fe62e377
+          bytes: 37414
+          in_git: false
+        docs/results/paper/figures/paths-3mps-bayes.png:
+          sha256: aa9434049a01d0b3cc41eac5a1b881141037ad29071c022232bfb271b4004b7b
+          bytes: 39814
+          in_git: false
+        docs/results/paper/figures/paths-3mps-maddpg.png:
+          sha256: 1909d11d3293316eff54a4ca9e8ea2b3fd9df39f72688571f5f9e615757c40a1
+          bytes: 56420
+          in_git: false
+        docs/results/paper/figures/paths-3mps-matsmi.png:
+          sha256: b3e23f3efeddc8469d03d4bf417c3454cfd8959c8063eced2bf0dcd83e7986a7
+          bytes: 56785
+          in_git: false
+        docs/results/paper/figures/paths-3mps-random.png:
+          sha256: 985d175366e6d01859376d7ad47b5705b7c9279c251094fc48ec31e7dd2d2ed0
+          bytes: 46895
+          in_git: false
+        docs/results/paper/figures/paths-3mps-spiral.png:
+          sha256: fd6ed232d9b4428dcaddf540e50f1db0f819d7465017f11d03a4c84e349bb430
+          bytes: 35555
+          in_git: false
+        docs/results/paper/figures/paths-3mps-sweep.png:
+          sha256: 9f6e2f1e69f6118205f553d82a34e1f81e9bb0e4fd60a4047879da4ab51ba877
+          bytes: 33056
+          in_git: false
+        docs/results/paper/grid.yaml:
+          sha256: d8b6e3dce51ba7d672e54251a6735d12ccd4347ec3beee8dd4b60def18f1ea88
+          bytes: 329
+          in_git: true
+        docs/results/paper/results.csv:
+          sha256: b8014ece317668e3aa99078cc91fc6b955207738e4ce25fe70cbcfa90cde9b30
+          bytes: 14075
+          in_git: true
+        docs/results/paper/table1.md:
+          sha256: dcd6a659ed72f2f3a9ada212dc4452bc6caeafa2cc759a937a1eabf4055337ac
+          bytes: 4329
+          in_git: true
+        docs/results/paper/timings.csv:
+          sha256: 79f90baff88ecdc3ec172041b1059d187b4917498674bd480679bd78b455ab64
+          bytes: 756
+          in_git: true
+  planners:
+    page: docs/results/planners.md
+    about: every planner, the shipped learned policies and the oracle, 1 000 paired episodes at 1, 2, 3 m/s
+    regenerated_at:
+      commit: d1970bc
+      date: '2026-12-20'
+      command: python -m studies.regenerate planners --update
+    steps:
+    - command: matsmi evaluate --policy all --target-speed 1 --episodes 1000 --seed 0 --out docs/results/plans-1mps
+      regenerated: true
+      files:
+        docs/results/plans-1mps/detection_curves.json:
+          sha256: 72ed44e165fffaa4279e5b04a9c93ff4e4cfb601592dc2520a8c85f36ff50253
+          bytes: 33099
+          in_git: false
+        docs/results/plans-1mps/detection_curves.png:
+          sha256: e9232c56eca1741ca724233d40ef951f2b07befb961cb82ddd017d9de78d10e2
+          bytes: 81030
+          in_git: true
+        docs/results/plans-1mps/episodes.csv:
+          sha256: 76a73d088a678c29e956f1c4896eb4e2f36ed071e43d15ac16e3de6e95759a6b
+          bytes: 383172
+          in_git: false
+        docs/results/plans-1mps/results.json:
+          sha256: c8e1775e1532550ae4047c9bc96f0f53fe83d3b2e616b1d3882459c1a04e421f
+          bytes: 62254
+          in_git: false
+        docs/results/plans-1mps/table.md:
+          sha256: 8eb2b27a486aca410c2758b9898f731e1eb95de9ca78560a57e19d4d0ee9161b
+          bytes: 1005
+          in_git: true
+    - command: matsmi evaluate --policy all --target-speed 2 --episodes 1000 --seed 0 --out docs/results/plans-2mps
+      regenerated: true
+      files:
+        docs/results/plans-2mps/detection_curves.json:
+          sha256: 20794b762cf7e019cc3bde61ff19b20ccf9ec7383a9d23fdfdd31b7a71950da8
+          bytes: 33586
+          in_git: false
+        docs/results/plans-2mps/detection_curves.png:
+          sha256: 9ed842361d16ffdbedf589d9d7cfc2fbff991b90de5271ba1e1075d7338c9154
+          bytes: 70516
+          in_git: true
+        docs/results/plans-2mps/episodes.csv:
+          sha256: df80e8921a39586fff834a7f55d3a736f605ae054e786a90a78932656d02a223
+          bytes: 389977
+          in_git: false
+        docs/results/plans-2mps/results.json:
+          sha256: 5aa3cdae0049242c0ead3f2388b6ead1fa682507a12d70a84ab24aabc5e5cff0
+          bytes: 62773
+          in_git: false
+        docs/results/plans-2mps/table.md:
+          sha256: 848bd59d6a79fe19b4e3ce71d71112afe7f0b4c6e9d41b467e72fead32aea865
+          bytes: 1006
+          in_git: true
+    - command: matsmi evaluate --policy all --target-speed 3 --episodes 1000 --seed 0 --out docs/results/plans-3mps
+      regenerated: true
+      files:
+        docs/results/plans-3mps/detection_curves.json:
+          sha256: dd2e3341a7432472da642fb8dc8c50c179f3f907822a2179c1254a692a5fb05a
+          bytes: 33089
+          in_git: false
+        docs/results/plans-3mps/detection_curves.png:
+          sha256: 23182a930c273711771c3ca891694ef93ec540fc3b5bef00c838c7b7a5062f3b
+          bytes: 67792
+          in_git: true
+        docs/results/plans-3mps/episodes.csv:
+          sha256: dfc0a415575cd84dd4bc2f9ab698a9c4dbe908a691555be04b801ba46929b63b
+          bytes: 393695
+          in_git: false
+        docs/results/plans-3mps/results.json:
+          sha256: a131ae3c502dde113f923d0503494740fdad23237cb6a863cab68ef4dd6419ad
+          bytes: 62282
+          in_git: false
+        docs/results/plans-3mps/table.md:
+          sha256: 028213077b2109e4847386132220b02323fd6a809184e4d2309f3d027c86913e
+          bytes: 1007
+          in_git: true
