@@ -2,9 +2,12 @@
 
 Presets live in ``matsmi/configs/grids/*.yaml``; ``--preset`` also takes a YAML file of the
 same shape, so a user can define any grid between ``smoke`` and ``paper``. The grid's
-structure (keys, types, algorithm and planner names) is checked when it is read; the
-scenario itself is built inside each trial, so a value that only some trials reject (a
-negative target speed, say) fails those trials and lets the others run.
+structure (keys, types, algorithm and planner names) is checked when it is read, and so are
+each learned trial's training settings (``num_envs: 0`` is refused before any trial runs) and
+the distinctness of its values (a value given twice, or two speeds printed alike, would share
+one trial directory and one table column). The scenario itself is built inside each trial, so
+a value that only some trials reject (a negative target speed, say) fails those trials and
+lets the others run.
 """
 
 from __future__ import annotations
