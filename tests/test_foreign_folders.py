@@ -135,9 +135,13 @@ def test_json_inside_out_is_refused(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
-def test_an_interrupted_evaluation_leaves_the_old_result_whole(tmp_path):
-    """SIGTERM while the new result is being computed: the old folder is byte for byte as it
-    was, and nothing is left beside it."""
+@pytest.mark.parametrize(
+    ("signum", "status", "line"),
+    [(signal.SIGTERM, 143, "error: terminated"), (signal.SIGINT, 130, "error: interrupted")],
+)
+def test_an_interrupted_evaluation_leaves_the_old_result_whole(tmp_path, signum, status, line):
+    """SIGTERM or Ctrl-C while the new result is being computed: the old folder is byte for
+    byte as it was, nothing is left beside it, and the command says so in one line."""
     out = a_tiny_evaluation(tmp_path / "eval")
     before = snapshot(out)
     proc = subprocess.Popen(
@@ -159,10 +163,10 @@ def test_an_interrupted_evaluation_leaves_the_old_result_whole(tmp_path):
         text=True,
     )
     time.sleep(6.0)  # past the imports, into the episodes
-    proc.send_signal(signal.SIGTERM)
+    proc.send_signal(signum)
     _, stderr = proc.communicate(timeout=60)
-    assert proc.returncode == 143, stderr
-    assert stderr.strip().splitlines()[-1].startswith("error: terminated")
+    assert proc.returncode == status, stderr
+    assert stderr.strip().splitlines()[-1].startswith(line)
     assert snapshot(out) == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["eval"]
 

@@ -745,11 +745,12 @@ def main() -> None:
             typer.echo(error_line(exc), err=True)
         sys.exit(exc.exit_code)
     except (KeyboardInterrupt, typer.Abort):
-        typer.echo("error: interrupted; every file matsmi writes is whole (old or new)", err=True)
-        sys.exit(130)
+        code = 130
     except Terminated as exc:
         typer.echo("error: terminated; every file matsmi writes is whole (old or new)", err=True)
         sys.exit(exc.code)
     except typer.Exit as exc:
         sys.exit(exc.exit_code)
+    if code == 130:  # Typer turns a Ctrl-C inside a command into exit status 130
+        typer.echo("error: interrupted; every file matsmi writes is whole (old or new)", err=True)
     sys.exit(code if isinstance(code, int) else 0)
