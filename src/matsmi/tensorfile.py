@@ -5,6 +5,10 @@ Policies and checkpoints are written with ``torch.save`` and read back with
 booleans, ``None`` and lists / tuples / dicts of them: a file that holds any other object (a
 crafted ``__reduce__`` that would run code, a pickled world) is refused, never executed. numpy
 arrays are stored as tensors (:func:`to_storable`); readers turn them back with ``np.asarray``.
+
+What such a file holds is then checked before it is used (:func:`check_int`,
+:func:`check_tensor`, :func:`check_module_state`, :func:`check_optimizer_state`, the generator
+states): an edited or damaged value is a DataError naming the file and its key.
 """
 
 from __future__ import annotations

@@ -20,6 +20,14 @@ Run directory:
 | ``tb/`` | TensorBoard events (``charts/``, ``losses/``, ``eval/``) |
 | ``checkpoint.pt`` | everything needed to continue: networks, optimisers, replay buffer or rollout, world state (plain arrays, ``World.state_dict``), RNG states, episode counter; written to a temporary file, then renamed |
 | ``policy.pt`` | the actors alone, for evaluation |
+| ``matsmi-output.json`` | the marker that makes the folder a matsmi training run's (:class:`matsmi.files.OutputDir`) |
+
+matsmi trains only into a folder that is new, empty or a run's (marked, or an unmarked run of
+an earlier matsmi: a ``config.yaml`` its reader accepts); a folder of the user's is refused
+before any work and nothing in it changes, and so is a run folder where a file above would be a
+directory (or ``tb`` a file). A run's folder without a checkpoint (killed before its first one)
+starts again from episode 0, and only the files of the table, TensorBoard's event files and the
+temporaries of the run's own writes are removed: anything else the user put there stays.
 
 A checkpoint is due every ``checkpoint_every`` episodes and is taken at the algorithm's next
 clean point (:meth:`Algorithm.at_boundary`: any step for MADDPG, right after an update for
@@ -31,7 +39,13 @@ refused, never executed.
 
 Resume restores the checkpoint and cuts ``metrics.csv`` and ``evals.csv`` back to the
 checkpoint's episode, so an episode finished after the checkpoint is neither lost nor counted
-twice: it is run again, identically, since every random state is restored.
+twice: it is run again, identically, since every random state is restored. Before anything is
+restored or cut, every number read back is checked (:meth:`Trainer.check_state`): the episode
+within the configured episodes, the step and update counters consistent with it, networks and
+optimiser moments of the config's shapes and finite, RNG states their generators take, the
+world's part by the world itself; and the rows kept of the CSVs must be whole (metrics.csv:
+episodes 1..episode, once each). An edited or damaged file is one :class:`ResumeError` naming
+the file and the key, and the run directory is left as it was.
 """
 
 from __future__ import annotations
@@ -41,7 +55,6 @@ import csv
 import dataclasses
 import io
 import itertools
-import os
 import sys
 import time
 from collections import deque
@@ -97,8 +110,8 @@ TB_EVENTS = "events.out.tfevents."
 RUN_FILES = (RUN_CONFIG, *RUN_CSVS, CHECKPOINT, POLICY, f"{TB}/{TB_EVENTS}")
 """What a run writes in its directory, checked before any work (``tb/`` must be a folder)."""
 CHECKPOINT_KEYS = frozenset(
-    {"world", "obs", "episode", "env_steps", "torch_rng", "running_return", "running_terms"}
-    | {"recent"}
+    {"world", "obs", "running_return", "running_terms", "recent", "torch_rng"}
+    | {"episode", "env_steps"}  # the counters, checked before anything is cut
 )
 """Keys of every checkpoint; each algorithm adds its own (:attr:`Algorithm.STATE_KEYS`)."""
 
@@ -217,15 +230,6 @@ def run_output(run_dir: Path) -> OutputDir:
     """The run directory as an output folder of its own kind (:class:`matsmi.files.OutputDir`):
     matsmi trains only into a new or empty folder, or one that is a run's already."""
     return OutputDir(Path(run_dir), "train", "--run-dir", legacy=_is_run_folder)
-
-
-def _check_appendable(run_dir: Path) -> None:
-    """The CSVs a resumed run appends to must be writable (a rename replaces a read-only file,
-    an append does not)."""
-    for name in RUN_CSVS:
-        path = run_dir / name
-        if path.is_file() and not os.access(path, os.W_OK):
-            raise ConfigError(f"{str(path)!r} cannot be written: the file is read-only")
 
 
 class Algorithm(Protocol):
@@ -432,8 +436,9 @@ def _check_buffer_state(state: Any, buffer: ReplayBuffer, env_steps: int, where:
             )
     for name in ("obs", "next_obs", "actions", "rewards", "terminated"):
         shape = (expected["size"], *getattr(buffer, name).shape[1:])
-        value = tensorfile.check_tensor(part(name), f"buffer.{name}", where, shape)
-    if not ((value == 0) | (value == 1)).all():
+        tensorfile.check_tensor(part(name), f"buffer.{name}", where, shape)
+    flags = part("terminated")
+    if not ((flags == 0) | (flags == 1)).all():
         raise DataError(f"{where}: buffer.terminated holds values other than 0 and 1")
 
 
@@ -742,7 +747,6 @@ def _resume(trainer: Trainer, output: OutputDir, config: dict) -> None:
             f"cannot resume {str(run_dir)!r}: {exc}; it is damaged or not this run's: "
             "train into a new --run-dir"
         ) from None
-    _check_appendable(run_dir)
     output.claim()
     _write_rows(run_dir / "metrics.csv", METRICS_COLUMNS, metrics)
     _write_rows(run_dir / "evals.csv", EVAL_COLUMNS, evals)
