@@ -143,8 +143,13 @@ def test_core_runs_without_the_optional_dependencies():
             "error: matsmi data build-library needs xarray, from matsmi's ocean extra: "
             "pip install 'matsmi[ocean]'",
         ),
+        (  # checked before the grid starts: not one failed trial each
+            ["torch"],
+            ["reproduce", "--preset", "smoke", "--out", "{tmp}/grid"],
+            "error: matsmi reproduce needs torch, from matsmi's rl extra: pip install 'matsmi[rl]'",
+        ),
     ],
-    ids=["cli", "rl", "report", "ocean"],
+    ids=["cli", "rl", "report", "ocean", "reproduce"],
 )
 def test_a_command_without_its_extra_says_which_in_one_line(tmp_path, blocked, argv, line):
     """The ``matsmi`` entry point: a missing extra is one line naming it, exit status 1, and

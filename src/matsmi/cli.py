@@ -598,10 +598,12 @@ def reproduce_cmd(
     interrupted training."""
     from tqdm import tqdm
 
+    from matsmi.extras import check_installed
     from matsmi.reproduce.grid import load_grid
     from matsmi.reproduce.report import write_outputs
     from matsmi.reproduce.runner import run_grid
 
+    check_installed("torch", "matplotlib", "plotly")  # trials, figures, the page: one line first
     grid = load_grid(preset)
     check_output_dir(out)
     slots = workers or os.cpu_count() or 1

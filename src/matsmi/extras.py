@@ -11,6 +11,7 @@ point), and a library call raises a :class:`ModuleNotFoundError` that names it
 
 from __future__ import annotations
 
+import importlib.util
 from collections.abc import Iterator
 from contextlib import contextmanager
 
@@ -58,6 +59,15 @@ def missing_extra_line(exc: ModuleNotFoundError, what: str = "this command") -> 
         return None
     module = (exc.name or "").split(".")[0]
     return f"error: {what} needs {module}, from matsmi's {extra} extra: {install_hint(extra)}"
+
+
+def check_installed(*modules: str) -> None:
+    """Raise :class:`ModuleNotFoundError` (``name`` set) for the first of ``modules`` that is not
+    installed, without importing any: for a command that needs them only later (in its worker
+    processes, or after hours of training) to end in one line before it starts."""
+    for module in modules:
+        if importlib.util.find_spec(module) is None:
+            raise ModuleNotFoundError(f"No module named {module!r}", name=module)
 
 
 @contextmanager
