@@ -656,3 +656,203 @@ studies:
           sha256: 028213077b2109e4847386132220b02323fd6a809184e4d2309f3d027c86913e
           bytes: 1007
           in_git: true
+  plans:
+    page: docs/results/plans.md
+    about: optimised open-loop search plans against the spiral, on 1 000 and 20 000 paired episodes
+    regenerated_at:
+      commit: a486fb6
+      date: '2026-12-20'
+      command: python -m studies.regenerate plans --update
+    steps:
+    - command: matsmi plan --target-speed 1 --out docs/results/plans/plan-1mps.json
+      regenerated: true
+      files:
+        docs/results/plans/plan-1mps.json:
+          sha256: 83ea4d8756ad1bc2f9a4eab5c4eb247ecbc27e6489591ce57c00b6bd3fb786eb
+          bytes: 15419
+          in_git: true
+    - command: matsmi plan --target-speed 2 --out docs/results/plans/plan-2mps.json
+      regenerated: true
+      files:
+        docs/results/plans/plan-2mps.json:
+          sha256: 0b89697a5f18394fab3171d8fba7fb715cf1c9c4efc7140784bf2deb74123d29
+          bytes: 14965
+          in_git: true
+    - command: matsmi plan --target-speed 3 --out docs/results/plans/plan-3mps.json
+      regenerated: true
+      files:
+        docs/results/plans/plan-3mps.json:
+          sha256: 4dbe7b5a07ff3d59cedae7881adc5c66881faa73ae95b64fd863e732ad66bf93
+          bytes: 13940
+          in_git: true
+    - command: matsmi evaluate --policy docs/results/plans/plan-1mps.json --target-speed 1 --episodes 1000 --seed 0 --json docs/results/plans/plan-file-1mps.json
+      regenerated: true
+      files:
+        docs/results/plans/plan-file-1mps.json:
+          sha256: dacff25296fdf07a21d6047567d914c7e02089f38424f6e8336e8d631df0ffbc
+          bytes: 6990
+          in_git: false
+    - command: matsmi evaluate --policy docs/results/plans/plan-2mps.json --target-speed 2 --episodes 1000 --seed 0 --json docs/results/plans/plan-file-2mps.json
+      regenerated: true
+      files:
+        docs/results/plans/plan-file-2mps.json:
+          sha256: 584643962a10e75355472e6e7229c11b37e94883591ce7f059df7b6311b3831e
+          bytes: 6979
+          in_git: false
+    - command: matsmi evaluate --policy docs/results/plans/plan-3mps.json --target-speed 3 --episodes 1000 --seed 0 --json docs/results/plans/plan-file-3mps.json
+      regenerated: true
+      files:
+        docs/results/plans/plan-file-3mps.json:
+          sha256: 4359eba66585808220f20abe406c6058e2049fb1914ce6dca6bcc4c6f62a92dc
+          bytes: 6658
+          in_git: false
+    - command: matsmi evaluate --policy spiral --target-speed 1 --episodes 20000 --seed 0 --out docs/results/plans20k-1mps-spiral
+      regenerated: true
+      files:
+        docs/results/plans20k-1mps-spiral/detection_curves.json:
+          sha256: f3c87c9619733a2d0a6021337404c9b910e49d86cee3b77f87ae4ce140faf1dc
+          bytes: 11810
+          in_git: false
+        docs/results/plans20k-1mps-spiral/detection_curves.png:
+          sha256: 4d2dc0f6297bfdfbbd1477ee4354777b9b13cb7d0b712a6ee55fac5dce0bb07e
+          bytes: 50150
+          in_git: false
+        docs/results/plans20k-1mps-spiral/episodes.csv:
+          sha256: 903bb4233102637ea9a467018979882a32862f0048a5dc688e9399df86632bd7
+          bytes: 809227
+          in_git: false
+        docs/results/plans20k-1mps-spiral/results.json:
+          sha256: 620a0a5b296e2e4224e54fd6d1f09876dcfc4dd5df8d0c4a5f3bc5dc45e0b2eb
+          bytes: 9164
+          in_git: false
+        docs/results/plans20k-1mps-spiral/table.md:
+          sha256: a09abdc3654427c49be4e87292fef8b180b808a5ff74a4b2a2b3627b91315915
+          bytes: 300
+          in_git: true
+    - command: matsmi evaluate --policy optimized --target-speed 1 --episodes 20000 --seed 0 --out docs/results/plans20k-1mps-optimized
+      regenerated: true
+      files:
+        docs/results/plans20k-1mps-optimized/detection_curves.json:
+          sha256: 6e8e3a60ebece86f037c743a41072b767bc15715c9c981ea377d26c0ad311a76
+          bytes: 11844
+          in_git: false
+        docs/results/plans20k-1mps-optimized/detection_curves.png:
+          sha256: 7eb8f10ed7be7f7959be83e20d32b3a373832f0d672124c5be195f670732f7dd
+          bytes: 50775
+          in_git: false
+        docs/results/plans20k-1mps-optimized/episodes.csv:
+          sha256: 8d1a0f78b84cfdf0ccb178f2eec686ba4c35ee2a6ce6c519e2ddfc810190cc1b
+          bytes: 866819
+          in_git: false
+        docs/results/plans20k-1mps-optimized/results.json:
+          sha256: cbdd22d6ed745a759e32b7687d4e0f3d9947c83b5a190b632bdb2f41ef110301
+          bytes: 9207
+          in_git: false
+        docs/results/plans20k-1mps-optimized/table.md:
+          sha256: f47f8019090c73fda0aaa9bef6ed1385856d53c27de9186923347ddd6816726a
+          bytes: 277
+          in_git: true
+    - command: matsmi evaluate --policy spiral --target-speed 2 --episodes 20000 --seed 0 --out docs/results/plans20k-2mps-spiral
+      regenerated: true
+      files:
+        docs/results/plans20k-2mps-spiral/detection_curves.json:
+          sha256: 94f82e223fb2a790e680406105dc29bd300bb21f14a43a6204cee3875ffa175f
+          bytes: 11758
+          in_git: false
+        docs/results/plans20k-2mps-spiral/detection_curves.png:
+          sha256: 77ce0ed6a23133393f2b8db630ba199d5b1a07ef9ac31b9ccc593908346dcea4
+          bytes: 49042
+          in_git: false
+        docs/results/plans20k-2mps-spiral/episodes.csv:
+          sha256: bca293ee9e3f53e26131d40c7bcff94da46d454670f2623ad56df1102f02556e
+          bytes: 828511
+          in_git: false
+        docs/results/plans20k-2mps-spiral/results.json:
+          sha256: ccccf3eee29a065c53eba2a2ee29ba7cc98bb9dd3a76017ac0174b4641eecb04
+          bytes: 9113
+          in_git: false
+        docs/results/plans20k-2mps-spiral/table.md:
+          sha256: c90f5a680fa5b20f0bdf90484acdab5c70c8a156b47db51f08894aaff923b1aa
+          bytes: 300
+          in_git: true
+    - command: matsmi evaluate --policy optimized --target-speed 2 --episodes 20000 --seed 0 --out docs/results/plans20k-2mps-optimized
+      regenerated: true
+      files:
+        docs/results/plans20k-2mps-optimized/detection_curves.json:
+          sha256: eb1576a8b2f994c2bcae88d73d8a033ddfab76daf3a71b10466ebb18516e684f
+          bytes: 11914
+          in_git: false
+        docs/results/plans20k-2mps-optimized/detection_curves.png:
+          sha256: 1bb2ea7c95867d05972f38e5eab0269f810cae212673d847470451dcc6c41e16
+          bytes: 48913
+          in_git: false
+        docs/results/plans20k-2mps-optimized/episodes.csv:
+          sha256: 36b5735a9be7f5f7be67c993733cdeef4f0d97d97ad78f0bbb5bb326312d0641
+          bytes: 886390
+          in_git: false
+        docs/results/plans20k-2mps-optimized/results.json:
+          sha256: 8cea3c0d9884d918234eda89680ff2a46d634bf93afa00c4fe3a1012222fc7ea
+          bytes: 9299
+          in_git: false
+        docs/results/plans20k-2mps-optimized/table.md:
+          sha256: 2bd69f261d3f03dcb9b681833adb5ccafac9793345d89472fc347c7c9deda649
+          bytes: 277
+          in_git: true
+    - command: matsmi evaluate --policy spiral --target-speed 3 --episodes 20000 --seed 0 --out docs/results/plans20k-3mps-spiral
+      regenerated: true
+      files:
+        docs/results/plans20k-3mps-spiral/detection_curves.json:
+          sha256: 308a99cd36ec3eca5a28ad5df17ede04366eedca6983a764d8d78e2feb31ae3d
+          bytes: 11753
+          in_git: false
+        docs/results/plans20k-3mps-spiral/detection_curves.png:
+          sha256: b062a892afe94dd5e06fe3b5201831e808c8a85c2864c7d900d8c3d51d85d473
+          bytes: 48310
+          in_git: false
+        docs/results/plans20k-3mps-spiral/episodes.csv:
+          sha256: 163d6035d7769ee85e88812e671aa0fca4d5968e6dc09696e8e229b8737fee27
+          bytes: 838128
+          in_git: false
+        docs/results/plans20k-3mps-spiral/results.json:
+          sha256: 9cbce82375c7d378f8a129b58bb2554b226b1770ba2dcf66f895929e31748b37
+          bytes: 9121
+          in_git: false
+        docs/results/plans20k-3mps-spiral/table.md:
+          sha256: 2d7120e1a90bc08f9fcd2dea95081576bf5ba23713fb389c4f55eb6ba81c1c80
+          bytes: 300
+          in_git: true
+    - command: matsmi evaluate --policy optimized --target-speed 3 --episodes 20000 --seed 0 --out docs/results/plans20k-3mps-optimized
+      regenerated: true
+      files:
+        docs/results/plans20k-3mps-optimized/detection_curves.json:
+          sha256: 32e7edb2cd64988de6a936c060056609a3b85fde78392f47e60f775882310cb0
+          bytes: 11955
+          in_git: false
+        docs/results/plans20k-3mps-optimized/detection_curves.png:
+          sha256: a493afaed557a9d436f4684c58ad6436b767bdef186880fc51deb8e56d2721cd
+          bytes: 48270
+          in_git: false
+        docs/results/plans20k-3mps-optimized/episodes.csv:
+          sha256: ef495561a29c4a894e32e8572c8b9f63ee9e1e916e396646ed81b992a35a5b61
+          bytes: 895568
+          in_git: false
+        docs/results/plans20k-3mps-optimized/results.json:
+          sha256: 421ec6dea582075d1825fa87f25b09c0454e916da0e1ef27a2005884c48e44f5
+          bytes: 9315
+          in_git: false
+        docs/results/plans20k-3mps-optimized/table.md:
+          sha256: 169ad9aee5c35fec43b1facf83926d61965e671dfd5b8cc5f90dfe90c2087441
+          bytes: 277
+          in_git: true
+    - command: python -m studies.plan_results figures docs/results/plans/plan-1mps.json docs/results/plans/plan-2mps.json docs/results/plans/plan-3mps.json --evals docs/results/plans-1mps docs/results/plans-2mps
+        docs/results/plans-3mps --out docs/results/plans
+      regenerated: true
+      files:
+        docs/results/plans/plan_pod_curves.png:
+          sha256: 05de027f6759ad8c9d8f9a510cae0d760fc9b383468e54e6a442705ec2b5fcf0
+          bytes: 64358
+          in_git: true
+        docs/results/plans/plan_routes.png:
+          sha256: 42bbad719a33155f978d1f69c980385d49ddf8a63f34f6ba76ea62ea8c50e4de
+          bytes: 80914
+          in_git: true
