@@ -7,11 +7,14 @@ from __future__ import annotations
 
 import json
 import shutil
+import tempfile
 from pathlib import Path
 
 import pytest
 import torch
 import yaml
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from typer.testing import CliRunner
 
 from matsmi.cli import app
@@ -463,3 +466,57 @@ def test_a_learner_that_cannot_fit_is_refused_before_anything_is_written(
     assert message.startswith(f"training {algo} with num_envs={cfg.num_envs} would need about ")
     assert part in message and "more than the 1 GiB matsmi's cap on one run" in message
     assert not run.exists()
+
+
+# --------------------------------------- any edit of a checkpoint: resumed, or one refusal
+
+
+def _leaves(state, path=()):
+    """Every leaf of a checkpoint (tensors, numbers, strings) by its tuple of keys."""
+    if isinstance(state, dict):
+        for key, value in state.items():
+            yield from _leaves(value, (*path, key))
+    elif isinstance(state, list | tuple) and state and not isinstance(state[0], int | float):
+        for i, value in enumerate(state[:2]):
+            yield from _leaves(value, (*path, i))
+    else:
+        yield path
+
+
+VALUES = (
+    st.none()
+    | st.booleans()
+    | st.integers(-(2**70), 2**70)
+    | st.floats(allow_nan=True, allow_infinity=True)
+    | st.text(max_size=4)
+    | st.lists(st.integers(-3, 3), max_size=3)
+    | st.builds(
+        lambda shape, dtype, fill: torch.full(shape, fill).to(dtype),
+        st.lists(st.integers(0, 3), max_size=3).map(tuple),
+        st.sampled_from([torch.float32, torch.float64, torch.int64, torch.uint8, torch.bool]),
+        st.sampled_from([0.0, 1.0, -1.0, float("nan")]),
+    )
+)
+
+
+@pytest.mark.parametrize("algo", ["maddpg", "mappo"])
+def test_any_edit_of_a_checkpoint_resumes_or_is_one_refusal(finished, algo):
+    state = torch.load(finished[algo] / "checkpoint.pt", weights_only=True)
+    paths = sorted(_leaves(state), key=str)
+    cfg = make_train_config(**(TINY_PPO if algo == "mappo" else TINY))
+
+    @settings(max_examples=25)
+    @given(path=st.sampled_from(paths), value=VALUES)
+    def resume_edited(path, value):
+        with tempfile.TemporaryDirectory() as tmp:
+            run = copy_run(finished, algo, Path(tmp) / "run")
+            edited = torch.load(run / "checkpoint.pt", weights_only=True)
+            _set(path, value)(edited)
+            torch.save(edited, run / "checkpoint.pt")
+            before = snapshot(run)
+            try:
+                train(cfg, SCENARIO, run, resume=True, progress=False)
+            except ResumeError:
+                assert snapshot(run) == before
+
+    resume_edited()

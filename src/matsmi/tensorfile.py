@@ -14,6 +14,7 @@ states): an edited or damaged value is a DataError naming the file and its key.
 from __future__ import annotations
 
 import io
+import math
 import pickle
 import re
 from pathlib import Path
@@ -72,6 +73,13 @@ def load(path: Path, what: str) -> Any:
 # that a run would then cut its files to or run on.
 
 
+def shown(value: Any, width: int = 40) -> str:
+    """``repr(value)`` cut to ``width`` characters, for a message about an edited value (a
+    600-digit integer or a huge list is named, not printed)."""
+    text = repr(value)
+    return text if len(text) <= width else text[: width - 3] + "..."
+
+
 def entry(state: Any, key: str, where: str, path: str = "") -> Any:
     """``state[key]``, where ``state`` must be a mapping that holds ``key``."""
     if not isinstance(state, dict):
@@ -84,18 +92,20 @@ def entry(state: Any, key: str, where: str, path: str = "") -> Any:
 def check_int(value: Any, key: str, where: str, lo: int, hi: int) -> int:
     """An integer (not a bool, not a float) in lo..hi."""
     if isinstance(value, bool) or not isinstance(value, int):
-        raise DataError(f"{where}: {key} is {value!r}, not an integer")
+        raise DataError(f"{where}: {key} is {shown(value)}, not an integer")
     if not lo <= value <= hi:
-        raise DataError(f"{where}: {key}={value} is outside {lo}..{hi}")
+        raise DataError(f"{where}: {key}={shown(value)} is outside {lo}..{hi}")
     return value
 
 
 def check_real(value: Any, key: str, where: str, lo: float, hi: float) -> float:
     """A finite number in [lo, hi] (an int is accepted where a float is stored)."""
-    if isinstance(value, bool) or not isinstance(value, int | float) or not np.isfinite(value):
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise DataError(f"{where}: {key} is {shown(value)}, not a finite number")
+    if isinstance(value, float) and not math.isfinite(value):  # an int is always finite
         raise DataError(f"{where}: {key} is {value!r}, not a finite number")
     if not lo <= value <= hi:
-        raise DataError(f"{where}: {key}={value} is outside [{lo}, {hi}]")
+        raise DataError(f"{where}: {key}={shown(value)} is outside [{lo}, {hi}]")
     return float(value)
 
 
@@ -134,8 +144,15 @@ def check_module_state(saved: Any, module: torch.nn.Module, key: str, where: str
         check_tensor(value, f"{key}.{name}", where, tuple(tensor.shape), tensor.dtype)
 
 
-def _plain(value: Any) -> Any:
-    return list(value) if isinstance(value, tuple) else value
+def _same(a: Any, b: Any) -> bool:
+    """Equal values of one type (a tensor equals only a tensor), without ever asking a tensor
+    for its truth."""
+    if isinstance(a, list | tuple) and isinstance(b, list | tuple):
+        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b, strict=True))
+    if isinstance(a, torch.Tensor) or isinstance(b, torch.Tensor):
+        both = isinstance(a, torch.Tensor) and isinstance(b, torch.Tensor)
+        return both and a.shape == b.shape and bool(torch.equal(a, b))
+    return type(a) is type(b) and a == b
 
 
 def check_optimizer_state(saved: Any, optimizer: torch.optim.Optimizer, key: str, where: str):
@@ -150,10 +167,10 @@ def check_optimizer_state(saved: Any, optimizer: torch.optim.Optimizer, key: str
         if not isinstance(group, dict):
             raise DataError(f"{where}: {key}.param_groups.{i} is not a mapping")
         for name in set(group) & set(mine):
-            if _plain(group[name]) != _plain(mine[name]):
+            if not _same(group[name], mine[name]):
                 raise DataError(
-                    f"{where}: {key}.param_groups.{i}.{name} is {group[name]!r}, this run's "
-                    f"config gives {mine[name]!r}"
+                    f"{where}: {key}.param_groups.{i}.{name} is {shown(group[name])}, this "
+                    f"run's config gives {mine[name]!r}"
                 )
     params = [p for g in optimizer.param_groups for p in g["params"]]
     moments = entry(saved, "state", where, f"{key}.")

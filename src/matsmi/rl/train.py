@@ -160,11 +160,11 @@ def _row_problem(row: list[str], columns: tuple[str, ...], finite: bool) -> str 
         try:
             value = float(cell)
         except ValueError:
-            return f"{column} is {cell!r}, not a number"
+            return f"{column} is {tensorfile.shown(cell)}, not a number"
         if finite and not np.isfinite(value):
-            return f"{column} is {cell!r}, not a finite number"
+            return f"{column} is {tensorfile.shown(cell)}, not a finite number"
     if not float(row[0]).is_integer():
-        return f"{columns[0]} is {row[0]!r}, not a whole number"
+        return f"{columns[0]} is {tensorfile.shown(row[0])}, not a whole number"
     return None
 
 
@@ -188,7 +188,9 @@ def _rows_up_to(path: Path, episode: int, columns: tuple[str, ...], every: bool)
     except csv.Error as exc:
         raise DataError(f"{where} is not a CSV file ({exc})") from None
     if tuple(header) != columns:
-        raise DataError(f"{where}: its columns are {header}, a run's are {list(columns)}")
+        raise DataError(
+            f"{where}: its columns are {tensorfile.shown(header, 60)}, a run's are {list(columns)}"
+        )
     problems = [_row_problem(row, columns, finite=every) for row in rows]
     kept = [i for i, bad in enumerate(problems) if bad is None and float(rows[i][0]) <= episode]
     last = max(kept, default=-1)
@@ -402,7 +404,7 @@ class PPOAlgorithm:
         updates = tensorfile.entry(state, "updates", where)
         if filled < 0 or filled % steps or type(updates) is not int or updates != filled // steps:
             raise DataError(
-                f"{where}: updates={updates!r} does not match env_steps={env_steps} and "
+                f"{where}: updates={tensorfile.shown(updates)} does not match env_steps={env_steps} and "
                 f"learner.rollout.t (one update per {steps} world steps of every environment)"
             )
 
@@ -431,7 +433,7 @@ def _check_buffer_state(state: Any, buffer: ReplayBuffer, env_steps: int, where:
         saved = part(name)
         if isinstance(saved, bool) or not isinstance(saved, int) or saved != value:
             raise DataError(
-                f"{where}: buffer.{name} is {saved!r}, where this run (buffer_size="
+                f"{where}: buffer.{name} is {tensorfile.shown(saved)}, where this run (buffer_size="
                 f"{buffer.capacity}, env_steps={env_steps}) has {value}"
             )
     for name in ("obs", "next_obs", "actions", "rewards", "terminated"):
@@ -517,7 +519,7 @@ class Trainer:
             state["running_terms"], "running_terms", where, terms, torch.float64
         )
         _check_recent(state["recent"], world.max_steps, where)
-        _check_world_finite(state["world"], "world", where)
+        _check_world_plain(state["world"], world.state_dict(), "world", where)
         tensorfile.check_torch_generator_state(state["torch_rng"], "torch_rng", where)
         self.algo.check_state(state, env_steps, where)
 
@@ -623,17 +625,24 @@ def _finite(tensor: torch.Tensor) -> bool:
     return not tensor.is_floating_point() or bool(torch.isfinite(tensor).all())
 
 
-def _check_world_finite(state: Any, key: str, where: str) -> None:
-    """The world's part is a mapping whose numbers are all finite (positions, headings, drift
-    and features: no NaN in a running world); its shapes and counters are the world's own to
-    check (:meth:`World.load_state_dict`)."""
+def _check_world_plain(state: Any, like: dict, key: str, where: str) -> None:
+    """The world's part holds what this run's :meth:`World.state_dict` (``like``) holds, kind
+    for kind (mappings, arrays, integer counters), every number finite (positions, headings,
+    drift and features: no NaN in a running world); shapes and the counters' ranges are the
+    world's own to check (:meth:`World.load_state_dict`)."""
     if not isinstance(state, dict):
         raise DataError(f"{where}: {key} is not a mapping")
     for name, value in state.items():
-        if isinstance(value, dict):
-            _check_world_finite(value, f"{key}.{name}", where)
-        elif isinstance(value, torch.Tensor) and not _finite(value):
-            raise DataError(f"{where}: {key}.{name} holds non-finite values (NaN or infinity)")
+        here, mine = f"{key}.{name}", like.get(name)
+        if isinstance(mine, dict):
+            _check_world_plain(value, mine, here, where)
+        elif isinstance(mine, np.ndarray):
+            if not isinstance(value, torch.Tensor):
+                raise DataError(f"{where}: {here} is {tensorfile.shown(value)}, not an array")
+            if not _finite(value):
+                raise DataError(f"{where}: {here} holds non-finite values (NaN or infinity)")
+        elif isinstance(mine, int) and (isinstance(value, bool) or not isinstance(value, int)):
+            raise DataError(f"{where}: {here} is {tensorfile.shown(value)}, not an integer")
 
 
 def _check_recent(recent: Any, max_steps: int, where: str) -> None:
@@ -643,7 +652,9 @@ def _check_recent(recent: Any, max_steps: int, where: str) -> None:
     for i, pair in enumerate(recent):
         ok = isinstance(pair, list | tuple) and len(pair) == 2 and isinstance(pair[0], bool)
         if not ok:
-            raise DataError(f"{where}: recent.{i} is {pair!r}, not (success, search_time)")
+            raise DataError(
+                f"{where}: recent.{i} is {tensorfile.shown(pair)}, not (success, search_time)"
+            )
         tensorfile.check_int(pair[1], f"recent.{i}.search_time", where, 0, max_steps)
 
 
