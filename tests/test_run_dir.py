@@ -520,3 +520,22 @@ def test_any_edit_of_a_checkpoint_resumes_or_is_one_refusal(finished, algo):
                 assert snapshot(run) == before
 
     resume_edited()
+
+
+LINE = st.text(alphabet='0123456789.,-eainf "\x00', max_size=40)
+
+
+@given(name=st.sampled_from(["metrics.csv", "evals.csv"]), at=st.integers(0, 6), line=LINE)
+@settings(max_examples=40)
+def test_any_line_of_a_runs_csv_resumes_or_is_one_refusal(finished, name, at, line):
+    with tempfile.TemporaryDirectory() as tmp:
+        run = copy_run(finished, "maddpg", Path(tmp) / "run")
+        lines = (run / name).read_text().splitlines(keepends=True)
+        lines[min(at, len(lines)) : min(at, len(lines)) + 1] = [line + "\r\n"]
+        (run / name).write_text("".join(lines))
+        before = snapshot(run)
+        try:
+            train(make_train_config(**TINY), SCENARIO, run, resume=True, progress=False)
+        except ResumeError as exc:
+            assert name in str(exc)
+            assert snapshot(run) == before
