@@ -856,3 +856,508 @@ studies:
           sha256: 42bbad719a33155f978d1f69c980385d49ddf8a63f34f6ba76ea62ea8c50e4de
           bytes: 80914
           in_git: true
+  transfer:
+    page: docs/results/plans.md
+    about: a plan made for one drift model flown in another (synthetic tide, a real current field)
+    regenerated_at:
+      commit: bc00d1d
+      date: '2026-12-20'
+      command: python -m studies.regenerate transfer --update
+    steps:
+    - command: matsmi plan --target-speed 1 --set drift=synthetic --out docs/results/plans/plan-synthetic-1mps.json
+      regenerated: true
+      files:
+        docs/results/plans/plan-synthetic-1mps.json:
+          sha256: d28933e89baa9706c5169200f5bb21bcab481bf996d782e3e2e40cac2cc74e86
+          bytes: 14840
+          in_git: true
+    - command: matsmi plan --target-speed 1 --set drift=field --set field_path=tests/data/maracoos_hfradar_currents_2022-02-21T1200.nc --out docs/results/plans/plan-field-1mps.json
+      regenerated: true
+      files:
+        docs/results/plans/plan-field-1mps.json:
+          sha256: 80e4bf5251545e6c4ec11e490b359a78413efd209c48d9740a71fd2f36e9d42e
+          bytes: 147390
+          in_git: true
+    - command: python -m studies.advected_tracks tests/data/maracoos_hfradar_currents_2022-02-21T1200.nc --out docs/results/plans/advected-maracoos.csv
+      regenerated: true
+      files:
+        docs/results/plans/advected-maracoos.csv:
+          sha256: 8e128000cd8d79ef6e1ef638d6a7603e7274ccbc6449ee44b1898c381af6c6a0
+          bytes: 8538765
+          in_git: false
+    - command: matsmi plan --target-speed 1 --tracks docs/results/plans/advected-maracoos.csv --out docs/results/plans/plan-advected-1mps.json
+      regenerated: true
+      files:
+        docs/results/plans/plan-advected-1mps.json:
+          sha256: 675a6e2c04a7adea9b4d39f6582a22c746a9b12f02ea7e275f3326a525489311
+          bytes: 13460
+          in_git: true
+    - command: matsmi evaluate --policy spiral --target-speed 1 --set drift=synthetic --episodes 1000 --seed 0 --json docs/results/plans/transfer-synthetic-spiral.json
+      regenerated: true
+      files:
+        docs/results/plans/transfer-synthetic-spiral.json:
+          sha256: b4d8f8b9db807f8063d4c47bc87de2cb07493a5ee5c4387351bd3e7581a182df
+          bytes: 6628
+          in_git: false
+    - command: matsmi evaluate --policy docs/results/plans/plan-1mps.json --target-speed 1 --set drift=synthetic --episodes 1000 --seed 0 --json docs/results/plans/transfer-synthetic-plan-1mps.json
+      regenerated: true
+      files:
+        docs/results/plans/transfer-synthetic-plan-1mps.json:
+          sha256: 6eef549218f2fa29639b86a4de44d3e6b71056888abd4aa290f41412529c9e78
+          bytes: 6982
+          in_git: false
+    - command: matsmi evaluate --policy docs/results/plans/plan-synthetic-1mps.json --target-speed 1 --set drift=synthetic --episodes 1000 --seed 0 --json docs/results/plans/transfer-synthetic-plan-synthetic-1mps.json
+      regenerated: true
+      files:
+        docs/results/plans/transfer-synthetic-plan-synthetic-1mps.json:
+          sha256: 362d1344ac7d276391b7319795b0250c527409fda248eded21b8197aae925de6
+          bytes: 6974
+          in_git: false
+    - command: matsmi evaluate --policy spiral --target-speed 1 --set drift=field --set field_path=tests/data/maracoos_hfradar_currents_2022-02-21T1200.nc --episodes 1000 --seed 0 --json docs/results/plans/transfer-field-spiral.json
+      regenerated: true
+      files:
+        docs/results/plans/transfer-field-spiral.json:
+          sha256: 38a57d8f0b7094963cceea7daff135c332dfcc0919456d917f852327e1779e74
+          bytes: 6850
+          in_git: false
+    - command: matsmi evaluate --policy docs/results/plans/plan-1mps.json --target-speed 1 --set drift=field --set field_path=tests/data/maracoos_hfradar_currents_2022-02-21T1200.nc --episodes 1000 --seed
+        0 --json docs/results/plans/transfer-field-plan-1mps.json
+      regenerated: true
+      files:
+        docs/results/plans/transfer-field-plan-1mps.json:
+          sha256: afcf24a2ae31bc5fb6ba3dfc5cb7680a86a85bab2023170785610e3a2e5aec21
+          bytes: 6967
+          in_git: false
+    - command: matsmi evaluate --policy docs/results/plans/plan-field-1mps.json --target-speed 1 --set drift=field --set field_path=tests/data/maracoos_hfradar_currents_2022-02-21T1200.nc --episodes 1000
+        --seed 0 --json docs/results/plans/transfer-field-plan-field-1mps.json
+      regenerated: true
+      files:
+        docs/results/plans/transfer-field-plan-field-1mps.json:
+          sha256: 6a74f69bc8beb9d0e3f1fd2af3d05757e170c080b4b824271bee3f69ec41387a
+          bytes: 7000
+          in_git: false
+    - command: matsmi evaluate --policy spiral --target-speed 1 --tracks docs/results/plans/advected-maracoos.csv --episodes 1000 --seed 0 --json docs/results/plans/transfer-advected-spiral.json
+      regenerated: true
+      files:
+        docs/results/plans/transfer-advected-spiral.json:
+          sha256: 54eb5148e2a6109eda7fa3420ceac49dffd193ceada839aa17655243a0e21c03
+          bytes: 6862
+          in_git: false
+    - command: matsmi evaluate --policy docs/results/plans/plan-1mps.json --target-speed 1 --tracks docs/results/plans/advected-maracoos.csv --episodes 1000 --seed 0 --json docs/results/plans/transfer-advected-plan-1mps.json
+      regenerated: true
+      files:
+        docs/results/plans/transfer-advected-plan-1mps.json:
+          sha256: 79a0ceae026c82bf6558c73e0b5ea6b6a48c20f889a8af058114f7274df4b5a2
+          bytes: 6813
+          in_git: false
+    - command: matsmi evaluate --policy docs/results/plans/plan-advected-1mps.json --target-speed 1 --tracks docs/results/plans/advected-maracoos.csv --episodes 1000 --seed 0 --json docs/results/plans/transfer-advected-plan-advected-1mps.json
+      regenerated: true
+      files:
+        docs/results/plans/transfer-advected-plan-advected-1mps.json:
+          sha256: c5e92177a5f83c0afe6ae8d5af5f94cc2b68d00706cb64d497750a422a933126
+          bytes: 7061
+          in_git: false
+  varying:
+    page: docs/results/varying.md
+    about: 'a world whose speed class and AUV starts vary per episode: one plan, a plan per class, MAPPO'
+    regenerated_at:
+      commit: bc00d1d
+      date: '2026-12-20'
+      command: python -m studies.regenerate varying --update
+    steps:
+    - command: matsmi plan --scenario varying --out docs/results/varying/plan-mixture.json
+      regenerated: true
+      files:
+        docs/results/varying/plan-mixture.json:
+          sha256: 53364c396c40cc71efb16776c83341b52cca181a2b7496a86671e3a9b38d038c
+          bytes: 14840
+          in_git: true
+    - command: matsmi evaluate --policy all --scenario varying --episodes 1000 --seed 0 --out docs/results/varying/all-1000
+      regenerated: true
+      files:
+        docs/results/varying/all-1000/detection_curves.json:
+          sha256: 119b5f35d7c2d84dbf6d3f48c3074b46b9011de1e2d46c91a7ca6e4739af0922
+          bytes: 27829
+          in_git: false
+        docs/results/varying/all-1000/detection_curves.png:
+          sha256: 9aaebeddabc8d8c4b07b8262833382a925e49fe81f008e9ec76ee582f43d976d
+          bytes: 69262
+          in_git: false
+        docs/results/varying/all-1000/episodes.csv:
+          sha256: 42bd79b53b17240c69896324c0a1cfbe812c2a7683c4113975a969ff094c8174
+          bytes: 289593
+          in_git: false
+        docs/results/varying/all-1000/results.json:
+          sha256: 4f2f4184209570d38404dcd623e4eee12be0106f54532cca96da1751db97833d
+          bytes: 49457
+          in_git: false
+        docs/results/varying/all-1000/table.md:
+          sha256: 7d434dac7edad63f90f5b9b5cc1d07dae85d69cba4148eb8d3f7f78fdcdc5f7c
+          bytes: 823
+          in_git: true
+    - command: matsmi evaluate --policy spiral --scenario varying --episodes 10000 --seed 0 --out docs/results/varying/e10k-spiral
+      regenerated: true
+      files:
+        docs/results/varying/e10k-spiral/detection_curves.json:
+          sha256: 8c7c4bee0b976b0e1442966a487598e59324785dea58512cc6fc04bfb2821fa7
+          bytes: 11621
+          in_git: false
+        docs/results/varying/e10k-spiral/detection_curves.png:
+          sha256: 7354b47ab857b10b27de72bddf64466762613268981c3a42276a5642d604b85c
+          bytes: 50300
+          in_git: false
+        docs/results/varying/e10k-spiral/episodes.csv:
+          sha256: 88a2dcca252d681d2360e3b7762c181deccdf52d934c638b6b3589b6434e2832
+          bytes: 407183
+          in_git: false
+        docs/results/varying/e10k-spiral/results.json:
+          sha256: f9dbb5f31a23928ab383bd33cd9577743a76c5c608f95957b32f38f377718634
+          bytes: 9067
+          in_git: false
+        docs/results/varying/e10k-spiral/table.md:
+          sha256: 7ffafcdf3ba714749ed1ef9c548caf2f4b32a81bf48f4bbf259b570604bafe0c
+          bytes: 278
+          in_git: true
+    - command: matsmi evaluate --policy optimized --scenario varying --episodes 10000 --seed 0 --out docs/results/varying/e10k-optimized
+      regenerated: true
+      files:
+        docs/results/varying/e10k-optimized/detection_curves.json:
+          sha256: b5abe5af82d72e3672c4568fb58d95107c8b9e84e67519a0dc8cd03f5f10d9bf
+          bytes: 11626
+          in_git: false
+        docs/results/varying/e10k-optimized/detection_curves.png:
+          sha256: 9ec9d50c3487d38ad6ed27406f0f7f90bd9bdc73a0457dfe03871a4b048ef437
+          bytes: 50768
+          in_git: false
+        docs/results/varying/e10k-optimized/episodes.csv:
+          sha256: ec787e0278c7038fc38a62afd7beabd9bfec36fd8911f64d600a7e7161cd68b6
+          bytes: 436253
+          in_git: false
+        docs/results/varying/e10k-optimized/results.json:
+          sha256: 2abaf06dbe461d5ce37e83877265f25e9e4cc1b95a53ca4c50c677b3097fb0e2
+          bytes: 9094
+          in_git: false
+        docs/results/varying/e10k-optimized/table.md:
+          sha256: a991e64e02c863f40820fb46e804bdc3959188601163323e290cb0a1234e6d1c
+          bytes: 281
+          in_git: true
+    - command: matsmi evaluate --policy optimized-per-speed --scenario varying --episodes 10000 --seed 0 --out docs/results/varying/e10k-optimized-per-speed
+      regenerated: true
+      files:
+        docs/results/varying/e10k-optimized-per-speed/detection_curves.json:
+          sha256: c7dd1f6744187a10158085ef10e7a85878f1555bdf29da7eb456b1edf3a692c5
+          bytes: 11636
+          in_git: false
+        docs/results/varying/e10k-optimized-per-speed/detection_curves.png:
+          sha256: 49f14a8bf1bb3149e651def4ed6299ca45397e611be918e4147ab12d31976d7d
+          bytes: 51367
+          in_git: false
+        docs/results/varying/e10k-optimized-per-speed/episodes.csv:
+          sha256: 36e2ed38f137bbbef2086ca0307e30f81eaf90044119f5967d9ccd0e3f99fe7d
+          bytes: 536156
+          in_git: false
+        docs/results/varying/e10k-optimized-per-speed/results.json:
+          sha256: 44a566bbd3a5d55c631602b04b281981d57a877d9cb02c5e5b3adf9fc023ebc7
+          bytes: 9114
+          in_git: false
+        docs/results/varying/e10k-optimized-per-speed/table.md:
+          sha256: 1f7547c84722e898b9af44df7b278396b42331423ffbaf31b4f96ad17fcc6fc1
+          bytes: 291
+          in_git: true
+    - command: matsmi evaluate --policy docs/results/plans/plan-2mps.json --scenario varying --episodes 10000 --seed 0 --out docs/results/varying/e10k-plan-2mps
+      regenerated: true
+      files:
+        docs/results/varying/e10k-plan-2mps/detection_curves.json:
+          sha256: fbb133870ce46c04d97875483668876234f6e6d70e18a6c02f427d9165d3969c
+          bytes: 11636
+          in_git: false
+        docs/results/varying/e10k-plan-2mps/detection_curves.png:
+          sha256: 6b33666904f0b73b921fb1484020e872418c90c118d92ba09aca948dcc4e1f8f
+          bytes: 50792
+          in_git: false
+        docs/results/varying/e10k-plan-2mps/episodes.csv:
+          sha256: fc3ebe394ebf946f5a0d9dee8b461c04f608bb63f6787b18098ba195f843795e
+          bytes: 536337
+          in_git: false
+        docs/results/varying/e10k-plan-2mps/results.json:
+          sha256: 2ef565a30bb8a7bec62f4046b69d8cddded9853628614a8aeba3f7f4e1489ba5
+          bytes: 9258
+          in_git: false
+        docs/results/varying/e10k-plan-2mps/table.md:
+          sha256: cf3cf452b8d719662edfb622df02eec09e57c3ae74230f68b6dad35f8b01b4ae
+          bytes: 291
+          in_git: true
+    - command: matsmi evaluate --policy spiral --scenario varying --set start_spread_m=0 --episodes 10000 --seed 0 --out docs/results/varying/e10k-no-spread-spiral
+      regenerated: true
+      files:
+        docs/results/varying/e10k-no-spread-spiral/detection_curves.json:
+          sha256: 9e81909afd4a735a56926a3ff1cf732cfb0bb87312798f44a585e9903c5a5aab
+          bytes: 11629
+          in_git: false
+        docs/results/varying/e10k-no-spread-spiral/detection_curves.png:
+          sha256: 84352bca46875d23cc21ba44f6c476f184cc323ca7ddc43d1c6f5ebd5e44a57a
+          bytes: 50298
+          in_git: false
+        docs/results/varying/e10k-no-spread-spiral/episodes.csv:
+          sha256: f7f2c92affeec44b34f729e635ff0ac2403b19b4a1570e66262fe5985ac8da4e
+          bytes: 407312
+          in_git: false
+        docs/results/varying/e10k-no-spread-spiral/results.json:
+          sha256: 551728c853341f4a4933f2d14828cd0e9333e66ef69c41be254e4789f3525e67
+          bytes: 9083
+          in_git: false
+        docs/results/varying/e10k-no-spread-spiral/table.md:
+          sha256: a4618702fdee2af87641150d12e10da18c3ed5f3a1d2e64a6c4aa9389f3dd8a4
+          bytes: 278
+          in_git: true
+    - command: matsmi evaluate --policy optimized --scenario varying --set start_spread_m=0 --episodes 10000 --seed 0 --out docs/results/varying/e10k-no-spread-optimized
+      regenerated: true
+      files:
+        docs/results/varying/e10k-no-spread-optimized/detection_curves.json:
+          sha256: 82e940adcd1b5c6c0b74df67c8e85a8ebb43006a56f87b70798908d985291054
+          bytes: 11630
+          in_git: false
+        docs/results/varying/e10k-no-spread-optimized/detection_curves.png:
+          sha256: 4d058d9aa1b797cad5dc4c501bf9e84705afffd2540518e213ff1cd21688a694
+          bytes: 50566
+          in_git: false
+        docs/results/varying/e10k-no-spread-optimized/episodes.csv:
+          sha256: a7923ca36862ce68fbde8695aeb67a6e6616c6dbbebad52a5ba3aabff4d05620
+          bytes: 436587
+          in_git: false
+        docs/results/varying/e10k-no-spread-optimized/results.json:
+          sha256: 47c903c7627f0cab78a3e21d50e936611e2760469d91031c55ae5d69575697af
+          bytes: 9092
+          in_git: false
+        docs/results/varying/e10k-no-spread-optimized/table.md:
+          sha256: 652fdbb9a0ac0a30f9358ca0527c47a3fbf28847f146ddbeb3031caf51ff4a53
+          bytes: 281
+          in_git: true
+    - command: matsmi evaluate --policy optimized-per-speed --scenario varying --set start_spread_m=0 --episodes 10000 --seed 0 --out docs/results/varying/e10k-no-spread-optimized-per-speed
+      regenerated: true
+      files:
+        docs/results/varying/e10k-no-spread-optimized-per-speed/detection_curves.json:
+          sha256: 47bd5d43a883fef8d822a8cf38d5e28fb4f02739f748aac188ba58f843a670b5
+          bytes: 11624
+          in_git: false
+        docs/results/varying/e10k-no-spread-optimized-per-speed/detection_curves.png:
+          sha256: 69e5749aec4c54bf2a3aa83908b0c3d5f9ac20115163ddee87b2bf4794888e4a
+          bytes: 51335
+          in_git: false
+        docs/results/varying/e10k-no-spread-optimized-per-speed/episodes.csv:
+          sha256: 9e11726df291b0d95cf4d935b6316c046e58f66d90fd7c6f5d9d2af56c559819
+          bytes: 536246
+          in_git: false
+        docs/results/varying/e10k-no-spread-optimized-per-speed/results.json:
+          sha256: d5947fe15ee2463ec51effa8df3f26f05db51ef24c148f6fd60e0bc415c033f0
+          bytes: 9088
+          in_git: false
+        docs/results/varying/e10k-no-spread-optimized-per-speed/table.md:
+          sha256: 84b38092b28bcde5707490b8519266324d766cdcd93e5e6f92a9f27ad12c064b
+          bytes: 291
+          in_git: true
+    - command: matsmi evaluate --policy docs/results/plans/plan-1mps.json --target-speed 1 --episodes 1000 --seed 0 --json docs/results/varying/cross/cross-1-1.json
+      regenerated: true
+      files:
+        docs/results/varying/cross/cross-1-1.json:
+          sha256: 08814135f15186180d78747cf83cc02c983fb09d326ca2bcecb26a111baa6e57
+          bytes: 6992
+          in_git: false
+    - command: matsmi evaluate --policy docs/results/plans/plan-2mps.json --target-speed 1 --episodes 1000 --seed 0 --json docs/results/varying/cross/cross-1-2.json
+      regenerated: true
+      files:
+        docs/results/varying/cross/cross-1-2.json:
+          sha256: de5b0229994977e126eb2c57554631067196131da8fa975f3f60523c65deb0f6
+          bytes: 6801
+          in_git: false
+    - command: matsmi evaluate --policy docs/results/plans/plan-3mps.json --target-speed 1 --episodes 1000 --seed 0 --json docs/results/varying/cross/cross-1-3.json
+      regenerated: true
+      files:
+        docs/results/varying/cross/cross-1-3.json:
+          sha256: 97bd0c521abe7621ad13382d4ca110c49db63f6d4c0e1a11f7ba1ddbe6936033
+          bytes: 6782
+          in_git: false
+    - command: matsmi evaluate --policy docs/results/plans/plan-1mps.json --target-speed 2 --episodes 1000 --seed 0 --json docs/results/varying/cross/cross-2-1.json
+      regenerated: true
+      files:
+        docs/results/varying/cross/cross-2-1.json:
+          sha256: 682db8ad35de8ca7ca4e912e231f8a7ab69f0f63aec817a59b039f395825642b
+          bytes: 6980
+          in_git: false
+    - command: matsmi evaluate --policy docs/results/plans/plan-2mps.json --target-speed 2 --episodes 1000 --seed 0 --json docs/results/varying/cross/cross-2-2.json
+      regenerated: true
+      files:
+        docs/results/varying/cross/cross-2-2.json:
+          sha256: 935e8f62c9e74fcb9deada688fdcceeeb9bd490d908828e0a0b6961d0a0e173f
+          bytes: 6981
+          in_git: false
+    - command: matsmi evaluate --policy docs/results/plans/plan-3mps.json --target-speed 2 --episodes 1000 --seed 0 --json docs/results/varying/cross/cross-2-3.json
+      regenerated: true
+      files:
+        docs/results/varying/cross/cross-2-3.json:
+          sha256: c79b51d20194fe5cf50eacd75c10be0cd60948181612206826b4c81da7092205
+          bytes: 6953
+          in_git: false
+    - command: matsmi evaluate --policy docs/results/plans/plan-1mps.json --target-speed 3 --episodes 1000 --seed 0 --json docs/results/varying/cross/cross-3-1.json
+      regenerated: true
+      files:
+        docs/results/varying/cross/cross-3-1.json:
+          sha256: ed20b21dedbce0fcc65e075948ce10bf40f41d7abca308e7305634d1d7de6635
+          bytes: 6964
+          in_git: false
+    - command: matsmi evaluate --policy docs/results/plans/plan-2mps.json --target-speed 3 --episodes 1000 --seed 0 --json docs/results/varying/cross/cross-3-2.json
+      regenerated: true
+      files:
+        docs/results/varying/cross/cross-3-2.json:
+          sha256: 3b893ce24f303877dc9b24c3de1ff6b940b428d1acdac1f0e0b9c8d017125730
+          bytes: 6968
+          in_git: false
+    - command: matsmi evaluate --policy docs/results/plans/plan-3mps.json --target-speed 3 --episodes 1000 --seed 0 --json docs/results/varying/cross/cross-3-3.json
+      regenerated: true
+      files:
+        docs/results/varying/cross/cross-3-3.json:
+          sha256: 39354b04665bf4b9558c4b8965d59816f8970cfd054e1c31681f8cb3e0480668
+          bytes: 6660
+          in_git: false
+    - command: matsmi evaluate --policy docs/results/plans/plan-1mps.json --target-speed 3 --episodes 10000 --seed 0 --json docs/results/varying/cross/e10k-at-3-plan-1.json
+      regenerated: true
+      files:
+        docs/results/varying/cross/e10k-at-3-plan-1.json:
+          sha256: 18c282113888cb46e5ad34fb9fe68a0b83f465b21ac211a2df42201ac9aad974
+          bytes: 7391
+          in_git: false
+    - command: matsmi evaluate --policy docs/results/plans/plan-3mps.json --target-speed 3 --episodes 10000 --seed 0 --json docs/results/varying/cross/e10k-at-3-plan-3.json
+      regenerated: true
+      files:
+        docs/results/varying/cross/e10k-at-3-plan-3.json:
+          sha256: 4def8d7eba0ae8c627004a3d26837f9b77898d1aa90aacba6ce0dc05ebec56e5
+          bytes: 7399
+          in_git: false
+    - command: matsmi train --algo mappo --scenario varying --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-varying-s0 --set reward=belief --set observe_step_fraction=true --train-set hidden=128
+        --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-varying-s0 --scenario varying
+        --episodes 10000 --seed 0 --out docs/results/varying/e10k-mappo-varying-s0
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/varying/e10k-mappo-varying-s0/detection_curves.json:
+          sha256: 011f69103977f5b0d5079b992e2bab2560f2093064768da066f85b48a1be5672
+          bytes: 11613
+          in_git: false
+        docs/results/varying/e10k-mappo-varying-s0/detection_curves.png:
+          sha256: fd3dceb5e08847c978c5360786034a87c4de3880a55fde86c3f92737a8a56efc
+          bytes: 51569
+          in_git: false
+        docs/results/varying/e10k-mappo-varying-s0/episodes.csv:
+          sha256: 295d645a265237a248bdd7691fb1e09f3347aec24caa88e7a2121c0604c4e486
+          bytes: 586396
+          in_git: false
+        docs/results/varying/e10k-mappo-varying-s0/results.json:
+          sha256: 243784e2a4d8a3c3bbc8f92d4064c3a69045274a076206905e25e689513ba587
+          bytes: 9102
+          in_git: true
+        docs/results/varying/e10k-mappo-varying-s0/table.md:
+          sha256: 0a5cd220b279f14ffbdf7d89442fa527be609a51e91488cdd1e969199c0cbe74
+          bytes: 296
+          in_git: true
+    - command: matsmi train --algo mappo --scenario varying --num-envs 1024 --episodes 50000 --seed 1 --run-dir runs/mappo-varying-s1 --set reward=belief --set observe_step_fraction=true --train-set hidden=128
+        --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-varying-s1 --scenario varying
+        --episodes 10000 --seed 0 --out docs/results/varying/e10k-mappo-varying-s1
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/varying/e10k-mappo-varying-s1/detection_curves.json:
+          sha256: 6084951527de73aaef5db81a633d4938c550a5e1e04eb68272a40c8c8ff5cc55
+          bytes: 11646
+          in_git: false
+        docs/results/varying/e10k-mappo-varying-s1/detection_curves.png:
+          sha256: 1bad8caef78097f7076085a9a331021474ea5b00787957b330177f788f2e77cc
+          bytes: 51556
+          in_git: false
+        docs/results/varying/e10k-mappo-varying-s1/episodes.csv:
+          sha256: c5390743aedfdc34cbaad4c191495943f26f4b2f64f6296c652f477963158e7d
+          bytes: 586677
+          in_git: false
+        docs/results/varying/e10k-mappo-varying-s1/results.json:
+          sha256: a894d1c0c88b8f431ccbb74502ec5acfa65df4dc6511af929d3ddf0b1f7a9f83
+          bytes: 9151
+          in_git: true
+        docs/results/varying/e10k-mappo-varying-s1/table.md:
+          sha256: 55d66d7b994a103875392ab262876b7e0f9dad7595d3f5199df8cdf4aacce1a4
+          bytes: 296
+          in_git: true
+    - command: matsmi train --algo mappo --scenario varying --num-envs 1024 --episodes 50000 --seed 2 --run-dir runs/mappo-varying-s2 --set reward=belief --set observe_step_fraction=true --train-set hidden=128
+        --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-varying-s2 --scenario varying
+        --episodes 10000 --seed 0 --out docs/results/varying/e10k-mappo-varying-s2
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/varying/e10k-mappo-varying-s2/detection_curves.json:
+          sha256: 456ea42c0b3711f33a05f61096c4624cc8c7169905a36f50bbc108772996833a
+          bytes: 11656
+          in_git: false
+        docs/results/varying/e10k-mappo-varying-s2/detection_curves.png:
+          sha256: f9a973bdd623559c588cf46c18cc96cc660d903494bc5f021b8bce0e4db52c88
+          bytes: 51620
+          in_git: false
+        docs/results/varying/e10k-mappo-varying-s2/episodes.csv:
+          sha256: e696f8ca0b8fe7fda1f602ecd7073b1f795c30e4d6090f1c494f00d2356cb0c1
+          bytes: 586582
+          in_git: false
+        docs/results/varying/e10k-mappo-varying-s2/results.json:
+          sha256: d688df407f932282d3c42ae25ab5ab7ed515c53ce1f42e2fd270073ac4067bef
+          bytes: 9164
+          in_git: true
+        docs/results/varying/e10k-mappo-varying-s2/table.md:
+          sha256: 39762793c6e659c1cc570387f1e260dea8d94e11ab58e47ca39bf03fce06ec56
+          bytes: 296
+          in_git: true
+    - command: matsmi train ... --train-set warm_rounds=6 --train-set warm_epochs=20 --seed 0 --run-dir runs/mappo-varying-long-clone-s0 (the recipe above, one change) && matsmi evaluate --policy runs/mappo-varying-long-clone-s0
+        --scenario varying --episodes 10000 --seed 0 --out docs/results/varying/e10k-mappo-varying-long-clone-s0
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/varying/e10k-mappo-varying-long-clone-s0/detection_curves.json:
+          sha256: dc84b55e180d1a73219be1be724fb88ba910f0cc6db9143a43f4a78e2e799d61
+          bytes: 11655
+          in_git: false
+        docs/results/varying/e10k-mappo-varying-long-clone-s0/detection_curves.png:
+          sha256: b5d3a07a2a8d5702ba60ae79f31e4424885258f7519cefaa88d3222b39ce8e32
+          bytes: 52268
+          in_git: false
+        docs/results/varying/e10k-mappo-varying-long-clone-s0/episodes.csv:
+          sha256: da628b9408cd3051b268dda54cc4dca85c0050646004ffd2ea6ad0ac757d1889
+          bytes: 696523
+          in_git: false
+        docs/results/varying/e10k-mappo-varying-long-clone-s0/results.json:
+          sha256: 37f77b04b8e166692225b00e031d2a7eec9cc1dc6976f8431c52fe00db090588
+          bytes: 9159
+          in_git: true
+        docs/results/varying/e10k-mappo-varying-long-clone-s0/table.md:
+          sha256: 850ccbeaabfc9eaf874992f828de2ade2484e742291233130aeabacc9aa3249e
+          bytes: 307
+          in_git: true
+    - command: matsmi train ... --set observe_start=true --train-set warm_epochs=10 --seed 0 --run-dir runs/mappo-varying-start-s0 (the recipe above, one change) && matsmi evaluate --policy runs/mappo-varying-start-s0
+        --scenario varying --episodes 10000 --seed 0 --out docs/results/varying/e10k-mappo-varying-start-s0
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/varying/e10k-mappo-varying-start-s0/detection_curves.json:
+          sha256: 34b77591520583324b6ce3c8a72505f3b032c8788821fa61ecf44334e6bad074
+          bytes: 11643
+          in_git: false
+        docs/results/varying/e10k-mappo-varying-start-s0/detection_curves.png:
+          sha256: f1771b4a1d8c44191ca7eef2577a4fbaa1b6980c8174be1348a7921bc7a07b30
+          bytes: 51976
+          in_git: false
+        docs/results/varying/e10k-mappo-varying-start-s0/episodes.csv:
+          sha256: 09af978f97798829cc0aabb7112cf24db60d45834e14d7d001349b21e1953b7f
+          bytes: 646777
+          in_git: false
+        docs/results/varying/e10k-mappo-varying-start-s0/results.json:
+          sha256: a1e59059894667dbc477a1d086b616aec9c19cc8918e8079d81e19e0dde183b3
+          bytes: 9144
+          in_git: true
+        docs/results/varying/e10k-mappo-varying-start-s0/table.md:
+          sha256: 860e6375dd9635fa9b05bd8285c422e618a24952ea829e6cdd8482fc852b71fc
+          bytes: 302
+          in_git: true
