@@ -224,9 +224,10 @@ def test_render_starts_the_requested_episode_directly(tmp_path):
     )
     assert result.exit_code == 0, result.output
     assert out.stat().st_size > 5_000
-    assert "episode=9223372036854775808 is not allowed: must be an integer from 0 to" in refusal(
+    past = invoke(
         "render", "--policy", "spiral", "--scenario", "tiny", "--episode", 2**63, "--out", out
-    )
+    )  # refused by the option's bound (MAX_EPISODE_ID), a usage error: exit 2
+    assert past.exit_code == 2 and "Invalid value for '--episode'" in past.output
 
 
 # ------------------------------------------- items 8 and 9: values mean what they say
