@@ -10,9 +10,12 @@ sha256 and size of every file it writes; git keeps only the files a reader reads
 files, the figures the pages embed), the rest is ignored and remade by this command.
 
 A command is written as it is run from the repository root, writing under ``docs/results/``;
-here every argument that starts with ``docs/results/`` is pointed at the scratch folder instead,
-and a file a command reads from there that no earlier command of the study made (a plan of
-another study, say) is copied in from the repository first. Plans for ``--policy optimized`` are
+here it runs, as written, from a scratch folder that holds its own ``docs/results/`` (and links
+to the repository's ``tests/`` and ``studies/``), and a file a command reads from there that no
+earlier command of the study made (a plan of another study, say) is copied in from the
+repository first. The scratch folder is always ``/tmp/matsmi-regenerate/STUDY``: an evaluation
+of a plan file or a tracks CSV records the file's absolute path, so a check must run where the
+manifest's files were made. Plans for ``--policy optimized`` are
 made afresh in the scratch folder's own plan cache (``MATSMI_CACHE_DIR``) unless ``--cache-dir``
 names one, so a check does not read a plan an older version of the code left in a cache.
 
@@ -43,6 +46,7 @@ ROOT = Path(__file__).resolve().parents[1]
 RESULTS = "docs/results/"
 MANIFEST = ROOT / "docs" / "results" / "manifest.yaml"
 FORMAT = "matsmi-results-manifest/1"
+WORK = Path("/tmp/matsmi-regenerate")  # fixed: matsmi writes the absolute paths of its inputs
 SKIPPED = {"matsmi-output.json"}  # an output folder's marker: it carries the time it was made
 
 
@@ -362,19 +366,14 @@ def output_files(root: Path, outputs: tuple[str, ...]) -> dict[str, Path]:
     return files
 
 
-def _pointed(command: str, scratch: Path) -> list[list[str]]:
-    """The command's parts (split at ``&&``) with docs/results/ arguments pointed at ``scratch``."""
+def _parts(command: str) -> list[list[str]]:
+    """The command's parts, split at ``&&``."""
     parts: list[list[str]] = [[]]
     for arg in shlex.split(command):
         if arg == "&&":
             parts.append([])
-            continue
-        if arg.startswith(RESULTS):
-            arg = str(scratch / arg[len(RESULTS) :])
-        elif "=" in arg and arg.split("=", 1)[1].startswith(RESULTS):
-            key, value = arg.split("=", 1)
-            arg = f"{key}={scratch / value[len(RESULTS) :]}"
-        parts[-1].append(arg)
+        else:
+            parts[-1].append(arg)
     return parts
 
 
@@ -385,14 +384,18 @@ def _inputs(command: str) -> list[str]:
 def run_study(
     name: str, scratch: Path, cache_dir: Path | None, log=print
 ) -> dict[int, dict[str, Path]]:
-    """Run the study's steps (those that need no training) into ``scratch``; step index -> files."""
+    """Run the study's steps (those that need no training) in ``scratch`` as they are written,
+    from ``scratch`` (which holds ``docs/results/`` and links to the repository's ``tests/`` and
+    ``studies/``); step index -> the files each wrote."""
     study = STUDIES[name]
     if scratch.exists():
         shutil.rmtree(scratch)
-    scratch.mkdir(parents=True)
+    results = scratch / RESULTS
+    results.mkdir(parents=True)
+    for linked in ("tests", "studies"):
+        (scratch / linked).symlink_to(ROOT / linked, target_is_directory=True)
     env = dict(os.environ)
     env["MATSMI_CACHE_DIR"] = str(cache_dir if cache_dir is not None else scratch / ".plan-cache")
-    env.setdefault("PYTHONHASHSEED", "0")
     made: set[str] = set()
     produced: dict[int, dict[str, Path]] = {}
     for i, step in enumerate(study.steps):
@@ -402,29 +405,34 @@ def run_study(
             if arg in made or arg in step.outputs or any(arg.startswith(o + "/") for o in made):
                 continue
             source = ROOT / arg
-            target = scratch / arg[len(RESULTS) :]
+            target = scratch / arg
             if source.is_file():  # read by the command, made by another study: copy it in
                 target.parent.mkdir(parents=True, exist_ok=True)
                 shutil.copy2(source, target)
             elif source.is_dir() and not target.exists():
                 shutil.copytree(source, target)
         for out in step.outputs:
-            (scratch / out[len(RESULTS) :]).parent.mkdir(parents=True, exist_ok=True)
+            (scratch / out).parent.mkdir(parents=True, exist_ok=True)
         log(f"$ {step.command}")
-        for part in _pointed(step.command, scratch):
+        for part in _parts(step.command):
             if part[0] == "matsmi":
                 part = [_matsmi(), *part[1:]]
             elif part[0] == "python":
                 part = [sys.executable, *part[1:]]
             done = subprocess.run(
-                part, cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True
+                part,
+                cwd=scratch,
+                env=env,
+                stdout=subprocess.PIPE,
+                stderr=subprocess.STDOUT,
+                text=True,
             )
             if done.returncode != 0:
                 tail = "\n".join(done.stdout.splitlines()[-15:])
                 raise SystemExit(
                     f"regenerate: {' '.join(part)} failed ({done.returncode}):\n{tail}"
                 )
-        produced[i] = output_files(scratch, step.outputs)
+        produced[i] = output_files(results, step.outputs)
         made.update(step.outputs)
     return produced
 
@@ -569,7 +577,9 @@ def main(argv: list[str] | None = None) -> int:
         help="rerun nothing: record the files now in docs/results as not regenerated, for REASON",
     )
     parser.add_argument(
-        "--scratch", type=Path, help="folder to regenerate into (default studies/.scratch/STUDY)"
+        "--scratch",
+        type=Path,
+        help="folder to regenerate in (default /tmp/matsmi-regenerate/STUDY: files that name their input files carry its path)",
     )
     parser.add_argument(
         "--cache-dir",
@@ -588,7 +598,7 @@ def main(argv: list[str] | None = None) -> int:
         update(args.study, {}, manifest, not_rerun=args.record_as_is)
         print(f"recorded {args.study} as it is in {MANIFEST.relative_to(ROOT)}")
         return 0
-    scratch = args.scratch or ROOT / "studies" / ".scratch" / args.study
+    scratch = args.scratch or WORK / args.study
     produced = run_study(args.study, scratch, args.cache_dir)
     if args.update:
         update(args.study, produced, manifest)

@@ -200,7 +200,10 @@ def _anchor(heading: str) -> str:
 def test_results_pages_link_to_what_exists():
     """Every relative link and image of the results pages names a file git keeps (or the
     manifest lists), and every #anchor a heading of that page."""
-    pages = [ROOT / "docs" / "results.md", *sorted((ROOT / "docs" / "results").glob("*.md"))]
+    pages = [
+        *sorted((ROOT / "docs").glob("*.md")),
+        *sorted((ROOT / "docs" / "results").glob("*.md")),
+    ]
     manifest = (ROOT / "docs" / "results" / "manifest.yaml").read_text()
     for page in pages:
         for target in re.findall(r"\]\(([^)\s]+)\)", page.read_text()):
