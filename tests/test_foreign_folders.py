@@ -10,6 +10,7 @@ import os
 import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -160,11 +161,22 @@ def test_an_interrupted_evaluation_leaves_the_old_result_whole(tmp_path, signum,
         ],
         stdout=subprocess.DEVNULL,
         stderr=subprocess.PIPE,
-        text=True,
     )
-    time.sleep(6.0)  # past the imports, into the episodes
+    seen = bytearray()
+
+    def read_stderr() -> None:
+        while chunk := proc.stderr.read1(256):
+            seen.extend(chunk)
+
+    reader = threading.Thread(target=read_stderr)
+    reader.start()
+    deadline = time.monotonic() + 60
+    while b"episodes:" not in seen and time.monotonic() < deadline:  # its progress bar: running
+        time.sleep(0.05)
     proc.send_signal(signum)
-    _, stderr = proc.communicate(timeout=60)
+    proc.wait(timeout=60)
+    reader.join(timeout=60)
+    stderr = seen.decode()
     assert proc.returncode == status, stderr
     assert stderr.strip().splitlines()[-1].startswith(line)
     assert snapshot(out) == before
