@@ -291,12 +291,11 @@ MARKER_FORMAT = "matsmi-output/1"
 _SHOWN = 4  # foreign entries named in a refusal
 
 
-def _sha256(path: Path) -> str:
-    digest = hashlib.sha256()
-    with path.open("rb") as fh:
-        for block in iter(lambda: fh.read(1 << 20), b""):
-            digest.update(block)
-    return digest.hexdigest()
+def sha256_file(path: Path) -> str:
+    """The sha256 of a file's bytes, as hex: how matsmi names the exact file it read or
+    wrote (output markers, evaluated runs and plans, library sources)."""
+    with Path(path).open("rb") as fh:
+        return hashlib.file_digest(fh, "sha256").hexdigest()
 
 
 def _libc_exchange() -> Callable[[Path, Path], bool]:
@@ -466,7 +465,7 @@ class OutputDir:
         try:
             yield staging
             files = {
-                str(p.relative_to(staging)): _sha256(p)
+                str(p.relative_to(staging)): sha256_file(p)
                 for p in sorted(staging.rglob("*"))
                 if p.is_file()
             }
@@ -503,6 +502,6 @@ class OutputDir:
             target = Path(self.path) / name
             if not target.is_file():
                 problems.append(f"{name} is missing")
-            elif _sha256(target) != digest:
+            elif sha256_file(target) != digest:
                 problems.append(f"{name} was changed after matsmi wrote it")
         return problems

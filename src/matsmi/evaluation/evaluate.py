@@ -26,6 +26,7 @@ from matsmi.evaluation.stats import (
     summarise,
     sweep_rate_per_step,
 )
+from matsmi.files import sha256_file
 from matsmi.policies.base import Policy
 from matsmi.policies.rollout import EpisodeRecords, run_episodes
 from matsmi.sim.world import World
@@ -155,8 +156,6 @@ def policy_source(spec: str) -> dict[str, str]:
     file of that name whose contents changed. A named policy (planner, oracle, pretrained)
     needs neither: ``{}``.
     """
-    import hashlib
-
     kind = policy_kind(spec)
     if kind == "run":
         path_key, digest_key, contents = "run_dir", "run_sha256", Path(spec) / "policy.pt"
@@ -164,9 +163,7 @@ def policy_source(spec: str) -> dict[str, str]:
         path_key, digest_key, contents = "plan_file", "plan_sha256", Path(spec)
     else:
         return {}
-    with contents.open("rb") as fh:
-        digest = hashlib.file_digest(fh, "sha256").hexdigest()
-    return {path_key: str(Path(spec).resolve()), digest_key: digest}
+    return {path_key: str(Path(spec).resolve()), digest_key: sha256_file(contents)}
 
 
 def reference_curves(config: ScenarioConfig) -> dict[str, np.ndarray]:

@@ -8,12 +8,12 @@ least ``source`` (file basename, never a path: paths leak and do not travel), ``
 
 from __future__ import annotations
 
-import hashlib
 import importlib.metadata
 import json
 from pathlib import Path
 
 from matsmi.errors import DataError
+from matsmi.files import sha256_file
 
 
 def matsmi_version() -> str:
@@ -34,17 +34,11 @@ def existing_file(path, what: str) -> Path:
     return path
 
 
-def file_sha256(path: Path) -> str:
-    """Content hash of the source, so a library can be matched to the exact file it came from."""
-    with path.open("rb") as f:
-        return hashlib.file_digest(f, "sha256").hexdigest()
-
-
 def base_provenance(path: Path, reader: str, options: dict) -> dict:
     """The provenance keys every reader records."""
     return {
         "source": path.name,
-        "sha256": file_sha256(path),
+        "sha256": sha256_file(path),  # the library matched to the exact file it came from
         "reader": reader,
         "options": options,
         "created_by": f"matsmi {matsmi_version()}",

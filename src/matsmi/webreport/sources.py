@@ -26,7 +26,6 @@ without its replay (and, for a run, its learning curves).
 from __future__ import annotations
 
 import csv
-import hashlib
 import json
 import math
 from dataclasses import dataclass, field, fields
@@ -38,6 +37,7 @@ import numpy as np
 from matsmi import __version__
 from matsmi.config import ALGO_LABELS, ScenarioConfig, is_int, is_number, load_scenario, speed_text
 from matsmi.errors import ConfigError, DataError
+from matsmi.files import sha256_file
 from matsmi.webreport.episodes import EPISODES_CSV, read_episodes_csv
 
 GRID_FILE = "grid.yaml"
@@ -521,11 +521,6 @@ def read_results_json(path: Path) -> tuple[ScenarioConfig, list[dict[str, Any]]]
     return config, results
 
 
-def _file_digest(path: Path) -> str:
-    with path.open("rb") as fh:
-        return hashlib.file_digest(fh, "sha256").hexdigest()
-
-
 def _named_policy(name: str) -> bool:
     """A policy built from its name alone: a planner, the oracle or a shipped policy."""
     from matsmi.evaluation.evaluate import ORACLE
@@ -547,7 +542,7 @@ def _policy_from_file(
     name, what = result["policy"], "trained run" if path_key == "run_dir" else "plan file"
     checked = located / contents if contents else located
     try:
-        actual = _file_digest(checked) if checked.is_file() else None
+        actual = sha256_file(checked) if checked.is_file() else None
     except OSError as exc:  # a name too long, a file that cannot be read
         return None, f"not replayed: {checked} cannot be read ({exc.strerror or exc})"
     if actual is None:
