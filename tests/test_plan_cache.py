@@ -4,6 +4,7 @@ succeed."""
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import json
 import multiprocessing
@@ -12,12 +13,16 @@ from pathlib import Path
 
 import pytest
 from cli_helpers import run
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from json_edits import edited
 
 from matsmi.config import load_scenario
+from matsmi.errors import ConfigError, DataError
 from matsmi.planning import cache
 from matsmi.planning.cache import cached_plan, plan_key, plan_scenario
 from matsmi.planning.optimize import OptimizerSettings
-from matsmi.planning.plan_file import read_plan, save_plan
+from matsmi.planning.plan_file import _checksum, load_plan, read_plan, save_plan
 
 SMALL = OptimizerSettings(rounds=1, patrol_insets_m=(1500.0,))
 SAMPLES = 40
@@ -193,3 +198,70 @@ def test_cli_plan_with_an_unwritable_cache_writes_the_plan_and_warns(
     assert read_plan(out).predicted == planned[1].predicted
     assert "warning: plan cache entry '/dev/null/plans/" in plans[0] + proc.stderr
     assert "wrote" in proc.stdout
+
+
+# ------------------------------------------------- any edit of a plan file or a cache entry
+
+
+def signed(doc, data):
+    """Mostly with the checksum made anew, as a deliberate edit would: the checks behind the
+    checksum are what is tested."""
+    if isinstance(doc, dict) and data.draw(st.integers(0, 4)) > 0:
+        with contextlib.suppress(TypeError, ValueError):  # keys json cannot sort or write
+            doc["checksum"] = _checksum(doc)
+    return doc
+
+
+@pytest.fixture(scope="module")
+def plan_doc(planned, tmp_path_factory) -> dict:
+    path = tmp_path_factory.mktemp("plan") / "plan.json"
+    save_plan(planned[1], path)
+    return json.loads(path.read_text())
+
+
+@pytest.mark.filterwarnings("ignore:plan file .* was planned for")  # edited scenario fields
+@settings(max_examples=40, deadline=None)
+@given(data=st.data())
+def test_a_plan_file_with_any_edit_is_flown_or_refused_in_one_line(
+    planned, plan_doc, tmp_path_factory, data
+):
+    """Any one value of a valid plan file replaced (or removed): it is read and flown, or
+    refused with a DataError / ConfigError of one line, never another exception."""
+    from matsmi.evaluation.evaluate import evaluate
+
+    config, _ = planned
+    path = tmp_path_factory.mktemp("edit") / "plan.json"
+    path.write_text(json.dumps(signed(edited(plan_doc, data), data)))
+    try:
+        load_plan(path, config)
+        result = evaluate(str(path), config, episodes=2, seed=0)
+    except (ConfigError, DataError) as exc:
+        assert "\n" not in str(exc)
+        return
+    assert 0.0 <= result.summary["assr"] <= 1.0
+
+
+@settings(max_examples=40, deadline=None)
+@given(data=st.data())
+def test_a_cache_entry_with_any_edit_is_used_or_planned_again(
+    planned, plan_doc, tmp_path_factory, data
+):
+    """Any one value of a cache entry replaced (or removed): the entry is used, or planned
+    again with one warning line; never an exception."""
+    config, plan_file = planned
+    folder = tmp_path_factory.mktemp("cache")
+    entry = folder / "plans" / f"{plan_key(config, SAMPLES, 0, SMALL)}.json"
+    entry.parent.mkdir()
+    entry.write_text(json.dumps(signed(edited(plan_doc, data), data)))
+    warnings: list[str] = []
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setenv("MATSMI_CACHE_DIR", str(folder))
+        patch.setattr(cache, "plan_scenario", lambda *_a, **_k: plan_file)
+        patch.setattr(cache, "_warn", warnings.append)
+        got, path, hit = cached_plan(config, samples=SAMPLES, settings=SMALL)
+    assert path == entry
+    if hit:
+        assert warnings == []
+    else:
+        assert len(warnings) == 1 and "\n" not in warnings[0]
+        assert got.predicted == plan_file.predicted

@@ -21,6 +21,7 @@ import yaml
 from cli_helpers import run
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from json_edits import edited
 from test_webreport import EPISODES, evaluated, half_grid  # noqa: F401 (module fixtures)
 
 from matsmi.errors import ConfigError, DataError
@@ -112,31 +113,6 @@ def test_non_finite_key_names_the_first_one_in_order():
     assert non_finite_key(deep) is None
 
 
-def _places(doc, prefix=()):
-    """Every (path) in plain data: mapping keys and list indices, leaves and containers."""
-    out = [prefix] if prefix else []
-    if isinstance(doc, dict):
-        for k, v in doc.items():
-            out += _places(v, (*prefix, k))
-    elif isinstance(doc, list):
-        for i, v in enumerate(doc[:3]):  # a long curve: its first points stand for it
-            out += _places(v, (*prefix, i))
-    return out
-
-
-JSON_VALUES = st.recursive(
-    st.none()
-    | st.booleans()
-    | st.integers(min_value=-(2**70), max_value=2**70)
-    | st.floats(allow_nan=True, allow_infinity=True)
-    | st.text(max_size=8),
-    lambda inner: (
-        st.lists(inner, max_size=3) | st.dictionaries(st.text(max_size=4), inner, max_size=3)
-    ),
-    max_leaves=6,
-)
-
-
 @pytest.fixture(scope="module")
 def results_doc(evaluated) -> dict:  # noqa: F811
     return json.loads((evaluated["spiral"] / "results.json").read_text())
@@ -147,15 +123,7 @@ def results_doc(evaluated) -> dict:  # noqa: F811
 def test_read_results_json_returns_or_refuses_any_edit(results_doc, tmp_path_factory, data):
     """Any one value of a valid results.json replaced (or removed): the reader returns checked
     results or refuses with a DataError / ConfigError, never another exception."""
-    doc = json.loads(json.dumps(results_doc))
-    place = data.draw(st.sampled_from(_places(doc)))
-    parent = doc
-    for key in place[:-1]:
-        parent = parent[key]
-    if data.draw(st.booleans()) and isinstance(parent, dict):
-        del parent[place[-1]]
-    else:
-        parent[place[-1]] = data.draw(JSON_VALUES)
+    doc = edited(results_doc, data)
     path = tmp_path_factory.mktemp("edit") / "results.json"
     path.write_text(json.dumps(doc))
     try:
@@ -226,16 +194,7 @@ def test_a_grid_with_any_edit_of_a_trial_result_reads_or_refuses(half_grid, tmp_
     grid = tmp_path_factory.mktemp("grid") / "g"
     shutil.copytree(half_grid, grid, ignore=shutil.ignore_patterns("figures", "run"))
     path = _trial(grid, data.draw(st.sampled_from(["spiral-1mps", "matsmi-1mps-seed0"])))
-    doc = json.loads(path.read_text())
-    place = data.draw(st.sampled_from(_places(doc)))
-    parent = doc
-    for key in place[:-1]:
-        parent = parent[key]
-    if data.draw(st.booleans()) and isinstance(parent, dict):
-        del parent[place[-1]]
-    else:
-        parent[place[-1]] = data.draw(JSON_VALUES)
-    path.write_text(json.dumps(doc))
+    path.write_text(json.dumps(edited(json.loads(path.read_text()), data)))
     try:
         source = read_source([grid])
     except (ConfigError, DataError) as exc:
