@@ -198,3 +198,15 @@ def test_an_output_file_inside_a_whole_output_folder_is_refused(tmp_path):
     )
     check_outputs_apart(tmp_path / "D.json", "--json", tmp_path / "D", "--out")
     assert os.listdir(tmp_path) == []
+
+
+def test_a_folder_where_a_whole_output_has_a_file_is_never_swapped_away(tmp_path):
+    out = tmp_path / "out"
+    write_output(out, "old")
+    (out / "results.json").unlink()
+    (out / "results.json").mkdir()
+    (out / "results.json" / "mine.txt").write_text("mine")
+    before = snapshot(out)
+    with pytest.raises(ConfigError, match=r"holds files matsmi did not write \(results.json\)"):
+        write_output(out, "new")
+    assert snapshot(out) == before

@@ -368,8 +368,11 @@ class OutputDir:
         return doc
 
     def _foreign(self, entries: list[str], listed: Iterable[str]) -> list[str]:
+        """The entries of a folder written whole that matsmi did not write: any not listed,
+        and a listed name that is now a folder (its outputs are files only)."""
         known = {MARKER, *listed}
-        return [e for e in entries if e not in known]
+        folder = Path(self.path)
+        return [e for e in entries if e not in known or not (folder / e).is_file()]
 
     def check(self, files: Iterable[str] = (), whole: bool = False) -> OutputDir:
         """Refuse, before any work, a folder this output may not be written into (a file in
