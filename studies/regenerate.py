@@ -548,10 +548,12 @@ def update(
     manifest["studies"][name] = {
         "page": study.page,
         "about": study.about,
-        "regenerated_at": {
+        # regenerated_at where commands were rerun; recorded_at where the files were only hashed
+        ("regenerated_at" if produced else "recorded_at"): {
             "commit": commit,
             "date": datetime.now(UTC).strftime("%Y-%m-%d"),
-            "command": f"python -m studies.regenerate {name} --update",
+            "command": f"python -m studies.regenerate {name} "
+            + ("--update" if produced else "--record-as-is ... (nothing rerun)"),
         },
         "steps": steps,
     }

@@ -33,10 +33,10 @@ studies:
   mappo:
     page: docs/results/mappo.md
     about: 'MAPPO warm-started from the optimised plan: 3 seeds at 1, 2, 3 m/s, ablations, learning curves'
-    regenerated_at:
+    recorded_at:
       commit: '7234622'
       date: '2026-12-20'
-      command: python -m studies.regenerate mappo --update
+      command: python -m studies.regenerate mappo --record-as-is 'needs training' (nothing rerun)
     steps:
     - command: matsmi train --algo mappo --target-speed 1 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-warm-1-s0 --set reward=belief --set observe_step_fraction=true --train-set hidden=128
         --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-warm-1-s0 --target-speed 1
@@ -446,10 +446,10 @@ studies:
   paper-table1:
     page: docs/results/paper-table1.md
     about: 'the paper''s Table 1 in our world: MATSMI and MADDPG over 3 training seeds, and the planners'
-    regenerated_at:
+    recorded_at:
       commit: '7234622'
       date: '2026-12-20'
-      command: python -m studies.regenerate paper-table1 --update
+      command: python -m studies.regenerate paper-table1 --record-as-is 'needs training' (nothing rerun)
     steps:
     - command: matsmi reproduce --preset paper --out runs/paper --workers 2 && cp -r runs/paper/{table1.md,results.csv,grid.yaml,timings.csv,figures} docs/results/paper/
       regenerated: false
@@ -660,7 +660,7 @@ studies:
     page: docs/results/plans.md
     about: optimised open-loop search plans against the spiral, on 1 000 and 20 000 paired episodes
     regenerated_at:
-      commit: a486fb6
+      commit: 5be0509
       date: '2026-12-20'
       command: python -m studies.regenerate plans --update
     steps:
@@ -689,22 +689,22 @@ studies:
       regenerated: true
       files:
         docs/results/plans/plan-file-1mps.json:
-          sha256: dacff25296fdf07a21d6047567d914c7e02089f38424f6e8336e8d631df0ffbc
-          bytes: 6990
+          sha256: 7aa3cfed100dc8ccd54cde7af5a9805e12ac9b58e593d455632ddd2bccc8b75e
+          bytes: 6998
           in_git: false
     - command: matsmi evaluate --policy docs/results/plans/plan-2mps.json --target-speed 2 --episodes 1000 --seed 0 --json docs/results/plans/plan-file-2mps.json
       regenerated: true
       files:
         docs/results/plans/plan-file-2mps.json:
-          sha256: 584643962a10e75355472e6e7229c11b37e94883591ce7f059df7b6311b3831e
-          bytes: 6979
+          sha256: 128de88c15e1594849dde36cfac551714c13257db6772a2cf02749e39d6b66c6
+          bytes: 6987
           in_git: false
     - command: matsmi evaluate --policy docs/results/plans/plan-3mps.json --target-speed 3 --episodes 1000 --seed 0 --json docs/results/plans/plan-file-3mps.json
       regenerated: true
       files:
         docs/results/plans/plan-file-3mps.json:
-          sha256: 4359eba66585808220f20abe406c6058e2049fb1914ce6dca6bcc4c6f62a92dc
-          bytes: 6658
+          sha256: 86be25cf6e2fd84aeddfd75bc3177d7dfd790eec41415c60c17de880d25ea866
+          bytes: 6666
           in_git: false
     - command: matsmi evaluate --policy spiral --target-speed 1 --episodes 20000 --seed 0 --out docs/results/plans20k-1mps-spiral
       regenerated: true
@@ -860,7 +860,7 @@ studies:
     page: docs/results/plans.md
     about: a plan made for one drift model flown in another (synthetic tide, a real current field)
     regenerated_at:
-      commit: bc00d1d
+      commit: 5be0509
       date: '2026-12-20'
       command: python -m studies.regenerate transfer --update
     steps:
@@ -889,8 +889,8 @@ studies:
       regenerated: true
       files:
         docs/results/plans/plan-advected-1mps.json:
-          sha256: 675a6e2c04a7adea9b4d39f6582a22c746a9b12f02ea7e275f3326a525489311
-          bytes: 13460
+          sha256: f4f7efdc55ae9b5b7f2ee705c337c9d4d44a20f23e6afbbb4925e3b2b29c4d64
+          bytes: 13436
           in_git: true
     - command: matsmi evaluate --policy spiral --target-speed 1 --set drift=synthetic --episodes 1000 --seed 0 --json docs/results/plans/transfer-synthetic-spiral.json
       regenerated: true
@@ -903,15 +903,15 @@ studies:
       regenerated: true
       files:
         docs/results/plans/transfer-synthetic-plan-1mps.json:
-          sha256: 6eef549218f2fa29639b86a4de44d3e6b71056888abd4aa290f41412529c9e78
-          bytes: 6982
+          sha256: 4f16dc77a5ebb99030619046fbdfed01c7c90a6b3656317c22793c8778955e6f
+          bytes: 6990
           in_git: false
     - command: matsmi evaluate --policy docs/results/plans/plan-synthetic-1mps.json --target-speed 1 --set drift=synthetic --episodes 1000 --seed 0 --json docs/results/plans/transfer-synthetic-plan-synthetic-1mps.json
       regenerated: true
       files:
         docs/results/plans/transfer-synthetic-plan-synthetic-1mps.json:
-          sha256: 362d1344ac7d276391b7319795b0250c527409fda248eded21b8197aae925de6
-          bytes: 6974
+          sha256: a098a13a594dfe2924a1fe961ae898ba04e6127b1d8a47efe8a0d80601ac4128
+          bytes: 6982
           in_git: false
     - command: matsmi evaluate --policy spiral --target-speed 1 --set drift=field --set field_path=tests/data/maracoos_hfradar_currents_2022-02-21T1200.nc --episodes 1000 --seed 0 --json docs/results/plans/transfer-field-spiral.json
       regenerated: true
@@ -925,43 +925,43 @@ studies:
       regenerated: true
       files:
         docs/results/plans/transfer-field-plan-1mps.json:
-          sha256: afcf24a2ae31bc5fb6ba3dfc5cb7680a86a85bab2023170785610e3a2e5aec21
-          bytes: 6967
+          sha256: 17796cdd1c84ca2d134bbfdf789d8853212f0b0c88464aa30741c100472a0b80
+          bytes: 6975
           in_git: false
     - command: matsmi evaluate --policy docs/results/plans/plan-field-1mps.json --target-speed 1 --set drift=field --set field_path=tests/data/maracoos_hfradar_currents_2022-02-21T1200.nc --episodes 1000
         --seed 0 --json docs/results/plans/transfer-field-plan-field-1mps.json
       regenerated: true
       files:
         docs/results/plans/transfer-field-plan-field-1mps.json:
-          sha256: 6a74f69bc8beb9d0e3f1fd2af3d05757e170c080b4b824271bee3f69ec41387a
-          bytes: 7000
+          sha256: 6733aff3dfd0a347d8a752b13322666b92b967e85744fd5f1e07076c4ccd8d58
+          bytes: 7008
           in_git: false
     - command: matsmi evaluate --policy spiral --target-speed 1 --tracks docs/results/plans/advected-maracoos.csv --episodes 1000 --seed 0 --json docs/results/plans/transfer-advected-spiral.json
       regenerated: true
       files:
         docs/results/plans/transfer-advected-spiral.json:
-          sha256: 54eb5148e2a6109eda7fa3420ceac49dffd193ceada839aa17655243a0e21c03
-          bytes: 6862
+          sha256: 6bf260cb83d37b3cf651af52c3f671994448c7f9af877de83f68810c501859f8
+          bytes: 6838
           in_git: false
     - command: matsmi evaluate --policy docs/results/plans/plan-1mps.json --target-speed 1 --tracks docs/results/plans/advected-maracoos.csv --episodes 1000 --seed 0 --json docs/results/plans/transfer-advected-plan-1mps.json
       regenerated: true
       files:
         docs/results/plans/transfer-advected-plan-1mps.json:
-          sha256: 79a0ceae026c82bf6558c73e0b5ea6b6a48c20f889a8af058114f7274df4b5a2
-          bytes: 6813
+          sha256: 3290b64a15075949ca13cd011eafd843eb20d26d876cfd92546c28b163c9b122
+          bytes: 6797
           in_git: false
     - command: matsmi evaluate --policy docs/results/plans/plan-advected-1mps.json --target-speed 1 --tracks docs/results/plans/advected-maracoos.csv --episodes 1000 --seed 0 --json docs/results/plans/transfer-advected-plan-advected-1mps.json
       regenerated: true
       files:
         docs/results/plans/transfer-advected-plan-advected-1mps.json:
-          sha256: c5e92177a5f83c0afe6ae8d5af5f94cc2b68d00706cb64d497750a422a933126
-          bytes: 7061
+          sha256: b0709db0dde985d09ea317bc3c637ed3facabda741cce9aefb0649a32696f687
+          bytes: 7045
           in_git: false
   varying:
     page: docs/results/varying.md
     about: 'a world whose speed class and AUV starts vary per episode: one plan, a plan per class, MAPPO'
     regenerated_at:
-      commit: bc00d1d
+      commit: 5be0509
       date: '2026-12-20'
       command: python -m studies.regenerate varying --update
     steps:
@@ -1080,8 +1080,8 @@ studies:
           bytes: 536337
           in_git: false
         docs/results/varying/e10k-plan-2mps/results.json:
-          sha256: 2ef565a30bb8a7bec62f4046b69d8cddded9853628614a8aeba3f7f4e1489ba5
-          bytes: 9258
+          sha256: 6efeb90eb6117a397fddffb7755f1aa71f813cf36bcb5b36e3620729a0c673d3
+          bytes: 9266
           in_git: false
         docs/results/varying/e10k-plan-2mps/table.md:
           sha256: cf3cf452b8d719662edfb622df02eec09e57c3ae74230f68b6dad35f8b01b4ae
@@ -1160,78 +1160,78 @@ studies:
       regenerated: true
       files:
         docs/results/varying/cross/cross-1-1.json:
-          sha256: 08814135f15186180d78747cf83cc02c983fb09d326ca2bcecb26a111baa6e57
-          bytes: 6992
+          sha256: 2690dc644b9a1af8b15e257ecf0af250aca5aeedc0d73c5c8a2f59141f4c74b0
+          bytes: 7000
           in_git: false
     - command: matsmi evaluate --policy docs/results/plans/plan-2mps.json --target-speed 1 --episodes 1000 --seed 0 --json docs/results/varying/cross/cross-1-2.json
       regenerated: true
       files:
         docs/results/varying/cross/cross-1-2.json:
-          sha256: de5b0229994977e126eb2c57554631067196131da8fa975f3f60523c65deb0f6
-          bytes: 6801
+          sha256: a86667a8c033a1085c22e5979dc297a6708735d1bdb3c853bbd8eac8378c7b45
+          bytes: 6809
           in_git: false
     - command: matsmi evaluate --policy docs/results/plans/plan-3mps.json --target-speed 1 --episodes 1000 --seed 0 --json docs/results/varying/cross/cross-1-3.json
       regenerated: true
       files:
         docs/results/varying/cross/cross-1-3.json:
-          sha256: 97bd0c521abe7621ad13382d4ca110c49db63f6d4c0e1a11f7ba1ddbe6936033
-          bytes: 6782
+          sha256: 501d953791c3b473c34c571af9dcb8eda6794bc08159af6cb7424ddec7354491
+          bytes: 6790
           in_git: false
     - command: matsmi evaluate --policy docs/results/plans/plan-1mps.json --target-speed 2 --episodes 1000 --seed 0 --json docs/results/varying/cross/cross-2-1.json
       regenerated: true
       files:
         docs/results/varying/cross/cross-2-1.json:
-          sha256: 682db8ad35de8ca7ca4e912e231f8a7ab69f0f63aec817a59b039f395825642b
-          bytes: 6980
+          sha256: f4b65ce15fd5dab6c42bbea872ca67f12df3bb14d11f396e04353c1c5433d5a6
+          bytes: 6988
           in_git: false
     - command: matsmi evaluate --policy docs/results/plans/plan-2mps.json --target-speed 2 --episodes 1000 --seed 0 --json docs/results/varying/cross/cross-2-2.json
       regenerated: true
       files:
         docs/results/varying/cross/cross-2-2.json:
-          sha256: 935e8f62c9e74fcb9deada688fdcceeeb9bd490d908828e0a0b6961d0a0e173f
-          bytes: 6981
+          sha256: 6d8c4ff72b8581c7a9a1b17fd82503f8a2c459d8338f0a874b9320ee466eb211
+          bytes: 6989
           in_git: false
     - command: matsmi evaluate --policy docs/results/plans/plan-3mps.json --target-speed 2 --episodes 1000 --seed 0 --json docs/results/varying/cross/cross-2-3.json
       regenerated: true
       files:
         docs/results/varying/cross/cross-2-3.json:
-          sha256: c79b51d20194fe5cf50eacd75c10be0cd60948181612206826b4c81da7092205
-          bytes: 6953
+          sha256: bb3c62f94345f4d6947c620ddbfacd914a850aceff5789569f5d8149ec7d8260
+          bytes: 6961
           in_git: false
     - command: matsmi evaluate --policy docs/results/plans/plan-1mps.json --target-speed 3 --episodes 1000 --seed 0 --json docs/results/varying/cross/cross-3-1.json
       regenerated: true
       files:
         docs/results/varying/cross/cross-3-1.json:
-          sha256: ed20b21dedbce0fcc65e075948ce10bf40f41d7abca308e7305634d1d7de6635
-          bytes: 6964
+          sha256: 570b2db603a920ac6b5537aeadcf533bf32b3d52c9c33156c3fdf494193a5dfd
+          bytes: 6972
           in_git: false
     - command: matsmi evaluate --policy docs/results/plans/plan-2mps.json --target-speed 3 --episodes 1000 --seed 0 --json docs/results/varying/cross/cross-3-2.json
       regenerated: true
       files:
         docs/results/varying/cross/cross-3-2.json:
-          sha256: 3b893ce24f303877dc9b24c3de1ff6b940b428d1acdac1f0e0b9c8d017125730
-          bytes: 6968
+          sha256: 7a79b7ae18e69781a2401165d9aef5c9afb2322fe74b1bfcf4c1ecc50dc9e4e3
+          bytes: 6976
           in_git: false
     - command: matsmi evaluate --policy docs/results/plans/plan-3mps.json --target-speed 3 --episodes 1000 --seed 0 --json docs/results/varying/cross/cross-3-3.json
       regenerated: true
       files:
         docs/results/varying/cross/cross-3-3.json:
-          sha256: 39354b04665bf4b9558c4b8965d59816f8970cfd054e1c31681f8cb3e0480668
-          bytes: 6660
+          sha256: 0e85adf3009c987d5ab217900d236fc5e9fe4e82824ff77554b542a9be799703
+          bytes: 6668
           in_git: false
     - command: matsmi evaluate --policy docs/results/plans/plan-1mps.json --target-speed 3 --episodes 10000 --seed 0 --json docs/results/varying/cross/e10k-at-3-plan-1.json
       regenerated: true
       files:
         docs/results/varying/cross/e10k-at-3-plan-1.json:
-          sha256: 18c282113888cb46e5ad34fb9fe68a0b83f465b21ac211a2df42201ac9aad974
-          bytes: 7391
+          sha256: 448ff9d4b716e0feb19ce85b2b77c17d4430a2523e6dfbde208bd97cfe651c8c
+          bytes: 7399
           in_git: false
     - command: matsmi evaluate --policy docs/results/plans/plan-3mps.json --target-speed 3 --episodes 10000 --seed 0 --json docs/results/varying/cross/e10k-at-3-plan-3.json
       regenerated: true
       files:
         docs/results/varying/cross/e10k-at-3-plan-3.json:
-          sha256: 4def8d7eba0ae8c627004a3d26837f9b77898d1aa90aacba6ce0dc05ebec56e5
-          bytes: 7399
+          sha256: 911a834c9b14422be92f544023c4b7dc81b40105fc333c15a6e05a6685e48049
+          bytes: 7407
           in_git: false
     - command: matsmi train --algo mappo --scenario varying --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-varying-s0 --set reward=belief --set observe_step_fraction=true --train-set hidden=128
         --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-varying-s0 --scenario varying
