@@ -1,9 +1,14 @@
-"""Policies trained with BenchMARL: the MLP adapter (always), the task and a short training run
-(only where the ``benchmarl`` extra is installed)."""
+"""Policies trained with BenchMARL: the MLP adapter, the task and a short training run. The
+training code and the actor export (``mlp_state``) live in ``examples/benchmarl_train.py``, which
+needs the ``benchmarl`` extra; the tests that use them are skipped without it."""
 
 from __future__ import annotations
 
+import functools
+import importlib.util
 import json
+import sys
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -13,13 +18,29 @@ import torch
 import matsmi
 from matsmi.config import load_scenario
 from matsmi.errors import ConfigError, DataError
-from matsmi.policies.mlp import MLPPolicy, is_mlp_state, load_mlp_policy, mlp_state
+from matsmi.policies.mlp import MLPPolicy, is_mlp_state, load_mlp_policy
 from matsmi.policies.rollout import run_episodes
 
 if TYPE_CHECKING:  # torchrl is imported where a test runs: collecting costs seconds less
     from torchrl.modules import MultiAgentMLP
 
 N, OBS_DIM = 4, 8
+EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "benchmarl_train.py"
+
+
+@functools.cache
+def example():
+    """examples/benchmarl_train.py as a module (skips the test where BenchMARL is missing)."""
+    pytest.importorskip("benchmarl")
+    spec = importlib.util.spec_from_file_location("benchmarl_train", EXAMPLE)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # BenchMARL pickles the algorithm config, a class of it
+    spec.loader.exec_module(module)
+    return module
+
+
+def mlp_state(net, distribution: str) -> dict:
+    return example().mlp_state(net, distribution)
 
 
 def _net(share_params: bool, outputs: int, seed: int = 0) -> MultiAgentMLP:
@@ -130,21 +151,19 @@ def test_unknown_distribution_cannot_be_exported():
     ("algorithm", "target_actor"), [("mappo", False), ("maddpg", False), ("maddpg", True)]
 )
 def test_benchmarl_trains_exports_and_evaluates(tmp_path, monkeypatch, algorithm, target_actor):
-    pytest.importorskip("benchmarl")
     from tensordict import TensorDict
     from torchrl.envs.utils import ExplorationType, set_exploration_type
 
-    from matsmi.envs import benchmarl_task
-
+    trainer = example()
     trained = {}
-    original = benchmarl_task.export_actor
+    original = trainer.export_actor
 
-    def keep(experiment, group=benchmarl_task.GROUP):
+    def keep(experiment, group=trainer.GROUP):
         trained["experiment"] = experiment
         return original(experiment, group)
 
-    monkeypatch.setattr(benchmarl_task, "export_actor", keep)
-    path = benchmarl_task.train(
+    monkeypatch.setattr(trainer, "export_actor", keep)
+    path = trainer.train(
         algorithm,
         1.0,
         frames=256,
@@ -178,7 +197,9 @@ def state_source(path):
 
 def test_benchmarl_task_specs_and_bad_input(tmp_path):
     pytest.importorskip("benchmarl")
-    from matsmi.envs.benchmarl_task import MatsmiTask, matsmi_task, train
+    from matsmi.envs.benchmarl_task import MatsmiTask, matsmi_task
+
+    train = example().train
 
     task = matsmi_task("tiny", reward_scale=0.1, target_speed=2.0)
     assert task.config == {
@@ -201,8 +222,7 @@ def test_benchmarl_task_specs_and_bad_input(tmp_path):
         train("qmix", 1.0, 100, tmp_path)
     with pytest.raises(ConfigError, match="frames=0 is not allowed: must be an integer >= 1"):
         train("mappo", 1.0, 0, tmp_path)
-    from matsmi.envs.benchmarl_task import _algorithm_config
-
+    _algorithm_config = example()._algorithm_config
     assert _algorithm_config("maddpg", {"share_param_critic": False}).share_param_critic is False
     with pytest.raises(
         ConfigError, match=r"maddpg has no setting 'nope'; its settings: .*delay_value"
@@ -233,14 +253,7 @@ def test_an_actor_without_one_activation_cannot_be_exported():
 
 
 def test_example_script_reports_bad_input_in_one_line(capsys):
-    pytest.importorskip("benchmarl")
-    import importlib.util
-    from pathlib import Path
-
-    path = Path(__file__).resolve().parents[1] / "examples" / "benchmarl_train.py"
-    spec = importlib.util.spec_from_file_location("benchmarl_train", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    module = example()
     argv = ["--algorithm", "mappo", "--target-speed", "1", "--frames", "0", "--scenario", "tiny"]
     assert module.main(argv) == 2
     assert capsys.readouterr().err == "error: frames=0 is not allowed: must be an integer >= 1\n"

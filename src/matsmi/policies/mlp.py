@@ -15,6 +15,7 @@ tensors, numbers, strings, lists and dicts:
 
 The action is deterministic (evaluation, docs/design.md: the paired harness scores
 noise-free policies) and all agents are evaluated in one batched product per layer.
+``examples/benchmarl_train.py`` (``mlp_state``) writes one from a TorchRL ``MultiAgentMLP``.
 """
 
 from __future__ import annotations
@@ -77,53 +78,6 @@ class MLPPolicy:
         pre = x[..., :ACTION_DIM]  # the loc comes first in loc_scale outputs
         action = torch.tanh(pre) if self.squash == "tanh" else pre.clamp(-1.0, 1.0)
         return action.numpy()  # [B, N, 2]
-
-
-# TorchRL's action distributions: whether the network outputs a Gaussian's loc and scale, and
-# what its deterministic action is (TanhNormal / TanhDelta on [-1, 1]: tanh of the loc).
-DISTRIBUTIONS = {
-    "TanhNormal": ("loc_scale", "tanh"),
-    "IndependentNormal": ("loc_scale", "clamp"),
-    "TanhDelta": ("action", "tanh"),
-    "Delta": ("action", "clamp"),
-}
-_ACTIVATION_CLASSES = {"Tanh": "tanh", "ReLU": "relu", "ELU": "elu", "SiLU": "silu"}
-
-
-def mlp_state(net, distribution: str) -> dict[str, Any]:
-    """A ``matsmi-mlp/1`` state (without ``config``) of a TorchRL ``MultiAgentMLP`` actor
-    network whose outputs feed the TorchRL distribution named ``distribution``.
-
-    ``MultiAgentMLP`` keeps its linear layers' parameters in ``net.params``, keyed by the
-    layer's index in its ``nn.Sequential`` and stacked over agents unless ``share_params``."""
-    if distribution not in DISTRIBUTIONS:
-        raise DataError(
-            f"actor distribution {distribution!r} cannot be exported; known: {', '.join(DISTRIBUTIONS)}"
-        )
-    activations = {
-        _ACTIVATION_CLASSES[type(m).__name__]
-        for m in net.modules()
-        if type(m).__name__ in _ACTIVATION_CLASSES
-    }
-    if len(activations) != 1:
-        raise DataError(f"the actor needs one activation of {', '.join(_ACTIVATION_CLASSES)}")
-    params = net.params
-    layers = [
-        {
-            "weight": params[key, "weight"].detach().clone().contiguous(),
-            "bias": params[key, "bias"].detach().clone().contiguous(),
-        }
-        for key in sorted(params.keys(), key=int)
-    ]
-    output, squash = DISTRIBUTIONS[distribution]
-    return {
-        "format": FORMAT,
-        "layers": layers,
-        "activation": activations.pop(),
-        "share_params": bool(net.share_params),
-        "output": output,
-        "squash": squash,
-    }
 
 
 def _fail(name: str, problem: str) -> DataError:
