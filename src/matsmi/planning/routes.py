@@ -7,10 +7,11 @@ waypoint, arriving exactly at its step, and holds at the last one. A leg faster 
 
 The plan is open-loop: it is flown as a fixed sequence of commanded velocities, one per step,
 whatever the observations say. In this world the AUVs move exactly as commanded (position noise
-is on the observed coordinates only, docs/design.md, "The world"), so the true positions are the planned ones to
-the last bit: :func:`fly` steps them with the world's own arithmetic (matsmi.sim.world, step 2:
-the action scaled back to length 1, the move, the clip to D), and the plan's predicted POD on a
-sample is then exactly what the world reports on those episodes. A closed-loop follower of the
+is on the observed coordinates only, docs/design.md, "The world"), so the true positions are
+the planned ones to the last bit: :func:`fly_step` steps them with the world's own function
+(:func:`matsmi.sim.kinematics.move`: the action scaled back to length 1, the move, the clip
+to D), and the plan's predicted POD on a sample is then exactly what the world reports on
+those episodes. A closed-loop follower of the
 same routes reads the noisy fixes and strays from them by the noise (docs/design.md, "Optimal
 search plans"). Moves are cancelled when two AUVs would end closer than ``min_separation_m``:
 :meth:`SearchPlan.check` refuses plans that would need that.
@@ -25,6 +26,7 @@ import numpy as np
 
 from matsmi.config import ScenarioConfig
 from matsmi.errors import ConfigError, DataError
+from matsmi.sim import kinematics
 
 SPEED_TOLERANCE = 1e-9
 """Relative slack on a leg's speed (rounding of waypoints written as decimals)."""
@@ -137,13 +139,9 @@ class SearchPlan:
 
 
 def fly_step(pos_m: np.ndarray, actions: np.ndarray, max_move_m: float, area_m: float):
-    """One step of commanded moves [B, N, 2] from ``pos_m`` [B, N, 2], as the world does it."""
-    from matsmi.sim.world import tame_actions
-
-    actions = tame_actions(actions)
-    norm = np.sqrt(np.einsum("bnk,bnk->bn", actions, actions))  # [B, N]
-    move = actions * (max_move_m / np.maximum(norm, 1.0))[..., None]
-    return np.minimum(np.maximum(pos_m + move, 0.0), area_m)
+    """One step of commanded moves [B, N, 2] from ``pos_m`` [B, N, 2]: the world's own move
+    (:func:`matsmi.sim.kinematics.move`; a plan never needs a move cancelled)."""
+    return kinematics.move(pos_m, kinematics.tame_actions(actions), max_move_m, area_m)[0]
 
 
 def plan_from_positions(

@@ -7,7 +7,7 @@ environment at once:
 1. the target drifts (see :mod:`matsmi.sim.drift`);
 2. each AUV's commanded velocity ``action * max_speed_mps`` (an action longer than 1 is scaled
    back to length 1) moves it for ``step_s``; a move leaving D is clipped to the boundary and
-   flagged as a wall bump; moves that would bring two AUVs closer than ``min_separation_m`` are
+   flagged as a wall bump (see :mod:`matsmi.sim.kinematics`); moves that would bring two AUVs closer than ``min_separation_m`` are
    cancelled for both (repeated until no conflict is left; positions before the step are always
    valid, so this ends within N rounds);
 3. the sonar tests the true positions (see :mod:`matsmi.sim.sonar`);
@@ -45,6 +45,7 @@ from matsmi.sim import rng, sonar
 from matsmi.sim.drift import make_drift
 from matsmi.sim.exploration import ExplorationMap
 from matsmi.sim.futures import target_starts
+from matsmi.sim.kinematics import move, tame_actions
 from matsmi.sim.observations import NUM_FEATURES, ObservationBuilder
 from matsmi.sim.rewards import BeliefMass, RewardTerms, reward_table
 from matsmi.sim.statedict import array_like, load_arrays, save_arrays
@@ -58,30 +59,6 @@ def speed_class_scenarios(config: ScenarioConfig) -> list[ScenarioConfig]:
     if choices is None:
         return [config]
     return [config.replace(target_speed_choices=None, target_speed=c) for c in choices]
-
-
-LARGE_ACTION = 1e150
-"""Action components beyond this would overflow when squared (1e150**2 = 1e300 is near the
-float64 limit): :func:`tame_actions` shortens such rows first."""
-
-
-def tame_actions(actions: np.ndarray) -> np.ndarray:
-    """``actions`` [B, N, 2] with every row holding a component beyond LARGE_ACTION divided by
-    its largest component: the same direction, length still past 1 (so still scaled back to
-    length 1), and a square that no longer overflows. Ordinary actions are returned as they
-    are, bit for bit."""
-    peak = np.abs(actions).max(axis=-1, keepdims=True)  # [B, N, 1]
-    if not np.count_nonzero(peak > LARGE_ACTION):
-        return actions
-    return np.where(peak > LARGE_ACTION, actions / np.maximum(peak, 1.0), actions)
-
-
-def scaled_moves(actions: np.ndarray, max_move_m: float) -> np.ndarray:
-    """Moves [B, N, 2] of tamed actions: ``action * max_move_m``, an action longer than 1 scaled
-    back to length 1 (docs/design.md, "The world")."""
-    square = actions * actions
-    norm = np.sqrt(square[..., 0] + square[..., 1])  # [B, N]
-    return actions * (max_move_m / np.maximum(norm, 1.0))[..., None]
 
 
 class World:
@@ -320,13 +297,10 @@ class World:
         old_target = self.target_m
         self.target_m = self.drift.step(t_next, old_target, self.episode_id)  # [B, 2]
 
-        move = scaled_moves(actions, self._max_move_m)  # [B, N, 2]
+        carried_m = None
         if e.auv_in_current:
-            move = move + self._current_at_auvs(old_target, t_next) * e.step_s
-        proposed = self.pos_m + move
-        clipped = np.minimum(np.maximum(proposed, 0.0), self.area_m)
-        bumped = clipped != proposed  # [B, N, 2]
-        wall_bump = bumped[..., 0] | bumped[..., 1]  # [B, N]
+            carried_m = self._current_at_auvs(old_target, t_next) * e.step_s  # [B, N, 2]
+        clipped, wall_bump = move(self.pos_m, actions, self._max_move_m, self.area_m, carried_m)
         self.pos_m, cancelled = self._cancel_collisions(clipped)
         self.t = t_next
 

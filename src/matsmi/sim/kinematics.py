@@ -1,0 +1,58 @@
+"""How the AUVs move: the one implementation of a step's move, shared by the world and the
+planners that predict it (docs/design.md, "The world", step 2).
+
+An AUV's commanded velocity is ``action * max_speed_mps``; an action longer than 1 is scaled
+back to length 1, and the move lasts one step (``max_move_m = max_speed_mps * step_s``). A
+current carrying the AUVs (``auv_in_current``) adds its displacement. A move leaving
+D = [0, area_m]^2 is clipped to the boundary and flagged as a wall bump. Everything is batched
+over leading ``[B, N]`` axes. :class:`matsmi.sim.world.World` steps with :func:`move`, and
+:func:`matsmi.planning.routes.fly_step` flies a plan with it, so a plan's predicted positions
+are the world's to the last bit. Cancelling moves that bring two AUVs too close stays in the
+world: plans that would need it are refused (:meth:`matsmi.planning.routes.SearchPlan.check`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+LARGE_ACTION = 1e150
+"""Action components beyond this would overflow when squared (1e150**2 = 1e300 is near the
+float64 limit): :func:`tame_actions` shortens such rows first."""
+
+
+def tame_actions(actions: np.ndarray) -> np.ndarray:
+    """``actions`` [B, N, 2] with every row holding a component beyond LARGE_ACTION divided by
+    its largest component: the same direction, length still past 1 (so still scaled back to
+    length 1), and a square that no longer overflows. Ordinary actions are returned as they
+    are, bit for bit."""
+    peak = np.abs(actions).max(axis=-1, keepdims=True)  # [B, N, 1]
+    if not np.count_nonzero(peak > LARGE_ACTION):
+        return actions
+    return np.where(peak > LARGE_ACTION, actions / np.maximum(peak, 1.0), actions)
+
+
+def scaled_moves(actions: np.ndarray, max_move_m: float) -> np.ndarray:
+    """Moves [B, N, 2] of tamed actions: ``action * max_move_m``, an action longer than 1 scaled
+    back to length 1."""
+    square = actions * actions
+    norm = np.sqrt(square[..., 0] + square[..., 1])  # [B, N]
+    return actions * (max_move_m / np.maximum(norm, 1.0))[..., None]
+
+
+def move(
+    pos_m: np.ndarray,
+    actions: np.ndarray,
+    max_move_m: float,
+    area_m: float,
+    carried_m: np.ndarray | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """One step from ``pos_m`` [B, N, 2] under tamed ``actions`` [B, N, 2] (:func:`tame_actions`),
+    plus ``carried_m`` [B, N, 2], the displacement by a current (None: none). Returns the
+    positions clipped to D [B, N, 2] and the wall bumps [B, N] bool (a move clipped)."""
+    step_m = scaled_moves(actions, max_move_m)
+    if carried_m is not None:
+        step_m = step_m + carried_m
+    proposed = pos_m + step_m
+    clipped = np.minimum(np.maximum(proposed, 0.0), area_m)
+    bumped = clipped != proposed  # [B, N, 2]
+    return clipped, bumped[..., 0] | bumped[..., 1]
