@@ -19,7 +19,7 @@ from pathlib import Path
 import torch
 from torch import nn
 
-from matsmi.bench import append_markdown_section, machine
+from matsmi.bench import machine, write_markdown_section
 from matsmi.config import TrainConfig
 from matsmi.rl.maddpg import MADDPG
 
@@ -102,7 +102,12 @@ def main() -> None:
     parser.add_argument(
         "--threads", type=int, default=None, help="torch threads (default: torch's)"
     )
-    parser.add_argument("--markdown", type=Path, default=None, help="append a dated section")
+    parser.add_argument(
+        "--markdown",
+        type=Path,
+        default=None,
+        help="write a dated section, replacing the one of the same title",
+    )
     args = parser.parse_args()
     if args.threads:
         torch.set_num_threads(args.threads)
@@ -127,7 +132,7 @@ def main() -> None:
     print("\n".join(lines))
     if args.markdown:
         threads = f" --threads {args.threads}" if args.threads else ""
-        append_markdown_section(
+        write_markdown_section(
             args.markdown,
             "Learner updates",
             f"python benchmarks/bench_learner.py{threads} --batch {b} --agents {n} "

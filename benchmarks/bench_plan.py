@@ -20,8 +20,9 @@ import time
 from pathlib import Path
 
 import numpy as np
+from _common import Counted
 
-from matsmi.bench import Counted, append_markdown_section, machine
+from matsmi.bench import machine, write_markdown_section
 from matsmi.config import load_scenario
 from matsmi.planning.cache import DEFAULT_SAMPLES, draw_sample, plan_scenario
 from matsmi.planning.objective import evaluate_plan, prepare_sample
@@ -70,7 +71,7 @@ def timing(scenario: str, speed: float, markdown: Path | None) -> None:
             f"| spiral, ms per batch step of {episodes} envs | {1000 * spiral_s:.2f} | - |",
             f"| plan / spiral, per step | {plan_s / spiral_s:.2f} | <= 1 |",
         ]
-        append_markdown_section(
+        write_markdown_section(
             markdown,
             "Planning and flying a search plan",
             f"python benchmarks/bench_plan.py --scenario {scenario} --target-speed {speed:g} "
@@ -128,7 +129,7 @@ def quality(scenario: str, speed: float, markdown: Path | None) -> None:
                 f"{100 * assr:.1f} | {100 * (pod - assr):+.1f} | "
                 f"{100 * (assr - spiral_assr):+.1f} | {wall:.0f} |"
             )
-        append_markdown_section(
+        write_markdown_section(
             markdown,
             f"Plan quality against sample size and budget, {speed:g} m/s",
             f"python benchmarks/bench_plan.py --quality --scenario {scenario} --target-speed {speed:g} "
@@ -145,7 +146,12 @@ def main() -> None:
     parser.add_argument("--scenario", default="paper", help="scenario preset or YAML file")
     parser.add_argument("--target-speed", type=float, default=1.0)
     parser.add_argument("--quality", action="store_true", help="the sample/budget table")
-    parser.add_argument("--markdown", type=Path, default=None, help="append a dated section")
+    parser.add_argument(
+        "--markdown",
+        type=Path,
+        default=None,
+        help="write a dated section, replacing the one of the same title",
+    )
     args = parser.parse_args()
     if args.quality:
         quality(args.scenario, args.target_speed, args.markdown)

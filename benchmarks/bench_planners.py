@@ -19,8 +19,9 @@ import time
 from pathlib import Path
 
 import numpy as np
+from _common import Counted
 
-from matsmi.bench import Counted, append_markdown_section, machine
+from matsmi.bench import machine, write_markdown_section
 from matsmi.config import load_scenario
 from matsmi.policies.registry import make_policy, planner_names
 from matsmi.policies.rollout import run_episodes
@@ -62,7 +63,12 @@ def main() -> None:
     parser.add_argument("--scenario", default="paper")
     parser.add_argument("--episodes", type=int, default=1000)
     parser.add_argument("--target-speed", type=float, default=1.0)
-    parser.add_argument("--markdown", type=Path, default=None, help="append a dated section")
+    parser.add_argument(
+        "--markdown",
+        type=Path,
+        default=None,
+        help="write a dated section, replacing the one of the same title",
+    )
     args = parser.parse_args()
     config = load_scenario(args.scenario, target_speed=args.target_speed)
     seconds, reference, _ = timed(config, None, args.episodes)
@@ -82,7 +88,7 @@ def main() -> None:
             table.append(
                 f"| {name} | {seconds:.2f} | {1000 * per_step:.2f} | {per_step / reference:.2f} | {shown} |"
             )
-        append_markdown_section(
+        write_markdown_section(
             args.markdown,
             "Planner evaluation time",
             f"python benchmarks/bench_planners.py --scenario {args.scenario} --episodes "

@@ -34,7 +34,7 @@ import numpy as np
 import torch
 from torch.utils.flop_counter import FlopCounterMode
 
-from matsmi.bench import append_markdown_section, machine
+from matsmi.bench import machine, write_markdown_section
 from matsmi.config import load_scenario, make_train_config
 from matsmi.rl.train import Trainer
 from matsmi.sim.world import World
@@ -139,7 +139,7 @@ def ceiling_main(args, scenario, ppo: dict, recipe) -> None:
         )
     print("\n".join(table))
     if args.markdown:
-        append_markdown_section(
+        write_markdown_section(
             args.markdown,
             "Training throughput against its compute ceiling",
             f"python benchmarks/bench_ppo.py --ceiling --rollouts {args.rollouts} "
@@ -163,7 +163,12 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=1)
     parser.add_argument("--threads", type=int, default=1, help="torch threads (training: 1)")
     parser.add_argument("--device", default="cpu", help="PPO device: cpu or cuda")
-    parser.add_argument("--markdown", type=Path, default=None, help="append a dated section")
+    parser.add_argument(
+        "--markdown",
+        type=Path,
+        default=None,
+        help="write a dated section, replacing the one of the same title",
+    )
     parser.add_argument(
         "--ceiling", action="store_true", help="FLOPs per env-step and the compute ceiling"
     )
@@ -227,7 +232,7 @@ def main() -> None:
     print("\n".join(table))
     if args.markdown:
         device = f" --device {args.device}" if args.device != "cpu" else ""
-        append_markdown_section(
+        write_markdown_section(
             args.markdown,
             "Training throughput, MAPPO / IPPO against MADDPG",
             f"python benchmarks/bench_ppo.py --rollouts {args.rollouts} --repeats {args.repeats} "

@@ -18,7 +18,7 @@ import torch
 import torchrl
 
 from matsmi import __version__
-from matsmi.bench import append_markdown_section, machine, torchrl_env_rate, world_rate
+from matsmi.bench import machine, torchrl_env_rate, world_rate, write_markdown_section
 
 CASES = (("coords", {}), ("matsmi obs, 20x20 map", {"observation": "matsmi"}))
 
@@ -40,7 +40,12 @@ if __name__ == "__main__":
     parser.add_argument("--num-envs", type=int, default=1024)
     parser.add_argument("--steps", type=int, default=300, help="batch steps per repeat")
     parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--markdown", type=Path, default=None, help="append a dated section")
+    parser.add_argument(
+        "--markdown",
+        type=Path,
+        default=None,
+        help="write a dated section, replacing the one of the same title",
+    )
     args = parser.parse_args()
     torch.set_num_threads(1)  # as training runs it; the env's tensors are too small to split
     rows = measure(args.num_envs, args.steps, args.repeats)
@@ -55,7 +60,7 @@ if __name__ == "__main__":
     if args.markdown is not None:
         command = f"python benchmarks/bench_torchrl.py --num-envs {args.num_envs} --steps "
         command += f"{args.steps} --repeats {args.repeats} --markdown {args.markdown}"
-        append_markdown_section(
+        write_markdown_section(
             args.markdown,
             "TorchRL env throughput",
             command,

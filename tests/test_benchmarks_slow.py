@@ -1,4 +1,5 @@
-"""Every script in benchmarks/ runs to its table on small settings (slow: ./scripts/test-slow).
+"""Every script in benchmarks/, and ``matsmi bench``, runs to its table on small settings (slow:
+./scripts/test-slow).
 
 The scripts are what docs/benchmarks.md is measured with; nothing else runs them, so a change
 elsewhere could break one unseen (``bench_planners.py`` once stopped at a planner that refuses
@@ -34,17 +35,21 @@ RUNS = {
     ),
     "bench_ppo.py": (["--rollouts", "1", "--repeats", "1"], ["| MAPPO |", "| MADDPG loop"]),
     "bench_ppo.py --ceiling": (["--ceiling", "--rollouts", "1"], ["| MAPPO |", "| MAPPO, the"]),
-    "bench_world.py": (["--quick"], ["batched world, coords, 1024 envs"]),
 }
+COMMANDS = {  # how each run in RUNS is started, by its name before " --"
+    name.split()[0]: [sys.executable, str(BENCHMARKS / name.split()[0])] for name in RUNS
+}
+COMMANDS["matsmi bench"] = [sys.executable, "-m", "matsmi", "bench"]
+RUNS["matsmi bench"] = (["--quick"], ["batched world, coords, 1024 envs"])
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("script", sorted(RUNS))
 def test_the_benchmark_script_writes_its_table(script, tmp_path):
-    args, rows = RUNS[script]  # a key is the script's name, then what its run is for
+    args, rows = RUNS[script]
     markdown = tmp_path / "benchmarks.md"
     proc = subprocess.run(
-        [sys.executable, str(BENCHMARKS / script.split()[0]), *args, "--markdown", str(markdown)],
+        [*COMMANDS[script.split(" --")[0]], *args, "--markdown", str(markdown)],
         capture_output=True,
         text=True,
         timeout=900,

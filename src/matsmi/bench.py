@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import os
 import platform
+import re
 import time
 from collections.abc import Callable
 from datetime import UTC, datetime
@@ -21,20 +22,6 @@ import numpy as np
 
 from matsmi import __version__, make_env, make_world
 from matsmi.files import atomic_write_text
-
-
-class Counted:
-    """A policy that counts the batch steps it acts in (the planner benchmarks' denominator)."""
-
-    def __init__(self, policy) -> None:
-        self.policy, self.calls = policy, 0
-
-    def reset(self, mask: np.ndarray) -> None:
-        self.policy.reset(mask)
-
-    def act(self, observations: np.ndarray) -> np.ndarray:
-        self.calls += 1
-        return self.policy.act(observations)
 
 
 def _best_rate(run: Callable[[], int], repeats: int) -> float:
@@ -195,25 +182,46 @@ def run_benchmarks(
     if json_path is not None:
         atomic_write_text(json_path, json.dumps(figures, indent=2))
     if markdown_path is not None:
-        _append_markdown(markdown_path, figures, rows, reference, quick)
+        _write_markdown(markdown_path, figures, rows, reference, quick)
     return figures
 
 
-def append_markdown_section(
+def write_markdown_section(
     path: Path, title: str, command: str, about: str, table: list[str], after: list[str]
 ) -> None:
-    """Append a dated benchmark section to ``path``: a title with today's date, the command,
-    a line about the machine and the run, a table and closing lines."""
+    """Write a dated benchmark section into ``path``: a heading ``### {title}, {today}``, the
+    command, a line about the machine and the run, a table and closing lines.
+
+    The section replaces the one of the same title (from its heading to the next heading of
+    level 3 or above), so the file keeps one current table per figure and earlier runs live in
+    git history; a new title is appended at the end."""
     date = datetime.now(UTC).strftime("%Y-%m-%d")
-    lines = ["", f"### {title}, {date}", "", f"Command: `{command}`  ", about, "", *table]
+    lines = [f"### {title}, {date}", "", f"Command: `{command}`  ", about, "", *table]
     if after:
         lines += ["", *after]
+    section = "\n".join(lines) + "\n"
+    text = path.read_text() if path.exists() else ""
     path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("a") as fh:
-        fh.write("\n".join(lines) + "\n")
+    atomic_write_text(path, _replace_section(text, title, section))
 
 
-def _append_markdown(
+_HEADING = re.compile(r"^#{1,3} ", re.MULTILINE)
+
+
+def _replace_section(text: str, title: str, section: str) -> str:
+    """``text`` with the section headed ``### {title}`` (dated or not) replaced by ``section``,
+    or with ``section`` appended after a blank line where no heading has that title."""
+    heading = re.compile(rf"^### {re.escape(title)}(, \d{{4}}-\d{{2}}-\d{{2}})?$", re.MULTILINE)
+    found = heading.search(text)
+    if found is None:
+        return f"{text}\n{section}"
+    following = _HEADING.search(text, found.end())
+    end = len(text) if following is None else following.start()
+    rest = text[end:]
+    return text[: found.start()] + section + ("\n" + rest if rest else "")
+
+
+def _write_markdown(
     path: Path,
     figures: dict[str, Any],
     rows: list[tuple[str, float | None, str]],
@@ -235,7 +243,7 @@ def _append_markdown(
         f"World memory at 1024 envs (`matsmi` observation, drift windows included): "
         f"{figures['world_memory_mb_1024_envs_matsmi']:.1f} MB (goal < 50 MB)."
     )
-    append_markdown_section(
+    write_markdown_section(
         path,
         "World throughput",
         f"matsmi bench{' --quick' if quick else ''} --markdown {path}",

@@ -672,7 +672,10 @@ def bench_cmd(
     quick: Annotated[bool, typer.Option(help="Fewer steps: a fast, rougher measurement.")] = False,
     json_path: Annotated[Path | None, typer.Option("--json", help="Write figures as JSON.")] = None,
     markdown: Annotated[
-        Path | None, typer.Option(help="Append a dated Markdown section to this file.")
+        Path | None,
+        typer.Option(
+            help="Write a dated Markdown section to this file, replacing the one of the same title."
+        ),
     ] = None,
 ) -> None:
     """Measure env-steps per second of the batched world and the PettingZoo env."""
