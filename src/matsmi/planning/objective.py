@@ -4,13 +4,16 @@
 A plan is N AUV positions per step, ``positions_m`` [T+1, N, 2] (row 0 the starts). On a sample
 of K target tracks drawn from the scenario's own generator
 (:class:`matsmi.sim.futures.FutureSampler`) this module says, with the world's own rules
-(:mod:`matsmi.sim.world`, steps 3-4), which tracks the plan detects and when:
+(:mod:`matsmi.sim.world`, steps 3-4) and the sonar's own tests and beam draw
+(:mod:`matsmi.sim.sonar`), which tracks the plan detects and when:
 
 - detection is tested at the end of every step t = 1..max_steps on true positions: ``disk``
   finds a target within ``sonar_range_m`` (inclusive) of an AUV; ``sector_scan`` also needs the
   target's bearing inside the arc the AUV's beam swept that step, from the beam's start bearing,
   which the world draws per episode and AUV from (seed, episode id): the sample's episode ids
-  give the very bearings the world would use;
+  give the very bearings the world would use (at step t the beam starts ``(t - 1) * arc``
+  past it, where the world turns it by ``arc`` modulo a full turn each step: the same bearing
+  to rounding);
 - a track outside D at step t and not detected at t ends its episode: a later pass over where
   it would have been does not count (detection wins when both happen in one step);
 - the search time is the detection step for a success and ``max_steps`` for every failure
@@ -28,9 +31,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from matsmi.config import ScenarioConfig
-from matsmi.sim import rng
+from matsmi.sim import sonar
 from matsmi.sim.futures import TargetFutures
-from matsmi.sim.sonar import sweep_arc_rad
 
 NEVER = np.iinfo(np.int64).max // 4
 """Step of an event that does not happen (a track never detected, never leaving D)."""
@@ -102,11 +104,8 @@ def prepare_sample(
     beams = None
     arc = 2 * math.pi
     if e.sonar == "sector_scan":
-        arc = sweep_arc_rad(e)
-        # The world's draw at the start of an episode (matsmi.sim.world, _start_episodes).
-        beams = (
-            2 * np.pi * rng.uniform(int(seed), futures.episode_ids, rng.EPISODE, 1, e.num_agents)
-        )
+        arc = sonar.sweep_arc_rad(e)
+        beams = sonar.beam_start_bearings(int(seed), futures.episode_ids, e.num_agents)
     return PlanningSample(
         track_m=track,
         exit_step=exit_steps(track, e.area_m),
@@ -129,7 +128,6 @@ def first_detections(
     agents = np.arange(positions_m.shape[1]) if agents is None else np.asarray(agents)
     out = np.full((len(agents), sample.num_tracks), NEVER, dtype=np.int64)
     deadline = sample.deadline()
-    r2 = sample.range_m**2
     for row, agent in enumerate(agents):
         todo = np.flatnonzero(deadline >= 1)
         for t0 in range(1, sample.max_steps + 1, _CHUNK_STEPS):
@@ -138,13 +136,13 @@ def first_detections(
                 break
             t1 = min(t0 + _CHUNK_STEPS, sample.max_steps + 1)
             gap = sample.track_m[todo, t0:t1] - positions_m[None, t0:t1, agent]  # [A, C, 2]
-            hit = np.einsum("ack,ack->ac", gap, gap) <= r2  # [A, C]
+            dx, dy = gap[..., 0], gap[..., 1]
+            hit = sonar.offsets_in_range(dx, dy, sample.range_m)  # [A, C]
             steps = np.arange(t0, t1)
             hit &= steps[None, :] <= deadline[todo, None]
             if sample.beam_start_rad is not None:
                 start = sample.beam_start_rad[todo, agent, None] + (steps - 1) * sample.arc_rad
-                bearing = np.arctan2(gap[..., 1], gap[..., 0])
-                hit &= np.mod(bearing - start, 2 * np.pi) < sample.arc_rad
+                hit &= sonar.offsets_in_sweep(dx, dy, start, sample.arc_rad)
             found = hit.any(axis=1)
             out[row, todo[found]] = t0 + hit[found].argmax(axis=1)
             todo = todo[~found]

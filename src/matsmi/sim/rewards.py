@@ -134,7 +134,7 @@ class BeliefMass:
         self.y_m = np.ascontiguousarray(np.swapaxes(track_m[..., 1], 1, 2), dtype=np.float32)
         self.num_tracks = track_m.shape[1]
         self.area_m = float(area_m)
-        self._range2 = np.float32(float(sonar_range_m) ** 2)
+        self.range_m = float(sonar_range_m)
         self.alive = np.ones((num_envs, self.num_tracks), dtype=bool)  # [B, K]
         self._scratch: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
@@ -176,14 +176,9 @@ class BeliefMass:
         np.subtract(fx, auv[..., 0, None], out=dx)
         np.subtract(fy, auv[..., 1, None], out=dy)
         in_arc = None
-        if beam_start_rad is not None and arc_rad < sonar.TWO_PI:
-            bearing = np.arctan2(dy, dx)  # [N, B, K]
-            beam = beam_start_rad.T[..., None]  # [N, B, 1]
-            in_arc = np.mod(bearing - beam, sonar.TWO_PI) < arc_rad
-        np.multiply(dx, dx, out=dx)
-        np.multiply(dy, dy, out=dy)
-        np.add(dx, dy, out=dx)
-        np.less_equal(dx, self._range2, out=seen)
+        if beam_start_rad is not None and arc_rad < sonar.TWO_PI:  # before dx, dy are squared
+            in_arc = sonar.offsets_in_sweep(dx, dy, beam_start_rad.T[..., None], arc_rad)
+        sonar.offsets_in_range(dx, dy, self.range_m, out=seen, overwrite=True)  # [N, B, K]
         if in_arc is not None:
             seen &= in_arc
         detected = np.logical_or.reduce(seen, axis=0) & self.alive  # [B, K]

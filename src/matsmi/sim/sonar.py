@@ -10,6 +10,11 @@ moves), never the noisy ones the AUVs observe.
   the 120 s step), starting where it stopped the step before. The target is detected when it is
   within range and its bearing lies inside the arc swept this step. Each AUV's beam starts at a
   random bearing.
+
+The tests are written once, on target offsets from the AUV, for every caller: the world
+(:func:`detect`), the planning objective (:func:`matsmi.planning.objective.first_detections`,
+offsets of many futures over many steps) and the belief sample
+(:class:`matsmi.sim.belief.BeliefMass`, float32 offsets); a new sensor belongs here too.
 """
 
 from __future__ import annotations
@@ -19,6 +24,7 @@ import math
 import numpy as np
 
 from matsmi.config import EnvConfig
+from matsmi.sim import rng
 
 TWO_PI = 2.0 * math.pi
 
@@ -30,19 +36,63 @@ def sweep_arc_rad(cfg: EnvConfig) -> float:
     return min(arc, TWO_PI)
 
 
-def in_range(auv_m: np.ndarray, target_m: np.ndarray, range_m: float) -> np.ndarray:
-    """[B, N] bool: target within range of each AUV. auv_m [B, N, 2], target_m [B, 2]."""
-    delta = target_m[:, None, :] - auv_m  # [B, N, 2]
-    square = delta * delta
-    return square[..., 0] + square[..., 1] <= range_m * range_m
+def beam_start_bearings(seed: int, episode_ids: np.ndarray, num_agents: int) -> np.ndarray:
+    """[K, N] each AUV's beam bearing at the start of episodes ``episode_ids`` [K], radians:
+    uniform, from (seed, episode id) alone (EPISODE stream, step 1; :mod:`matsmi.sim.rng`).
+    The world draws its beams with it, and the planning objective the same bearings."""
+    return 2 * np.pi * rng.uniform(seed, episode_ids, rng.EPISODE, 1, num_agents)
 
 
-def in_sweep(
-    auv_m: np.ndarray, target_m: np.ndarray, beam_start_rad: np.ndarray, arc_rad: float
+def turned_beam(beam_start_rad: np.ndarray, arc_rad: float) -> np.ndarray:
+    """Beam bearings at the start of the next step: turned by the arc swept this step."""
+    return np.mod(beam_start_rad + arc_rad, TWO_PI)
+
+
+def offsets_in_range(
+    dx_m: np.ndarray,
+    dy_m: np.ndarray,
+    range_m: float,
+    *,
+    out: np.ndarray | None = None,
+    overwrite: bool = False,
 ) -> np.ndarray:
-    """[B, N] bool: target bearing inside the arc [start, start + arc) each beam swept."""
+    """Bool, the shape of ``dx_m``: target offsets (dx, dy) from the AUV within ``range_m``
+    (inclusive), in the offsets' own dtype (float32 offsets compare in float32). ``overwrite``
+    squares ``dx_m`` and ``dy_m`` in place (scratch arrays: no temporaries); ``out`` receives
+    the result."""
+    if overwrite:
+        np.multiply(dx_m, dx_m, out=dx_m)
+        np.multiply(dy_m, dy_m, out=dy_m)
+        distance2 = np.add(dx_m, dy_m, out=dx_m)
+    else:
+        distance2 = dx_m * dx_m + dy_m * dy_m
+    return np.less_equal(distance2, range_m * range_m, out=out)
+
+
+def offsets_in_sweep(
+    dx_m: np.ndarray, dy_m: np.ndarray, beam_start_rad: np.ndarray, arc_rad: float
+) -> np.ndarray:
+    """Bool, the broadcast shape of the offsets and ``beam_start_rad``: the bearing of the
+    target offset (dx, dy) inside the arc [start, start + arc) the beam swept this step."""
     if arc_rad >= TWO_PI:
-        return np.ones(beam_start_rad.shape, dtype=bool)
-    delta = target_m[:, None, :] - auv_m  # [B, N, 2]
-    bearing = np.arctan2(delta[..., 1], delta[..., 0])  # [B, N]
+        return np.ones(np.broadcast_shapes(np.shape(dx_m), np.shape(beam_start_rad)), dtype=bool)
+    bearing = np.arctan2(dy_m, dx_m)
     return np.mod(bearing - beam_start_rad, TWO_PI) < arc_rad
+
+
+def detect(
+    auv_m: np.ndarray,
+    target_m: np.ndarray,
+    range_m: float,
+    beam_start_rad: np.ndarray | None = None,
+    arc_rad: float = TWO_PI,
+) -> np.ndarray:
+    """[B, N] bool: which AUVs at ``auv_m`` [B, N, 2] detect the target at ``target_m`` [B, 2]:
+    within range (``disk``), and with ``beam_start_rad`` [B, N] (``sector_scan``) inside the
+    arc each beam swept this step."""
+    delta = target_m[:, None, :] - auv_m  # [B, N, 2]
+    dx, dy = delta[..., 0], delta[..., 1]
+    found = offsets_in_range(dx, dy, range_m)
+    if beam_start_rad is not None:
+        found &= offsets_in_sweep(dx, dy, beam_start_rad, arc_rad)
+    return found

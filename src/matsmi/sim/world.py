@@ -193,9 +193,7 @@ class World:
             self.pos_m[env] = self._starts_m
         self.t = self.t.copy()
         self.t[env] = 0
-        self.beam_start_rad[env] = (
-            2 * np.pi * rng.uniform(self.seed, ids, rng.EPISODE, 1, self.num_agents)
-        )
+        self.beam_start_rad[env] = sonar.beam_start_bearings(self.seed, ids, self.num_agents)
         self.drift.reset(env, ids, start_m)
         if self.map is not None:
             mask = np.zeros(self.num_envs, dtype=bool)
@@ -304,15 +302,15 @@ class World:
         self.pos_m, cancelled = self._cancel_collisions(clipped)
         self.t = t_next
 
-        detected_by = sonar.in_range(self.pos_m, self.target_m, e.sonar_range_m)  # [B, N]
+        beam = self._beam()
+        detected_by = sonar.detect(
+            self.pos_m, self.target_m, e.sonar_range_m, beam, self._arc_rad
+        )  # [B, N]
         belief_mass = None if self.belief is None else self._belief_step(t_next)  # [B]
         if not self._belief_reward:
             belief_mass = None  # the sample is kept for the observation only
-        if e.sonar == "sector_scan":
-            detected_by &= sonar.in_sweep(
-                self.pos_m, self.target_m, self.beam_start_rad, self._arc_rad
-            )
-            self.beam_start_rad = np.mod(self.beam_start_rad + self._arc_rad, 2 * np.pi)
+        if beam is not None:
+            self.beam_start_rad = sonar.turned_beam(beam, self._arc_rad)
         found = detected_by @ self._any_agent  # [B]
         off = (self.target_m < 0.0) | (self.target_m > self.area_m)  # [B, 2]
         outside = off[:, 0] | off[:, 1]  # [B]
@@ -365,10 +363,13 @@ class World:
             obs[started] = self._observe_started(started)
         return obs, rewards, terminated, truncated, info
 
+    def _beam(self) -> np.ndarray | None:
+        """[B, N] the beams' bearings at the step's start (``sector_scan``), else None."""
+        return self.beam_start_rad if self.config.env.sonar == "sector_scan" else None
+
     def _belief_step(self, t_next: np.ndarray) -> np.ndarray:
         """[B] fraction of the belief sample first detected this step (before the beam turns)."""
-        beam = self.beam_start_rad if self.config.env.sonar == "sector_scan" else None
-        return self.belief.step(t_next, self.pos_m, beam, self._arc_rad, self.speed_class)
+        return self.belief.step(t_next, self.pos_m, self._beam(), self._arc_rad, self.speed_class)
 
     def _check_actions(self, actions: np.ndarray) -> np.ndarray:
         actions = np.asarray(actions, dtype=np.float64)
