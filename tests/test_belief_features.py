@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from matsmi.config import load_scenario
-from matsmi.sim.rewards import LEAVE_STEPS, BeliefMass
+from matsmi.sim.belief import LEAVE_STEPS, BeliefMass
 from matsmi.sim.world import World
 
 

@@ -14,7 +14,7 @@ from matsmi.policies.registry import planner_names
 from matsmi.rl.train import train
 from matsmi.rl.warm_start import episode_routes, tracking_actions
 from matsmi.sim.futures import sample_target_futures
-from matsmi.sim.rewards import BeliefMass
+from matsmi.sim.belief import BeliefMass
 from matsmi.sim.world import World, speed_class_scenarios
 
 VARYING = {

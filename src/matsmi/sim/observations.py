@@ -7,7 +7,7 @@ Layout of agent i's observation vector (float32):
 | 0, 1 | agent i's own observed (noisy) x, y | metres / area_m, clipped to [0, 1] |
 | 2 .. 2N-1 | the other agents' observed x, y, in agent order (i skipped) | metres / area_m, clipped to [0, 1] |
 | 2N .. 2N+7 | (``observation=matsmi``) the 8 map features at 0°, 45°, ..., 315° | in [0, 1] (see exploration) |
-| next 6 | (``observe_belief``) offset to the undetected mass's centroid (x, y), its alive fraction, the fraction about to leave D, its spread (x, y) | metres / area_m, fractions (see :meth:`matsmi.sim.rewards.BeliefMass.features`) |
+| next 6 | (``observe_belief``) offset to the undetected mass's centroid (x, y), its alive fraction, the fraction about to leave D, its spread (x, y) | metres / area_m, fractions (see :meth:`matsmi.sim.belief.BeliefMass.features`) |
 | next 2 | (``observe_start``) the agent's own start position this episode (x, y) | metres / area_m |
 | next | (``observe_step_fraction``) t / max_steps | in [0, 1] |
 | last | (``observe_target_speed``) the episode's speed class / max_speed_mps | >= 0 |
@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 
 from matsmi.config import ScenarioConfig
-from matsmi.sim.rewards import NUM_BELIEF_FEATURES
+from matsmi.sim.belief import NUM_BELIEF_FEATURES
 
 NUM_FEATURES = 8
 

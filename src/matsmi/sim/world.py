@@ -42,12 +42,13 @@ from matsmi.config import ScenarioConfig
 from matsmi.errors import ConfigError, DataError
 from matsmi.memory import check_world_memory
 from matsmi.sim import rng, sonar
+from matsmi.sim.belief import BeliefMass
 from matsmi.sim.drift import make_drift
 from matsmi.sim.exploration import ExplorationMap
 from matsmi.sim.futures import target_starts
 from matsmi.sim.kinematics import move, tame_actions
 from matsmi.sim.observations import NUM_FEATURES, ObservationBuilder
-from matsmi.sim.rewards import BeliefMass, RewardTerms, reward_table
+from matsmi.sim.rewards import RewardTerms, reward_table
 from matsmi.sim.statedict import array_like, load_arrays, save_arrays
 
 

@@ -1,0 +1,150 @@
+"""The belief sample: which of K fixed target futures the AUVs have not yet detected, per
+environment, and the features the policies observe of it (docs/design.md, "Belief features").
+
+The sample is drawn once per world from the scenario's own prior
+(:meth:`matsmi.sim.futures.FutureSampler.planning_sample`); the belief reward
+(``reward=belief``, :mod:`matsmi.sim.rewards`) pays the fraction first detected each step, and
+``observe_belief`` adds :data:`NUM_BELIEF_FEATURES` features per agent
+(:mod:`matsmi.sim.observations`). Detection is the world's own sonar test
+(:mod:`matsmi.sim.sonar`), on float32 offsets.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from matsmi.errors import DataError
+from matsmi.sim import sonar
+
+LEAVE_STEPS = 20
+"""Look-ahead of the belief features' "about to leave D" fraction, steps (40 min at 2 min)."""
+NUM_BELIEF_FEATURES = 6
+"""Features per agent of :meth:`BeliefMass.features`."""
+
+
+class BeliefMass:
+    """Which of K fixed target futures are still undetected and inside D, per environment.
+
+    ``track_m`` [K, T+1, 2] (row t = the futures' positions after step t) is shared by every
+    environment and episode (or [C, K, T+1, 2], one set per speed class); the mask ``alive``
+    [B, K] bool is B * K bytes (256 kB at B = 1 024, K = 256), the step's scratch arrays
+    9 * N * B * K bytes (9.4 MB at N = 4), allocated once. Detection uses the world's sonar
+    model on the true AUV positions.
+    """
+
+    def __init__(
+        self, track_m: np.ndarray, num_envs: int, area_m: float, sonar_range_m: float
+    ) -> None:
+        # track_m [K, T+1, 2], or [C, K, T+1, 2]: K futures per speed class (an episode of
+        # class c is paid on the c-th set). float32 coordinate planes [C, T+1, K]: metres to 1 mm
+        # in a 20 km square, and half the memory traffic of the [N, B, K] distance test, the
+        # whole cost of this reward.
+        track_m = np.asarray(track_m)
+        if track_m.ndim == 3:
+            track_m = track_m[None]
+        self.x_m = np.ascontiguousarray(np.swapaxes(track_m[..., 0], 1, 2), dtype=np.float32)
+        self.y_m = np.ascontiguousarray(np.swapaxes(track_m[..., 1], 1, 2), dtype=np.float32)
+        self.num_tracks = track_m.shape[1]
+        self.area_m = float(area_m)
+        self.range_m = float(sonar_range_m)
+        self.alive = np.ones((num_envs, self.num_tracks), dtype=bool)  # [B, K]
+        self._scratch: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+
+    def reset(self, env: np.ndarray) -> None:
+        """A new episode in environments ``env`` [E]: every future is undetected again."""
+        self.alive[env] = True
+
+    def _at(self, t: np.ndarray, speed_class: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+        """The futures' x and y [E, K] at steps ``t`` [E], each from its episode's set
+        (``speed_class`` [E]; the one set when there is one)."""
+        if speed_class is None or len(self.x_m) == 1:
+            return self.x_m[0][t], self.y_m[0][t]
+        return self.x_m[speed_class, t], self.y_m[speed_class, t]
+
+    def _buffers(self, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Agent-major [N, B, K] scratch (dx, dy, seen): contiguous slabs per agent make the
+        arithmetic and the any-agent reduction 5x faster than a trailing agent axis."""
+        shape = (n, *self.alive.shape)
+        if self._scratch is None or self._scratch[0].shape != shape:
+            f32 = np.float32
+            self._scratch = (np.empty(shape, f32), np.empty(shape, f32), np.empty(shape, bool))
+        return self._scratch
+
+    def step(
+        self,
+        t: np.ndarray,
+        auv_m: np.ndarray,
+        beam_start_rad: np.ndarray | None = None,
+        arc_rad: float = sonar.TWO_PI,
+        speed_class: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """The fraction [B] of the K futures detected for the first time at step ``t`` [B] by
+        AUVs at ``auv_m`` [B, N, 2]; those detected or outside D leave the mask. With a sector
+        scan, ``beam_start_rad`` [B, N] is each beam's bearing at the step's start;
+        ``speed_class`` [B] picks each episode's set of futures (default the first)."""
+        fx, fy = self._at(t, speed_class)  # [B, K]
+        auv = np.moveaxis(auv_m.astype(np.float32), 1, 0)  # [N, B, 2]
+        dx, dy, seen = self._buffers(auv.shape[0])  # [N, B, K] each
+        np.subtract(fx, auv[..., 0, None], out=dx)
+        np.subtract(fy, auv[..., 1, None], out=dy)
+        in_arc = None
+        if beam_start_rad is not None and arc_rad < sonar.TWO_PI:  # before dx, dy are squared
+            in_arc = sonar.offsets_in_sweep(dx, dy, beam_start_rad.T[..., None], arc_rad)
+        sonar.offsets_in_range(dx, dy, self.range_m, out=seen, overwrite=True)  # [N, B, K]
+        if in_arc is not None:
+            seen &= in_arc
+        detected = np.logical_or.reduce(seen, axis=0) & self.alive  # [B, K]
+        outside = (fx < 0.0) | (fx > self.area_m) | (fy < 0.0) | (fy > self.area_m)  # [B, K]
+        self.alive &= ~(detected | outside)
+        return np.count_nonzero(detected, axis=1) / self.num_tracks
+
+    def features(
+        self,
+        env: np.ndarray | slice,
+        t: np.ndarray,
+        auv_m: np.ndarray,
+        speed_class: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """[E, N, 6] a summary of the undetected mass for the environments ``env`` at step
+        ``t`` [E], AUVs at ``auv_m`` [E, N, 2] (``observe_belief``; docs/design.md, "Belief
+        features"): per agent the offset from it to the centroid of the futures still alive
+        (x, y, / area_m); for the team the alive fraction, the fraction alive now but outside D
+        :data:`LEAVE_STEPS` steps later, and the alive futures' spread (std of x and y /
+        area_m). Every value is a sum over the K futures: O(E K), no [N, E, K] array."""
+        t = np.asarray(t)
+        fx, fy = self._at(t, speed_class)  # [E, K]
+        hx, hy = self._at(np.minimum(t + LEAVE_STEPS, self.x_m.shape[1] - 1), speed_class)
+        mask = self.alive[env]  # [E, K] bool
+        alive = mask.astype(np.float32)
+        count = np.count_nonzero(mask, axis=1).astype(np.float64)  # [E]
+        safe = np.maximum(count, 1.0)
+
+        # sums over K as float32 row dot products (einsum: one pass, no [E, K] temporaries);
+        # the spread from E[x^2] - E[x]^2 is good to a few metres in a 20 km square
+        def mean(*planes: np.ndarray) -> np.ndarray:
+            subscripts = ",".join(["ek"] * (len(planes) + 1)) + "->e"
+            return np.einsum(subscripts, alive, *planes).astype(np.float64) / safe
+
+        cx, cy = mean(fx), mean(fy)
+        sx = np.sqrt(np.maximum(mean(fx, fx) - cx * cx, 0.0))
+        sy = np.sqrt(np.maximum(mean(fy, fy) - cy * cy, 0.0))
+        leaving = (hx < 0.0) | (hx > self.area_m) | (hy < 0.0) | (hy > self.area_m)
+        leave = np.count_nonzero(leaving & mask, axis=1)
+        unit = 1.0 / self.area_m
+        centroid = np.stack([cx, cy], axis=1)[:, None, :]  # [E, 1, 2]
+        offset = (centroid - auv_m) * unit  # [E, N, 2]
+        k = 1.0 / self.num_tracks
+        team = np.stack([count * k, leave * k, sx * unit, sy * unit], axis=1)  # [E, 4]
+        team = np.broadcast_to(team[:, None, :], (*offset.shape[:2], 4))
+        return np.concatenate([offset, team], axis=2)
+
+    def state_dict(self) -> dict[str, Any]:
+        return {"alive": self.alive.copy()}
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        alive = np.asarray(state["alive"], dtype=bool)
+        if alive.shape != self.alive.shape:
+            raise DataError(f"belief mask of shape {alive.shape}, this world {self.alive.shape}")
+        self.alive = alive.copy()
