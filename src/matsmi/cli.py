@@ -231,13 +231,9 @@ def plot_dir(out: Path) -> OutputDir:
 def _policy_specs(policy: str, config: Any) -> list[str]:
     """``all``: the shipped pretrained policies for this speed, every planner that differs in
     this scenario, the oracle."""
-    from matsmi.evaluation.evaluate import ORACLE
-    from matsmi.policies.registry import planner_names
-    from matsmi.rl.policy import shipped_for
+    from matsmi.policies.spec import expand_policies
 
-    if policy != "all":
-        return [policy]
-    return [*shipped_for(config.drift.target_speed), *planner_names(config), ORACLE]
+    return [spec.name for spec in expand_policies(policy, config)]
 
 
 @app.command("evaluate")

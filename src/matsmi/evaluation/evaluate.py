@@ -11,14 +11,12 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from matsmi import __version__
 from matsmi.config import ScenarioConfig
-from matsmi.errors import ConfigError
 from matsmi.evaluation.stats import (
     detection_curve,
     exhaustive_bound,
@@ -29,9 +27,8 @@ from matsmi.evaluation.stats import (
 from matsmi.files import sha256_file
 from matsmi.policies.base import Policy
 from matsmi.policies.rollout import EpisodeRecords, run_episodes
+from matsmi.policies.spec import ORACLE, PolicySpec, policy_spec, single
 from matsmi.sim.world import World
-
-ORACLE = "oracle"
 
 
 @dataclass(frozen=True)
@@ -47,76 +44,46 @@ class Evaluation:
         return {**self.summary, "detection_curve": self.curve.round(6).tolist()}
 
 
-def policy_kind(spec: str) -> str:
-    """What ``spec`` names: ``oracle``, ``planner``, ``pretrained``, ``run`` (a directory) or
-    ``plan`` (a plan file: an existing ``.json`` file, :mod:`matsmi.planning.plan_file`).
-
-    Reserved names always win over files: with a directory ``./spiral`` present, ``spiral`` is
-    still the planner; write ``./spiral`` to mean the directory. A spec that names none of
-    these is refused with every accepted name, or with "does not exist" when it is a path.
-    """
-    from matsmi.policies.registry import planner_names
-    from matsmi.rl.policy import PRETRAINED
-
-    if spec == ORACLE:
-        return "oracle"
-    if spec in planner_names():
-        return "planner"
-    if spec in PRETRAINED:
-        return "pretrained"
-    path = Path(spec)
-    if path.is_dir():
-        return "run"
-    if path.suffix == ".json" and path.is_file():
-        return "plan"
-    accepted = (
-        f"planners {', '.join(planner_names())}; {ORACLE} (privileged); "
-        f"{', '.join(PRETRAINED)}; all; the path of a trained run directory; or a plan file "
-        "(.json, written by `matsmi plan`)"
-    )
-    if path.exists():
-        raise ConfigError(f"policy {spec!r} is a file, not a run directory; accepted: {accepted}")
-    if len(path.parts) > 1 or spec.startswith(".") or path.suffix:
-        raise ConfigError(f"policy path {spec!r} does not exist; accepted: {accepted}")
-    raise ConfigError(f"unknown policy {spec!r}; accepted: {accepted}")
+def policy_kind(spec: str | PolicySpec) -> str:
+    """What ``spec`` names (:func:`matsmi.policies.spec.policy_spec`): ``oracle``, ``planner``,
+    ``pretrained``, ``all``, ``run`` (a directory) or ``plan`` (a plan file: an existing
+    ``.json`` file, :mod:`matsmi.planning.plan_file`)."""
+    return policy_spec(spec).kind
 
 
-def build_policy(spec: str, config: ScenarioConfig, world: World, seed: int) -> Policy:
-    """A planner by name, ``oracle`` (privileged: reads the world), or a trained run directory."""
-    kind = policy_kind(spec)
-    if kind == "oracle":
+def build_policy(spec: str | PolicySpec, config: ScenarioConfig, world: World, seed: int) -> Policy:
+    """A planner by name, ``oracle`` (privileged: reads the world), a shipped or trained
+    policy, or a plan file: each built by the module of its kind."""
+    spec = single(policy_spec(spec))
+    if spec.kind == "oracle":
         from matsmi.policies.oracle import Oracle
 
         return Oracle(world)
-    if kind in ("pretrained", "run"):
+    if spec.learned:
         from matsmi.rl.policy import load_policy
 
-        return load_policy(spec, config)
-    if kind == "plan":
+        return load_policy(spec.name, config)
+    if spec.kind == "plan":
         from matsmi.planning.policy import plan_file_policy
 
-        return plan_file_policy(Path(spec), config, world.num_envs)
+        return plan_file_policy(spec.path, config, world.num_envs)
     from matsmi.policies.registry import make_policy
 
-    return make_policy(spec, config, world.num_envs, seed)
+    return make_policy(spec.name, config, world.num_envs, seed)
 
 
-def is_learned(spec: str) -> bool:
-    """A trained run directory or a shipped pretrained policy name."""
-    return policy_kind(spec) in ("pretrained", "run")
-
-
-def scenario_for(spec: str, config: ScenarioConfig) -> ScenarioConfig:
+def scenario_for(spec: str | PolicySpec, config: ScenarioConfig) -> ScenarioConfig:
     """The scenario a policy must be evaluated in: a learned one needs its own observation."""
-    if is_learned(spec):
+    spec = single(policy_spec(spec))
+    if spec.learned:
         from matsmi.rl.policy import policy_scenario
 
-        return policy_scenario(spec, config)
+        return policy_scenario(spec.name, config)
     return config
 
 
 def evaluate(
-    spec: str,
+    spec: str | PolicySpec,
     config: ScenarioConfig,
     *,
     episodes: int,
@@ -125,6 +92,7 @@ def evaluate(
     on_episode: Callable[[int], None] | None = None,
 ) -> Evaluation:
     """Run ``spec`` on episodes 0..episodes-1 of ``seed`` and summarise them."""
+    spec = single(policy_spec(spec))
     config = scenario_for(spec, config)
     world = World(config, num_envs=num_envs or min(episodes, 1000), seed=seed)
     policy = build_policy(spec, config, world, seed)
@@ -132,7 +100,7 @@ def evaluate(
     summary = summarise(records, config.env.max_steps)
     summary.update(
         {
-            "policy": getattr(policy, "name", spec) if spec != ORACLE else ORACLE,
+            "policy": getattr(policy, "name", spec.name) if spec.kind != "oracle" else ORACLE,
             "privileged": bool(getattr(policy, "privileged", False)),
             "seed": seed,
             "target_speed": config.drift.target_speed,
@@ -147,7 +115,7 @@ def evaluate(
     )
 
 
-def policy_source(spec: str) -> dict[str, str]:
+def policy_source(spec: str | PolicySpec) -> dict[str, str]:
     """Where a policy read from a file came from, for a results file to name it again.
 
     A trained run gives ``run_dir`` (its absolute path) and ``run_sha256`` (the digest of the
@@ -156,14 +124,14 @@ def policy_source(spec: str) -> dict[str, str]:
     file of that name whose contents changed. A named policy (planner, oracle, pretrained)
     needs neither: ``{}``.
     """
-    kind = policy_kind(spec)
-    if kind == "run":
-        path_key, digest_key, contents = "run_dir", "run_sha256", Path(spec) / "policy.pt"
-    elif kind == "plan":
-        path_key, digest_key, contents = "plan_file", "plan_sha256", Path(spec)
+    spec = policy_spec(spec)
+    if spec.kind == "run":
+        path_key, digest_key, contents = "run_dir", "run_sha256", spec.path / "policy.pt"
+    elif spec.kind == "plan":
+        path_key, digest_key, contents = "plan_file", "plan_sha256", spec.path
     else:
         return {}
-    return {path_key: str(Path(spec).resolve()), digest_key: sha256_file(contents)}
+    return {path_key: str(spec.path.resolve()), digest_key: sha256_file(contents)}
 
 
 def reference_curves(config: ScenarioConfig) -> dict[str, np.ndarray]:

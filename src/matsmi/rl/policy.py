@@ -1,7 +1,8 @@
 """Trained actors behind the Policy interface: a run directory or a shipped pretrained policy.
 
 A run directory holds ``policy.pt`` (the actors and the run's full config). The shipped
-policies live in ``matsmi/pretrained/{algo}-{speed}mps.pt`` and are named
+policies live in ``matsmi/pretrained/{algo}-{speed}mps.pt`` (their names and files are
+:mod:`matsmi.policies.spec`'s, which needs no torch) and are named
 ``matsmi-pretrained`` / ``maddpg-pretrained`` (the paper's learners) and ``mappo-pretrained``
 (MAPPO warm-started from the optimised plan, docs/results.md): the file matching the
 scenario's target speed is used. A MAPPO / IPPO run's ``actors`` are its shared Gaussian actor
@@ -17,7 +18,6 @@ containers is refused, as is one whose structure or weights are not a matsmi pol
 
 from __future__ import annotations
 
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
@@ -30,36 +30,11 @@ from matsmi.config import (
     EnvConfig,
     RewardConfig,
     ScenarioConfig,
-    speed_text,
 )
 from matsmi.errors import ConfigError, DataError
 from matsmi.policies.mlp import MLPPolicy, is_mlp_state, load_mlp_policy
+from matsmi.policies.spec import PRETRAINED, pretrained_path
 from matsmi.rl.networks import Actors
-
-PRETRAINED = ("matsmi-pretrained", "maddpg-pretrained", "mappo-pretrained")
-
-
-def _shipped_file(name: str, target_speed: float | None) -> Path:
-    folder = Path(str(resources.files("matsmi") / "pretrained"))
-    return folder / f"{name.removesuffix('-pretrained')}-{speed_text(target_speed)}mps.pt"
-
-
-def shipped_for(target_speed: float | None) -> list[str]:
-    """The pretrained policy names shipped for this target speed."""
-    return [name for name in PRETRAINED if _shipped_file(name, target_speed).is_file()]
-
-
-def pretrained_path(name: str, target_speed: float | None) -> Path:
-    """The shipped policy file for ``name`` at this target speed."""
-    algo = name.removesuffix("-pretrained")
-    path = _shipped_file(name, target_speed)
-    available = sorted(p.stem for p in path.parent.glob(f"{algo}-*mps.pt"))
-    if not path.is_file():
-        raise ConfigError(
-            f"no pretrained {algo} policy for target speed {speed_text(target_speed)} m/s; shipped: "
-            f"{', '.join(available) or 'none'}"
-        )
-    return path
 
 
 def policy_file(spec: str, target_speed: float | None) -> Path:

@@ -306,8 +306,9 @@ def _pretrained_twin(spec: dict[str, Any]) -> str | None:
     same training config and the same training scenario (missing keys read as defaults)."""
     from matsmi import tensorfile
     from matsmi.config import make_train_config
+    from matsmi.policies.spec import PRETRAINED, shipped_for
     from matsmi.reproduce.trials import scenario_at
-    from matsmi.rl.policy import PRETRAINED, policy_file, shipped_for
+    from matsmi.rl.policy import policy_file
     from matsmi.rl.train import run_configs_from_dict, training_scenario
 
     name = f"{spec['policy']}-pretrained"
@@ -523,9 +524,8 @@ def read_results_json(path: Path) -> tuple[ScenarioConfig, list[dict[str, Any]]]
 
 def _named_policy(name: str) -> bool:
     """A policy built from its name alone: a planner, the oracle or a shipped policy."""
-    from matsmi.evaluation.evaluate import ORACLE
     from matsmi.policies.registry import planner_names
-    from matsmi.rl.policy import PRETRAINED
+    from matsmi.policies.spec import ORACLE, PRETRAINED
 
     return name == ORACLE or name in planner_names() or name in PRETRAINED
 
