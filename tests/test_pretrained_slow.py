@@ -8,7 +8,8 @@ shipped file bit for bit.
 Bit for bit holds on the platform a file was trained on: elsewhere numpy's transcendental
 functions round differently (``tests/test_world_regression.py``), the episodes differ in their
 last bits, and so do the weights. Each file's platform is recorded below by the probe digest of
-that test; on another platform its test is skipped, not failed.
+that test (the SIMD path numpy takes, not the CPU's vendor); on another path its test is
+skipped, not failed, and the skip names this machine's path.
 """
 
 from __future__ import annotations
@@ -16,24 +17,27 @@ from __future__ import annotations
 import pytest
 import torch
 from cli_helpers import run
-from test_world_regression import AMD_EPYC, PROBE, _probe
+from test_world_regression import AVX512_PROBE, NO_AVX512_PROBE, _probe, simd_path
 
 from matsmi.rl.policy import pretrained_path
 
-TRAINED_ON = {"maddpg": PROBE, "matsmi": PROBE, "mappo": AMD_EPYC}
-"""The platform (probe digest) each shipped 3 m/s file was trained on: an Intel Xeon for the
-paper's learners, an AMD EPYC for MAPPO."""
+TRAINED_ON = {"maddpg": AVX512_PROBE, "matsmi": AVX512_PROBE, "mappo": NO_AVX512_PROBE}
+"""The path (probe digest) each shipped 3 m/s file was trained on: numpy's AVX-512 loops for the
+paper's learners, numpy without AVX-512 for MAPPO (``tests/test_world_regression.py``)."""
 
 
-def _same_platform(algo: str) -> None:
+def _same_simd_path(algo: str) -> None:
     if _probe() != TRAINED_ON[algo]:
-        pytest.skip(f"the shipped {algo} file was trained on a platform that rounds differently")
+        pytest.skip(
+            f"the shipped {algo} file was trained on a numpy SIMD path that rounds differently "
+            f"from this machine's ({simd_path()})"
+        )
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("algo", ["maddpg", "matsmi"])
 def test_shipped_3mps_policies_are_reproduced_by_training(tmp_path, algo):
-    _same_platform(algo)
+    _same_simd_path(algo)
     run_dir = tmp_path / f"{algo}-3"
     run(
         "train",
@@ -59,7 +63,7 @@ def test_shipped_3mps_policies_are_reproduced_by_training(tmp_path, algo):
 def test_shipped_3mps_mappo_is_reproduced_by_training(tmp_path, monkeypatch):
     """The recipe of docs/results.md, "A learned searcher from the optimised plan" (plans the
     3 m/s scenario into a fresh cache first)."""
-    _same_platform("mappo")
+    _same_simd_path("mappo")
     monkeypatch.setenv("MATSMI_CACHE_DIR", str(tmp_path / "cache"))
     run_dir = tmp_path / "mappo-3"
     train_sets = {

@@ -10,14 +10,25 @@ fails them. A change of the simulation's rules changes them on purpose; record t
 with ``python tests/test_world_regression.py`` and say why in the commit.
 
 The digests also depend on how numpy rounds its transcendental functions (sin, cos, log1p,
-arctan2), which can differ between CPUs and numpy builds; ``PROBE`` hashes those functions on
-fixed inputs. Digests are kept for each platform recorded (``PROBE`` and ``OTHER_PLATFORMS``);
-on a platform recorded under neither the fixtures are skipped rather than failed.
+arctan2): numpy picks a SIMD implementation of each at import, by the CPU's instruction set, and
+its AVX-512 (x86-64-v4) loops round a few results differently from the ones it takes without
+AVX-512 (its AVX2 (x86-64-v3) and baseline (x86-64-v2) paths round alike, measured). The digest
+follows that code path, not the CPU's vendor: an AMD EPYC with AVX-512 matches an Intel Xeon
+with AVX-512. ``_probe`` hashes those functions on fixed inputs; the digests are kept per probe
+(``CASES`` for ``AVX512_PROBE``, ``OTHER_PATHS`` for the others), and ``simd_path`` names the
+path as numpy reports it (``np.show_config()``, "SIMD Extensions"). On a path recorded under
+neither the fixtures are skipped, and the skip says which path this machine takes.
+
+The set without AVX-512 is the portable one, and it is checked on AVX-512 machines too (slow):
+numpy can be told to leave its AVX-512 loops out (``NPY_DISABLE_CPU_FEATURES``), and then rounds
+as any x86-64 CPU without AVX-512 does, so one machine checks both sets.
 """
 
 from __future__ import annotations
 
 import hashlib
+import os
+import subprocess
 import sys
 from collections.abc import Callable, Mapping
 from pathlib import Path
@@ -126,16 +137,22 @@ def _rng_digest() -> str:
     return d.hexdigest()
 
 
-PROBE = "6d912a70cce679d4543f78ba969cb0e10187fd009f9191d81c0bccc6a2dd46e4"
-"""The platform the digests in ``CASES`` were recorded on (an Intel Xeon)."""
+AVX512_PROBE = "6d912a70cce679d4543f78ba969cb0e10187fd009f9191d81c0bccc6a2dd46e4"
+"""The probe of numpy 2.4.6 on its AVX-512 (x86-64-v4) path, where ``CASES`` were recorded (an
+Intel Xeon first; an AMD EPYC with AVX-512 gives the same)."""
 
-AMD_EPYC = "e9a230f4890d2512643f36c61299195f72121cc05b366ef5b8421a42e5c0d15c"
-"""The probe of an AMD EPYC with numpy 2.4.6."""
+NO_AVX512_PROBE = "e9a230f4890d2512643f36c61299195f72121cc05b366ef5b8421a42e5c0d15c"
+"""The probe of numpy 2.4.6 without AVX-512: its AVX2 (x86-64-v3) path and its baseline
+(x86-64-v2) path give this one, on a CPU without AVX-512 or on one with it and
+``AVX512_OFF``."""
 
-OTHER_PLATFORMS: dict[str, dict[str, str]] = {
-    # An AMD EPYC with numpy 2.4.6: recorded from the same code, which the PettingZoo cases (no
-    # transcendental functions on their path) confirm by matching the first platform's digests.
-    AMD_EPYC: {
+AVX512_OFF = {"NPY_DISABLE_CPU_FEATURES": "X86_V4 AVX512_ICL AVX512_SPR"}
+"""numpy 2.4's AVX-512 dispatch targets: with these turned off it takes its AVX2 path."""
+
+OTHER_PATHS: dict[str, dict[str, str]] = {
+    # numpy 2.4.6 without AVX-512: recorded from the same code, which the PettingZoo cases (no
+    # transcendental functions on their path) confirm by matching the AVX-512 digests.
+    NO_AVX512_PROBE: {
         "comm_range_64": "f23f22dd23d1a529c72055feb6daaf0b7d07352ade66a4003de9c2be7570f0a7",
         "crowded_16": "b6e773ab726b575f7b2621b6a537ec18f66e086c2009d3d743879eb9e04b11b3",
         "field_current_16": "21729425651cf9762443c52dbaa9d4a402c10a2f4bf5aa03ab96699fdcdfc4a6",
@@ -229,15 +246,54 @@ CASES: dict[str, tuple[Callable[[], str], str]] = {
 }
 
 
+def simd_path() -> str:
+    """The SIMD code path numpy takes on this machine, as ``np.show_config()`` reports it: the
+    highest x86-64 level (or other target) numpy was built for and found on this CPU."""
+    try:
+        from numpy._core import _multiarray_umath as umath
+    except ImportError:  # numpy 1
+        from numpy.core import _multiarray_umath as umath
+    found = [t for t in umath.__cpu_dispatch__ if umath.__cpu_features__.get(t.split(" ")[0])]
+    targets = found or list(umath.__cpu_baseline__)
+    return f"numpy {np.__version__}, {os.uname().machine}, {' '.join(targets) or 'no SIMD'}"
+
+
+def expected_digests(probe: str) -> dict[str, str] | None:
+    """The recorded digest of each case for this rounding of the transcendental functions."""
+    if probe == AVX512_PROBE:
+        return {name: digest for name, (_, digest) in CASES.items()}
+    return OTHER_PATHS.get(probe)
+
+
 @pytest.mark.parametrize("case", sorted(CASES))
 def test_outputs_are_bit_identical_to_the_recorded_ones(case):
     probe = _probe()
-    if probe != PROBE and probe not in OTHER_PLATFORMS:
-        pytest.skip("numpy rounds sin/cos/log1p/arctan2 differently here: digests not comparable")
-    run, expected = CASES[case]
-    if probe != PROBE:
-        expected = OTHER_PLATFORMS[probe][case]
-    assert run() == expected
+    expected = expected_digests(probe)
+    if expected is None:
+        pytest.skip(
+            f"numpy's sin/cos/log1p/arctan2 round differently on this machine's SIMD path "
+            f"({simd_path()}; probe {probe[:12]}) than on the recorded ones (numpy 2.4.6, "
+            "with and without AVX-512): digests not comparable; record this path's with "
+            "`python tests/test_world_regression.py`"
+        )
+    assert CASES[case][0]() == expected[case]
+
+
+@pytest.mark.slow
+def test_the_digests_without_avx512_hold_with_numpy_avx512_turned_off():
+    """On an AVX-512 machine, numpy told to leave its AVX-512 loops out rounds as a CPU without
+    AVX-512 does, and the world gives that set's digests: both sets are checked on one machine."""
+    if _probe() != AVX512_PROBE:
+        pytest.skip(f"this machine is not on the recorded AVX-512 path ({simd_path()})")
+    proc = subprocess.run(
+        [sys.executable, __file__, "--check"],
+        env={**os.environ, **AVX512_OFF},
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert proc.returncode == 0, proc.stdout + proc.stderr[-3000:]
+    assert proc.stdout.splitlines()[0] == f"probe {NO_AVX512_PROBE}", proc.stdout
 
 
 def test_step_noise_blocks_are_the_direct_draws_bit_for_bit():
@@ -288,7 +344,23 @@ def test_the_digest_sees_a_one_ulp_change():
     assert len(set(digests)) == len(digests)
 
 
+def _check() -> int:
+    """Compare every case with the digests recorded for this probe; 0 when all match."""
+    probe = _probe()
+    print(f"probe {probe}")
+    expected = expected_digests(probe)
+    if expected is None:
+        print(f"no digests recorded for this path ({simd_path()})")
+        return 1
+    wrong = [name for name, (run, _) in CASES.items() if run() != expected[name]]
+    print("differ: " + ", ".join(wrong) if wrong else f"all {len(CASES)} cases match")
+    return 1 if wrong else 0
+
+
 if __name__ == "__main__":  # print the digests of this code, to record them above
+    if sys.argv[1:] == ["--check"]:
+        sys.exit(_check())
+    print(f"# {simd_path()}")
     print(f'PROBE = "{_probe()}"')
     only = sys.argv[1:] or sorted(CASES)
     for name in only:
