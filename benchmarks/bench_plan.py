@@ -27,9 +27,9 @@ from matsmi.config import load_scenario
 from matsmi.planning.cache import DEFAULT_SAMPLES, draw_sample, plan_scenario
 from matsmi.planning.objective import evaluate_plan, prepare_sample
 from matsmi.planning.optimize import OptimizerSettings, optimize_plan, spiral_positions
-from matsmi.planning.policy import PlanPolicy
+from matsmi.policies.planners.spiral import Spiral
+from matsmi.policies.plans import PlanPolicy
 from matsmi.policies.rollout import run_episodes
-from matsmi.policies.spiral import Spiral
 from matsmi.sim.futures import FutureSampler
 from matsmi.sim.world import World
 

@@ -22,8 +22,8 @@ from pathlib import Path
 from matsmi.config import load_scenario
 from matsmi.evaluation.paper import PAPER_TABLE1
 from matsmi.files import atomic_write_text, check_output_file
+from matsmi.policies.planners.spiral import Spiral
 from matsmi.policies.rollout import run_episodes
-from matsmi.policies.spiral import Spiral
 from matsmi.sim.world import World
 
 KNOT_MPS = 0.514444

@@ -11,7 +11,7 @@ import pytest
 from matsmi import make_world
 from matsmi.config import load_scenario
 from matsmi.errors import ConfigError
-from matsmi.policies.bayes import Bayes
+from matsmi.policies.planners.bayes import Bayes
 from matsmi.policies.rollout import run_episodes
 from matsmi.sim.futures import PLANNING_EPISODE_OFFSET, FutureSampler
 

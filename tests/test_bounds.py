@@ -310,7 +310,7 @@ def test_a_plan_nested_200000_deep_is_one_error_line(tmp_path):
 
 
 def test_a_paced_pass_longer_than_any_episode_is_refused():
-    from matsmi.policies.waypoints import check_duration
+    from matsmi.policies.planners.waypoints import check_duration
 
     with pytest.raises(ConfigError, match=r"duration_steps=1000000000000 .* from 1 to 100000"):
         check_duration(10**12)

@@ -25,9 +25,9 @@ from matsmi.planning.optimize import (
     spiral_positions,
 )
 from matsmi.planning.plan_file import check_plan, load_plan, read_plan, save_plan
-from matsmi.planning.policy import PlanPolicy
 from matsmi.planning.routes import SearchPlan, fly_policy_routes, plan_from_positions
-from matsmi.policies.spiral import Spiral
+from matsmi.policies.planners.spiral import Spiral
+from matsmi.policies.plans import PlanPolicy
 from matsmi.sim.futures import FutureSampler, TargetFutures
 from matsmi.sim.world import World
 

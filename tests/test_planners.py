@@ -15,9 +15,9 @@ from hypothesis import strategies as st
 
 from matsmi import make_world
 from matsmi.config import load_scenario
-from matsmi.policies.spiral import Spiral
-from matsmi.policies.sweep import Sweep
-from matsmi.policies.waypoints import WaypointFollower, make_plan, paced_budgets
+from matsmi.policies.planners.spiral import Spiral
+from matsmi.policies.planners.sweep import Sweep
+from matsmi.policies.planners.waypoints import WaypointFollower, make_plan, paced_budgets
 
 PAPER = load_scenario("paper")
 R_M = 1_000.0

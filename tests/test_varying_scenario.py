@@ -8,8 +8,8 @@ import pytest
 
 from matsmi.config import load_scenario, make_train_config
 from matsmi.errors import ConfigError
-from matsmi.planning.policy import PlanLibraryPolicy, PlanPolicy
 from matsmi.planning.routes import SearchPlan
+from matsmi.policies.plans import PlanLibraryPolicy, PlanPolicy
 from matsmi.policies.registry import planner_names
 from matsmi.rl.train import train
 from matsmi.rl.warm_start import episode_routes, tracking_actions

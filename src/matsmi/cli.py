@@ -138,7 +138,7 @@ def simulate_cmd(
     """Simulate episodes with the random-heading search and draw episode 0."""
     from tqdm import tqdm
 
-    from matsmi.policies.random_heading import RandomHeading
+    from matsmi.policies.planners.random_heading import RandomHeading
     from matsmi.policies.rollout import record_episode, run_episodes
     from matsmi.render import draw_episode, save_png
     from matsmi.sim.world import World

@@ -64,7 +64,7 @@ def build_policy(spec: str | PolicySpec, config: ScenarioConfig, world: World, s
 
         return load_policy(spec.name, config)
     if spec.kind == "plan":
-        from matsmi.planning.policy import plan_file_policy
+        from matsmi.policies.plans import plan_file_policy
 
         return plan_file_policy(spec.path, config, world.num_envs)
     from matsmi.policies.registry import make_policy

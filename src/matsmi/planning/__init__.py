@@ -6,7 +6,9 @@ objective        the exact POD / search time of a plan on a sample of target fut
 routes           plans as timed waypoints, and the positions the world flies them to
 optimize         coordinate ascent over AUVs, each route a lattice dynamic programme
 plan_file        plan files (JSON, GeoJSON for geographic drift), checked on loading
-policy           the policy flying a plan (``--policy plan.json``, ``optimized``)
 cache            planning a scenario end to end, and the on-disk plan cache
 ================ ==================================================================
+
+The policies that fly a plan are :mod:`matsmi.policies.plans`; planning uses only the classical
+planners (:mod:`matsmi.policies.planners`, the spiral it starts from).
 """

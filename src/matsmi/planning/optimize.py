@@ -350,8 +350,8 @@ def mean_step_m(sample: PlanningSample, tracks: int = 5000) -> float:
 
 
 def spiral_positions(config: ScenarioConfig) -> np.ndarray:
-    """[max_steps + 1, N, 2] the paper's spiral (``matsmi.policies.spiral``), flown exactly."""
-    from matsmi.policies.spiral import Spiral
+    """[max_steps + 1, N, 2] the paper's spiral (``policies.planners.spiral``), flown exactly."""
+    from matsmi.policies.planners.spiral import Spiral
 
     return fly_policy_routes(Spiral(config, 1), config, config.env.max_steps)
 

@@ -10,38 +10,38 @@ from matsmi.policies.base import Policy
 
 
 def _random(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
-    from matsmi.policies.random_heading import RandomHeading
+    from matsmi.policies.planners.random_heading import RandomHeading
 
     e = config.env
     return RandomHeading(num_envs, e.num_agents, e.area_m, e.max_speed_mps * e.step_s, seed)
 
 
 def _spiral(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
-    from matsmi.policies.spiral import Spiral
+    from matsmi.policies.planners.spiral import Spiral
 
     return Spiral(config, num_envs, seed)
 
 
 def _sweep(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
-    from matsmi.policies.sweep import Sweep
+    from matsmi.policies.planners.sweep import Sweep
 
     return Sweep(config, num_envs, seed)
 
 
 def _bayes(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
-    from matsmi.policies.bayes import Bayes
+    from matsmi.policies.planners.bayes import Bayes
 
     return Bayes(config, num_envs, seed)
 
 
 def _optimized(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
-    from matsmi.planning.policy import optimized_policy
+    from matsmi.policies.plans import optimized_policy
 
     return optimized_policy(config, num_envs, seed)
 
 
 def _optimized_per_speed(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
-    from matsmi.planning.policy import optimized_per_speed_policy
+    from matsmi.policies.plans import optimized_per_speed_policy
 
     return optimized_per_speed_policy(config, num_envs, seed)
 

@@ -4,7 +4,7 @@
 ``oracle`` (privileged), a shipped pretrained policy, ``all`` (the set ``matsmi evaluate``
 flies, :func:`expand_policies`), a trained run directory or a plan file. Only the names live
 here: building the policy is the job of its own module (the planners' registry,
-:mod:`matsmi.planning.policy` for plans, :mod:`matsmi.rl.policy` for learned actors, which needs torch),
+:mod:`matsmi.policies.plans`, :mod:`matsmi.rl.policy` for learned actors, which needs torch),
 so checking ``--policy spiral`` never imports the learners.
 
 Reserved names always win over files: with a directory ``./spiral`` present, ``spiral`` is

@@ -45,7 +45,7 @@ import numpy as np
 
 from matsmi.config import ScenarioConfig, check_choice
 from matsmi.errors import ConfigError
-from matsmi.policies.waypoints import (
+from matsmi.policies.planners.waypoints import (
     AFTER,
     WaypointFollower,
     check_duration,

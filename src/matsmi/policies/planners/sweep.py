@@ -28,7 +28,7 @@ then their total, over all assignments (ties: the first in lexicographic order, 
 to the lowest-numbered AUVs); beyond 8 AUVs, greedily in AUV order. With the four corner starts
 AUV 0 and AUV 3 take the outer strips at their corners (555 m transits) and AUV 2 and AUV 1 the
 inner strips beside them (5.5 km transits along the top and bottom edges). The transit is part
-of the plan; ``after`` works as for the spiral (:data:`~matsmi.policies.waypoints.AFTER`).
+of the plan; ``after`` works as for the spiral (:data:`~matsmi.policies.planners.waypoints.AFTER`).
 """
 
 from __future__ import annotations
@@ -39,7 +39,7 @@ import math
 import numpy as np
 
 from matsmi.config import ScenarioConfig, check_choice
-from matsmi.policies.waypoints import (
+from matsmi.policies.planners.waypoints import (
     AFTER,
     WaypointFollower,
     check_spacing,
