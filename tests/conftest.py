@@ -8,6 +8,10 @@ import numpy as np
 import pytest
 from hypothesis import settings
 
+from matsmi.config import load_scenario
+from matsmi.sim.drift import DriftBase
+from matsmi.sim.world import World
+
 settings.register_profile("matsmi", deadline=None, max_examples=60)
 settings.load_profile("matsmi")
 
@@ -31,11 +35,8 @@ def pytest_collection_modifyitems(items):
     items.sort(key=lambda item: rank.get(item.path.name, len(rank)))  # stable: order kept
 
 
-class StillDrift:
-    """A target that does not move: lets a test place it by hand."""
-
-    uniform_current = True
-    seed = 0
+class StillDrift(DriftBase):
+    """A target that does not move: lets a test place it by hand (``World(..., drift=...)``)."""
 
     def reset(self, env, episode_ids, start_m):
         pass
@@ -69,10 +70,8 @@ def still_world():
     """A paper-sized world whose target stays where the test puts it."""
 
     def make(num_envs: int = 1, **overrides):
-        from matsmi import make_world
-
-        world = make_world(num_envs, seed=0, position_noise_m=0.0, **overrides)
-        world.drift = StillDrift()
+        config = load_scenario("paper", position_noise_m=0.0, **overrides)
+        world = World(config, num_envs, seed=0, drift=StillDrift())
         world.reset(0)
         return world
 

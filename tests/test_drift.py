@@ -1,4 +1,5 @@
-"""Drift models: library windows, rotation, synthetic tide, current fields, user tracks."""
+"""Drift models: library windows, rotation, synthetic tide, current fields, user tracks, and
+the DriftModel seam a world takes a model through."""
 
 from __future__ import annotations
 
@@ -6,13 +7,16 @@ import json
 
 import numpy as np
 import pytest
+from conftest import StillDrift
 from scipy import stats
 
 from matsmi import make_world
-from matsmi.errors import DataError
+from matsmi.config import load_scenario
+from matsmi.errors import ConfigError, DataError
 from matsmi.ocean.library import load_library
 from matsmi.ocean.tracks import TrackSet
-from matsmi.sim.drift import cut_windows, default_library_path
+from matsmi.sim.drift import DriftModel, cut_windows, default_library_path, make_drift
+from matsmi.sim.world import World
 
 
 def _mean_speed(disp_m: np.ndarray, step_s: float) -> np.ndarray:
@@ -171,3 +175,39 @@ def test_auv_in_current_carries_the_auvs():
         np.broadcast_to((world.final_target_m - before_target)[:, None], (2, 4, 2)),
         atol=1e-9,
     )
+
+
+# ------------------------------------------------------------------ the drift seam
+def test_an_injected_drift_model_drives_the_world_and_takes_its_seed():
+    """``World(..., drift=model)`` steps the given model; one built from the same config (with
+    another seed) makes the very episodes the world builds for itself, since the world seeds it."""
+    config = load_scenario("tiny", drift="synthetic", target_speed=2.0)
+    own = World(config, 3, seed=4)
+    given = make_drift(config, 3, seed=99)
+    injected = World(config, 3, seed=4, drift=given)
+    assert injected.drift is given and given.seed == 4
+    act = np.full((3, 4, 2), 0.3)
+    np.testing.assert_array_equal(own.reset(), injected.reset())
+    for _ in range(5):
+        np.testing.assert_array_equal(own.step(act)[0], injected.step(act)[0])
+    np.testing.assert_array_equal(own.target_m, injected.target_m)
+    assert isinstance(given, DriftModel) and given.speed_class is None and given.windows is None
+
+
+def test_a_drift_model_lacking_the_interface_is_refused():
+    config = load_scenario("tiny")
+    with pytest.raises(
+        ConfigError,
+        match=r"drift=object is not a DriftModel: it has no seed, uniform_current, speed_class, "
+        r"windows, reset, step, velocity, state_dict, load_state_dict \(subclass "
+        r"matsmi\.sim\.drift\.DriftBase",
+    ):
+        World(config, 1, drift=object())
+    choices = load_scenario("tiny", target_speed_choices=[1.0, 2.0])
+    with pytest.raises(
+        ConfigError,
+        match=r"drift=StillDrift draws no speed_class, but the scenario has target_speed_choices",
+    ):
+        World(choices, 1, drift=StillDrift())
+    with pytest.raises(NotImplementedError, match=r"StillDrift has a uniform current"):
+        StillDrift().velocity(np.zeros((1, 2)), np.zeros(1))

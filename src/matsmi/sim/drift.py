@@ -32,7 +32,7 @@ import math
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Protocol, runtime_checkable
 
 import numpy as np
 
@@ -183,10 +183,66 @@ def cut_windows(
     )
 
 
-class _Stateful:
-    """Per-episode draws as named arrays: ``state_dict`` / ``load_state_dict`` (no objects)."""
+@runtime_checkable
+class DriftModel(Protocol):
+    """What :class:`matsmi.sim.world.World` and :class:`matsmi.sim.futures.FutureSampler` read
+    of a drift model: the seam a new model (a forecast beside a truth, a replayed track) plugs
+    into, passed as ``World(..., drift=model)`` or built from the config by :func:`make_drift`.
+    Arrays have a leading batch axis [B] of the world's ``num_envs``. :class:`DriftBase` gives
+    every optional capability its "not supported" value."""
+
+    seed: int
+    """The world's seed: the model's per-episode draws are a function of (seed, episode id)."""
+    uniform_current: bool
+    """True: one current per environment, so the target's own displacement over a step is the
+    current that carries the AUVs (``auv_in_current``); False: :meth:`velocity` gives it."""
+    speed_class: np.ndarray | None
+    """[B] each running episode's speed class, an index into the scenario's
+    ``target_speed_choices`` (None: the model draws no speed class)."""
+    windows: Windows | None
+    """The drifter windows the model holds (counted by ``World.memory_bytes``), or None."""
+
+    def reset(self, env: np.ndarray, episode_ids: np.ndarray, start_m: np.ndarray) -> None:
+        """Draw what episodes ``episode_ids`` [K] starting in environments ``env`` [K] need; the
+        targets start at ``start_m`` [K, 2]."""
+
+    def step(self, t_next: np.ndarray, target_m: np.ndarray, episode_ids: np.ndarray) -> np.ndarray:
+        """Target positions [B, 2] at steps ``t_next`` [B], from ``target_m`` [B, 2]."""
+
+    def velocity(self, pos_m: np.ndarray, time_s: np.ndarray) -> np.ndarray:
+        """Current, m/s [..., 2], at positions [..., 2] and times [...]; read only when
+        ``uniform_current`` is False."""
+
+    def state_dict(self) -> dict[str, np.ndarray]:
+        """The per-episode draws as plain arrays (a checkpoint holds no objects)."""
+
+    def load_state_dict(self, state: dict) -> None:
+        """Restore :meth:`state_dict`, refusing arrays of another shape (DataError)."""
+
+
+DRIFT_MEMBERS = (
+    *DriftModel.__annotations__,
+    *(name for name, value in vars(DriftModel).items() if callable(value) and name[0] != "_"),
+)
+"""The members of :class:`DriftModel` (its attributes, then its methods), named in the world's
+refusal of a model lacking some."""
+
+
+class DriftBase:
+    """A :class:`DriftModel`'s defaults: a uniform current, no speed class, no windows, and the
+    arrays named in ``STATE`` saved and restored by ``state_dict`` / ``load_state_dict``."""
 
     STATE: tuple[str, ...] = ()
+    seed: int = 0
+    uniform_current: bool = True
+    speed_class: np.ndarray | None = None
+    windows: Windows | None = None
+
+    def velocity(self, pos_m: np.ndarray, time_s: np.ndarray) -> np.ndarray:
+        raise NotImplementedError(
+            f"{type(self).__name__} has a uniform current: the target's displacement is the "
+            "current (uniform_current=True)"
+        )
 
     def state_dict(self) -> dict[str, np.ndarray]:
         return save_arrays(self, self.STATE)
@@ -204,10 +260,9 @@ def _rotate(vec_m: np.ndarray, cos: np.ndarray, sin: np.ndarray) -> np.ndarray:
     return out
 
 
-class LibraryDrift(_Stateful):
+class LibraryDrift(DriftBase):
     """Real drifter windows, rotated and translated (paper §4.1)."""
 
-    uniform_current = True
     STATE = ("window", "cos", "sin", "origin_m")
 
     def __init__(self, config: ScenarioConfig, num_envs: int, seed: int) -> None:
@@ -266,10 +321,9 @@ class LibraryDrift(_Stateful):
         return self.origin_m + _rotate(disp, self.cos, self.sin)
 
 
-class SyntheticDrift(_Stateful):
+class SyntheticDrift(DriftBase):
     """Residual + M2 tidal ellipse + Ornstein-Uhlenbeck noise (docs/design.md, "Drift")."""
 
-    uniform_current = True
     STATE = ("residual", "tide_cos", "tide_sin", "tide_phase", "ou_mps")
 
     def __init__(self, config: ScenarioConfig, num_envs: int, seed: int) -> None:
@@ -315,7 +369,7 @@ class SyntheticDrift(_Stateful):
         return target_m + tide + (self.residual + 0.5 * (old + self.ou_mps)) * self.step_s
 
 
-class FieldDrift(_Stateful):
+class FieldDrift(DriftBase):
     """Advection through a gridded current field (docs/design.md, "Drift")."""
 
     uniform_current = False
@@ -394,6 +448,6 @@ def _trilinear(grid: np.ndarray, ft: np.ndarray, fy: np.ndarray, fx: np.ndarray)
 DRIFT_MODELS = {"library": LibraryDrift, "synthetic": SyntheticDrift, "field": FieldDrift}
 
 
-def make_drift(config: ScenarioConfig, num_envs: int, seed: int):
+def make_drift(config: ScenarioConfig, num_envs: int, seed: int) -> DriftModel:
     """The drift model the scenario names."""
     return DRIFT_MODELS[config.drift.drift](config, num_envs, seed)

@@ -23,9 +23,11 @@ where ``first_b`` is b unless ``reset(episode_ids=...)`` chose it; every random 
 episode is a function of (seed, episode id) only (:mod:`matsmi.sim.rng`), so an episode can be
 started directly by its id.
 
-The public interface, which everything outside ``matsmi.sim`` uses: ``reset`` (optionally with
-given episode ids), ``start_episodes`` (restart chosen environments), ``step``, ``observe``,
-``state`` / ``global_state`` (the centralised critic's input), the read-only state arrays
+The public interface, which everything outside ``matsmi.sim`` uses: the constructor (a
+:class:`~matsmi.sim.drift.DriftModel` may be passed as ``drift=`` in place of the one the
+config names), ``reset`` (optionally with given episode ids), ``start_episodes`` (restart
+chosen environments), ``step``, ``observe``, ``state`` / ``global_state`` (the centralised
+critic's input), the read-only state arrays
 (``pos_m``, ``target_m``, ``t``, ``episode_id``, ``auv_start_m``, and ``speed_class`` /
 ``target_speed_mps``, each episode's speed class), ``state_dict`` / ``load_state_dict``
 (plain arrays, for checkpoints that hold no pickled objects), and
@@ -43,7 +45,7 @@ from matsmi.errors import ConfigError, DataError
 from matsmi.memory import check_world_memory
 from matsmi.sim import rng, sonar
 from matsmi.sim.belief import BeliefMass
-from matsmi.sim.drift import make_drift
+from matsmi.sim.drift import DRIFT_MEMBERS, DriftModel, make_drift
 from matsmi.sim.exploration import ExplorationMap
 from matsmi.sim.futures import target_starts
 from matsmi.sim.kinematics import move, tame_actions
@@ -65,7 +67,16 @@ def speed_class_scenarios(config: ScenarioConfig) -> list[ScenarioConfig]:
 class World:
     """``num_envs`` searches of one scenario, stepped together."""
 
-    def __init__(self, config: ScenarioConfig, num_envs: int, seed: int = 0) -> None:
+    def __init__(
+        self,
+        config: ScenarioConfig,
+        num_envs: int,
+        seed: int = 0,
+        *,
+        drift: DriftModel | None = None,
+    ) -> None:
+        """``drift`` (a :class:`~matsmi.sim.drift.DriftModel` built for ``num_envs``
+        environments) replaces the model the config names; the world sets its seed."""
         if not isinstance(num_envs, int) or isinstance(num_envs, bool) or num_envs < 1:
             raise ValueError(f"num_envs={num_envs!r} is not allowed: must be an integer >= 1")
         check_world_memory(config, num_envs)  # before the first big array
@@ -94,7 +105,9 @@ class World:
         # flags [B, N] @ this [N] = any over the agents: a bool matmul, several times faster than
         # .any(axis=1) (numpy reduces a short last axis row by row; benchmarks at 1 024 envs).
         self._any_agent = np.ones(self.num_agents, dtype=bool)
-        self.drift = make_drift(config, num_envs, self.seed)
+        self.drift = make_drift(config, num_envs, self.seed) if drift is None else drift
+        self._check_drift()
+        self.drift.seed = self.seed
         r = config.reward
         needs_map = e.observation == "matsmi" or r.new_cell_reward != 0 or r.revisit_penalty != 0
         self.map = (
@@ -170,6 +183,22 @@ class World:
             self.next_episode_id[env] = self._check_ids(episode_ids, len(env))
         self._start_episodes(env)
         return self._observe_started(env)
+
+    def _check_drift(self) -> None:
+        """Refuse a drift model that lacks what this world reads of it (ConfigError)."""
+        name = type(self.drift).__name__
+        if not isinstance(self.drift, DriftModel):
+            missing = [m for m in DRIFT_MEMBERS if not hasattr(self.drift, m)]
+            raise ConfigError(
+                f"drift={name} is not a DriftModel: it has no {', '.join(missing)} "
+                "(subclass matsmi.sim.drift.DriftBase for the defaults)"
+            )
+        if self.config.drift.target_speed_choices is not None and self.drift.speed_class is None:
+            raise ConfigError(
+                f"drift={name} draws no speed_class, but the scenario has "
+                "target_speed_choices: use a model that draws each episode's class, or leave "
+                "target_speed_choices out"
+            )
 
     @staticmethod
     def _check_ids(episode_ids: np.ndarray, count: int) -> np.ndarray:
@@ -510,7 +539,7 @@ class World:
         for holder in (
             self,
             self.drift,
-            getattr(self.drift, "windows", None),
+            self.drift.windows,
             self.map,
             self.belief,
             self._noise,
