@@ -205,19 +205,15 @@ def test_evaluate_with_user_tracks_native_speed(tmp_path):
         f"d1,{k * 1800},{5 + k * 0.01},{60 + k * 0.005}" for k in range(60)
     ]
     tracks.write_text("\n".join(rows) + "\n")
-    run(
-        "evaluate",
-        "--policy",
-        "random",
-        "--scenario",
-        "tiny",
-        "--episodes",
-        "4",
-        "--tracks",
-        str(tracks),
-        "--target-speed",
-        "native",
-    )
+    base = ("evaluate", "--policy", "random", "--scenario", "tiny", "--episodes", "4")
+    user, default = tmp_path / "user.json", tmp_path / "default.json"
+    run(*base, "--tracks", str(tracks), "--target-speed", "native", "--json", str(user))
+    run(*base, "--json", str(default))
+    got, shipped = json.loads(user.read_text()), json.loads(default.read_text())
+    assert got["config"]["drift"]["tracks"] == str(tracks)  # the user's drifter flies the target
+    assert got["target_speed"] is None and got["config"]["drift"]["target_speed"] is None
+    assert shipped["config"]["drift"]["tracks"] is None and shipped["target_speed"] == 1.0
+    assert got["mean_return"] != shipped["mean_return"]  # ... so the episodes are others
 
 
 def test_evaluate_refuses_bad_tracks_naming_track_and_row(tmp_path):

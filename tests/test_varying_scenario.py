@@ -13,8 +13,8 @@ from matsmi.policies.plans import PlanLibraryPolicy, PlanPolicy
 from matsmi.policies.registry import planner_names
 from matsmi.rl.train import train
 from matsmi.rl.warm_start import episode_routes, tracking_actions
-from matsmi.sim.futures import sample_target_futures
 from matsmi.sim.belief import BeliefMass
+from matsmi.sim.futures import sample_target_futures
 from matsmi.sim.world import World, speed_class_scenarios
 
 VARYING = {
@@ -195,6 +195,10 @@ def test_spread_bound_is_the_documented_geometry():
     scen = load_scenario("tiny")
     largest = (6000.0 - scen.env.min_separation_m) / (2 * math.sqrt(2))
     load_scenario("tiny", start_spread_m=largest - 1e-6)  # allowed just below the bound
+    with pytest.raises(
+        ConfigError, match=rf"start_spread_m=.* is not allowed: at most {largest:g} m"
+    ):
+        load_scenario("tiny", start_spread_m=largest + 1e-6)  # refused just above it
 
 
 def test_observe_start_hands_each_agent_its_own_start_through_autoresets():
