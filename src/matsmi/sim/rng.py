@@ -10,6 +10,30 @@ and makes episode k identical whatever the batch size.
 Because a draw depends only on its counters, draws can be made before they are needed: the
 per-step position noise is drawn a block of steps ahead (:class:`StepNoise`), the same numbers
 with a fraction of the calls.
+
+Where every draw lives (stream, step, columns), so a new draw takes a free slot and shifts none:
+
+============  ============  =======  =================================================
+stream        step          columns  draw (owner)
+============  ============  =======  =================================================
+``EPISODE``   0             0-1      target start in D (``futures.target_starts``)
+``EPISODE``   0             4, 5, 7  library drift: window, rotation, speed class
+                                     (``drift.LibraryDrift.reset``; 6 unused there)
+``EPISODE``   0             4-6      synthetic drift: residual heading, tide orientation
+                                     and phase (``drift.SyntheticDrift.reset``)
+``EPISODE``   1             0..N-1   sonar beam start bearings (``sonar.beam_start_bearings``)
+``EPISODE``   2             0..2N-1  AUV start spread (``world.World._spread_starts``)
+``NOISE``     t = 0..T      0..2N-1  position-sensor noise at step t (``StepNoise``)
+``DRIFT``     0             0-1      synthetic drift: initial Ornstein-Uhlenbeck velocity
+``DRIFT``     t = 1..T      0-1      synthetic OU noise, or field drift random walk
+============  ============  =======  =================================================
+
+Columns 2-3 of ``EPISODE`` step 0 and steps 3 and up are free. Episode ids partition the
+uses of one seed: evaluation and training episodes count up from 0 (``evaluate --episodes``,
+a trainer's environments; a training run's evaluation set draws them from its own
+``eval_seed``), planning samples start at ``futures.PLANNING_EPISODE_OFFSET`` (2**40)
+and warm-start rollouts at ``rl.warm_start.WARM_EPISODE_OFFSET`` (2**41), all below
+``MAX_EPISODE_ID`` (2**62).
 """
 
 from __future__ import annotations
