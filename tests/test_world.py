@@ -9,6 +9,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from matsmi import make_world
+from matsmi.sim import sonar
 
 
 def test_shapes_and_sizes():
@@ -159,7 +160,7 @@ def test_noise_free_observation_layout(still_world):
 
 def test_sector_scan_sees_only_the_swept_arc(still_world):
     world = still_world(sonar="sector_scan")
-    assert world._arc_rad == pytest.approx(np.radians(270.0))
+    assert sonar.sweep_arc_rad(world.config.env) == pytest.approx(np.radians(270.0))
     world.beam_start_rad[0] = 0.0
     world.target_m[0] = (0.0, 500.0)  # bearing 90° from auv_0: inside [0°, 270°)
     _, _, term, _, _ = world.step(zeros_action(world))
