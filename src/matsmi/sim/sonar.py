@@ -90,8 +90,9 @@ def detect(
     """[B, N] bool: which AUVs at ``auv_m`` [B, N, 2] detect the target at ``target_m`` [B, 2]:
     within range (``disk``), and with ``beam_start_rad`` [B, N] (``sector_scan``) inside the
     arc each beam swept this step."""
-    delta = target_m[:, None, :] - auv_m  # [B, N, 2]
-    dx, dy = delta[..., 0], delta[..., 1]
+    # Two contiguous [B, N] planes: twice as fast as views of one [B, N, 2] offset array.
+    dx = target_m[:, None, 0] - auv_m[..., 0]
+    dy = target_m[:, None, 1] - auv_m[..., 1]
     found = offsets_in_range(dx, dy, range_m)
     if beam_start_rad is not None:
         found &= offsets_in_sweep(dx, dy, beam_start_rad, arc_rad)
