@@ -20,14 +20,14 @@ import torch
 from torch import nn
 
 from matsmi.bench import machine, write_markdown_section
-from matsmi.config import TrainConfig
+from matsmi.config import MaddpgConfig
 from matsmi.rl.maddpg import MADDPG
 
 
 class LoopMADDPG:
     """Reference: one module and optimiser pair per agent, updated in a Python loop."""
 
-    def __init__(self, cfg: TrainConfig, n: int, obs_dim: int) -> None:
+    def __init__(self, cfg: MaddpgConfig, n: int, obs_dim: int) -> None:
         def mlp(i: int, o: int) -> nn.Sequential:
             h = cfg.hidden
             return nn.Sequential(
@@ -112,7 +112,7 @@ def main() -> None:
     if args.threads:
         torch.set_num_threads(args.threads)
     torch.manual_seed(0)
-    cfg = TrainConfig(batch_size=args.batch)
+    cfg = MaddpgConfig(batch_size=args.batch)
     n, d, b = args.agents, args.obs_dim, args.batch
     batch = {
         "obs": torch.rand(b, n, d),

@@ -2,10 +2,26 @@
 
 from __future__ import annotations
 
+import re
+from dataclasses import fields
+
 import pytest
 
 from matsmi import make_env, make_world
-from matsmi.config import load_scenario, parse_override
+from matsmi.config import (
+    ALGOS,
+    PPO_ALGOS,
+    TRAIN_ALGOS,
+    MaddpgConfig,
+    PpoConfig,
+    RunConfig,
+    load_scenario,
+    make_train_config,
+    own_train_values,
+    parse_override,
+    train_config_class,
+    value_text,
+)
 from matsmi.errors import ConfigError
 
 
@@ -117,3 +133,75 @@ def test_bad_yaml_and_bad_override_text(tmp_path):
 def test_num_envs_refused():
     with pytest.raises(ValueError, match=r"num_envs=0 is not allowed: must be an integer >= 1"):
         make_world(0)
+
+
+# ---------------------------------------------------------------- training configs
+MADDPG_KEYS = sorted({f.name for f in fields(MaddpgConfig)} - {f.name for f in fields(RunConfig)})
+PPO_KEYS = sorted({f.name for f in fields(PpoConfig)} - {f.name for f in fields(RunConfig)})
+
+
+@pytest.mark.parametrize(
+    ("algo", "key", "value", "instead"),
+    [
+        ("mappo", "gamma", 0.99, "PPO's discount is ppo_gamma"),
+        ("ippo", "actor_lr", 0.01, "PPO's learning rate (actor and critic) is ppo_lr"),
+        (
+            "mappo",
+            "noise_start",
+            0.3,
+            "PPO explores by its Gaussian actor, whose first std is init_action_std",
+        ),
+        ("matsmi", "ppo_gamma", 0.9, "MADDPG's discount is gamma"),
+        ("maddpg", "ppo_lr", 0.01, "MADDPG's learning rates are actor_lr and critic_lr"),
+        (
+            "matsmi",
+            "warm_start",
+            "spiral",
+            "only mappo and ippo warm-start; MADDPG learners start from scratch",
+        ),
+    ],
+)
+def test_a_key_of_another_algorithm_is_refused_with_the_key_this_one_uses(
+    algo, key, value, instead
+):
+    article = "an" if algo == "ippo" else "a"
+    expected = f"training key {key}={value_text(value)} is not {article} {algo} setting: {instead}"
+    with pytest.raises(ConfigError, match=f"^{re.escape(expected)}$"):
+        make_train_config(algo=algo, **{key: value})
+
+
+@pytest.mark.parametrize(
+    ("algo", "key"),
+    [(a, k) for a in PPO_ALGOS for k in MADDPG_KEYS] + [(a, k) for a in ALGOS for k in PPO_KEYS],
+)
+def test_every_key_of_the_other_algorithm_is_refused(algo, key):
+    with pytest.raises(ConfigError, match=rf"training key {key}=.* is not an? {algo} setting: \w"):
+        make_train_config(algo=algo, **{key: getattr(train_config_class(algo), key, 1)})
+
+
+def test_each_algorithm_gets_its_own_config_with_every_shared_key():
+    shared = {f.name: f.default for f in fields(RunConfig) if f.name != "algo"}
+    for algo in TRAIN_ALGOS:
+        cfg = make_train_config(algo=algo, **shared)
+        assert type(cfg) is (PpoConfig if algo in PPO_ALGOS else MaddpgConfig)
+        assert cfg.algo == algo
+    assert type(make_train_config()) is MaddpgConfig  # algo defaults to matsmi
+    assert not hasattr(make_train_config(algo="mappo"), "gamma")
+    assert not hasattr(make_train_config(algo="maddpg"), "ppo_gamma")
+    assert make_train_config(algo="mappo", warm_start="spiral").warm_starts()
+    assert not make_train_config(algo="matsmi").warm_starts()
+
+
+def test_an_unknown_training_key_or_algorithm_is_refused():
+    with pytest.raises(ConfigError, match=r"unknown training key 'gama'; known keys: actor_lr,"):
+        make_train_config(algo="mappo", gama=0.9)
+    with pytest.raises(ConfigError, match=r"algo='dqn' is not allowed: must be one of matsmi,"):
+        make_train_config(algo="dqn", gamma=0.9)
+    with pytest.raises(ConfigError, match=r"algo='mappo' is not allowed: must be one of matsmi"):
+        MaddpgConfig(algo="mappo")
+
+
+def test_a_saved_run_keeps_only_its_algorithms_keys():
+    every = {k: 1 for k in MADDPG_KEYS + PPO_KEYS}
+    assert set(own_train_values({"algo": "mappo", **every})) == {"algo", *PPO_KEYS}
+    assert set(own_train_values({**every, "nonsense": 1})) == {*MADDPG_KEYS, "nonsense"}

@@ -7,7 +7,7 @@ import dataclasses
 import re
 from pathlib import Path
 
-from matsmi.config import TrainConfig
+from matsmi.config import MaddpgConfig, PpoConfig, RunConfig
 
 DOCS = Path(__file__).resolve().parents[1] / "docs"
 
@@ -18,7 +18,10 @@ def test_training_md_lists_every_hyperparameter_with_its_default():
         found = re.match(r"\| `(\w+)` \| `(.*?)` \|", line)
         if found:
             rows[found.group(1)] = found.group(2)
-    fields = {f.name: f.default for f in dataclasses.fields(TrainConfig)}
+    shared = {f.name: f.default for f in dataclasses.fields(RunConfig)}
+    fields = dict(shared)
+    for cls in (MaddpgConfig, PpoConfig):  # each algorithm's own keys (PPO's algo default aside)
+        fields.update({f.name: f.default for f in dataclasses.fields(cls) if f.name not in shared})
     assert set(rows) == set(fields), set(rows) ^ set(fields)
     for name, default in fields.items():
         assert rows[name] == repr(default), f"{name}: docs say {rows[name]}, code has {default!r}"

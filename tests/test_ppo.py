@@ -15,9 +15,9 @@ from typer.testing import CliRunner
 from matsmi.cli import app
 from matsmi.config import load_scenario, make_train_config
 from matsmi.errors import ConfigError
-from matsmi.rl import train as train_module
 from matsmi.rl.maddpg import NonFiniteLoss
 from matsmi.rl.ppo import PPO, gae
+from matsmi.rl.run_dir import CHECKPOINT_KEYS
 from matsmi.rl.train import Trainer, train
 
 TINY_PPO = {
@@ -234,8 +234,9 @@ def test_a_non_finite_loss_stops_cleanly_with_the_last_good_checkpoint_intact(
         learner.update()
 
 
-def test_a_run_made_before_the_ppo_keys_existed_still_resumes(tmp_path):
-    """Its config.yaml lacks the PPO keys: it ran with their defaults, so nothing differs."""
+def test_a_run_made_before_its_keys_existed_still_resumes(tmp_path):
+    """Its config.yaml lacks the keys added since: it ran with their defaults, so nothing
+    differs."""
     import dataclasses
 
     import yaml
@@ -249,12 +250,12 @@ def test_a_run_made_before_the_ppo_keys_existed_still_resumes(tmp_path):
     run = tmp_path / "run"
     train(cfg, scen, run, progress=False)
     doc = yaml.safe_load((run / "config.yaml").read_text())
-    for key in ("ppo_gamma", "rollout_steps", "device"):
+    for key in ("actor_other_actions", "torch_threads", "device"):
         del doc["train"][key]
     (run / "config.yaml").write_text(yaml.safe_dump(doc, sort_keys=False))
     assert train(cfg, scen, run, resume=True, progress=False).episode == 8
-    with pytest.raises(ResumeError, match=r"train\.rollout_steps: run has 64, now 32"):
-        train(dataclasses.replace(cfg, rollout_steps=32), scen, run, resume=True, progress=False)
+    with pytest.raises(ResumeError, match=r"train\.torch_threads: run has 1, now 2"):
+        train(dataclasses.replace(cfg, torch_threads=2), scen, run, resume=True, progress=False)
 
 
 def test_bad_ppo_values():
@@ -308,4 +309,4 @@ def test_checkpoints_wait_for_the_rollout_boundary(tmp_path, monkeypatch):
     assert saved[-1][0] == 48
     assert all(boundary for _, boundary in saved[:-1]) and len(saved) > 2
     keys = set(torch.load(tmp_path / "run" / "checkpoint.pt", weights_only=True))
-    assert keys >= train_module.CHECKPOINT_KEYS | {"learner", "updates"}
+    assert keys >= CHECKPOINT_KEYS | {"learner", "updates"}

@@ -13,7 +13,7 @@ import pytest
 import torch
 from cli_helpers import kill_and_resume
 
-from matsmi.config import TrainConfig, load_scenario, make_train_config
+from matsmi.config import MaddpgConfig, load_scenario, make_train_config
 from matsmi.errors import ConfigError, DataError
 from matsmi.rl.maddpg import MADDPG, NonFiniteLoss
 from matsmi.rl.networks import Actors, soft_update
@@ -33,7 +33,7 @@ TINY_TRAIN = {
 }
 
 
-def tiny_cfg(**overrides) -> TrainConfig:
+def tiny_cfg(**overrides) -> MaddpgConfig:
     return make_train_config(**{**TINY_TRAIN, **overrides})
 
 
@@ -49,7 +49,7 @@ def _batch(n=2, d=5, b=6, terminated=None):
 
 
 def test_td_target_respects_termination_and_ignores_truncation():
-    cfg = TrainConfig(gamma=0.9, reward_scale=1.0, hidden=8)
+    cfg = MaddpgConfig(gamma=0.9, reward_scale=1.0, hidden=8)
     learner = MADDPG(cfg, num_agents=2, obs_dim=5)
     # truncated transitions are stored as not terminated: they bootstrap
     terminated = torch.tensor([1.0, 0.0, 1.0, 0.0, 0.0, 1.0])
@@ -90,7 +90,7 @@ def test_soft_update_tau_one_copies_and_tau_zero_keeps():
 
 def test_one_update_moves_every_agents_actor():
     """Stacked agents are independent: agent 0's update does not depend on agent 1's nets."""
-    cfg = TrainConfig(hidden=8, batch_size=6)
+    cfg = MaddpgConfig(hidden=8, batch_size=6)
     torch.manual_seed(0)
     learner = MADDPG(cfg, 2, 5)
     w0 = learner.actors.net.weights[0].detach().clone()
@@ -100,7 +100,7 @@ def test_one_update_moves_every_agents_actor():
 
 
 def test_non_finite_loss_stops_training():
-    cfg = TrainConfig(hidden=8)
+    cfg = MaddpgConfig(hidden=8)
     learner = MADDPG(cfg, 2, 5)
     batch = _batch()
     batch["rewards"][0, 0] = float("nan")

@@ -18,24 +18,21 @@ from hypothesis import strategies as st
 from typer.testing import CliRunner
 
 from matsmi.cli import app
-from matsmi.config import load_scenario, make_train_config
+from matsmi.config import PPO_ALGOS, load_scenario, make_train_config
 from matsmi.errors import ConfigError, DataError
 from matsmi.files import MARKER
 from matsmi.rl.train import ResumeError, train
 
-TINY = {
-    "algo": "maddpg",
+TINY_RUN = {
     "episodes": 4,
     "num_envs": 2,
-    "batch_size": 16,
-    "learning_starts": 50,
-    "buffer_size": 500,
     "eval_every": 4,
     "eval_episodes": 2,
     "checkpoint_every": 4,
     "hidden": 8,
 }
-TINY_PPO = {**TINY, "algo": "mappo", "rollout_steps": 8, "minibatches": 2, "ppo_epochs": 1}
+TINY = {**TINY_RUN, "algo": "maddpg", "batch_size": 16, "learning_starts": 50, "buffer_size": 500}
+TINY_PPO = {**TINY_RUN, "algo": "mappo", "rollout_steps": 8, "minibatches": 2, "ppo_epochs": 1}
 SCENARIO = load_scenario("tiny")
 
 
@@ -459,7 +456,7 @@ def test_a_learner_that_cannot_fit_is_refused_before_anything_is_written(
     monkeypatch.setattr(memory, "MAX_RUN_BYTES", 2**30)  # the same bound on any machine
     monkeypatch.setattr(memory, "MEMINFO", tmp_path / "no-meminfo")
     run = tmp_path / "run"
-    cfg = make_train_config(**{**TINY, "algo": algo, **sets})
+    cfg = make_train_config(**{**(TINY_PPO if algo in PPO_ALGOS else TINY), "algo": algo, **sets})
     with pytest.raises(ConfigError) as refused:
         train(cfg, SCENARIO, run, progress=False)
     message = str(refused.value)
@@ -539,3 +536,52 @@ def test_any_line_of_a_runs_csv_resumes_or_is_one_refusal(finished, name, at, li
         except ResumeError as exc:
             assert name in str(exc)
             assert snapshot(run) == before
+
+
+# ------------------------------------------------ config.yaml: one algorithm's keys
+
+
+def _every_algorithms_keys(train_values: dict) -> dict:
+    """A run's training values as matsmi wrote them before the configs were split per
+    algorithm: every algorithm's keys, the other's at their defaults."""
+    from dataclasses import asdict
+
+    from matsmi.config import MaddpgConfig, PpoConfig
+
+    return {**asdict(MaddpgConfig()), **asdict(PpoConfig()), **train_values}
+
+
+def test_config_yaml_holds_the_keys_of_the_runs_algorithm_alone(finished):
+    from dataclasses import fields
+
+    from matsmi.config import MaddpgConfig, PpoConfig
+    from matsmi.rl.run_dir import read_run_config
+
+    for algo, cls in (("maddpg", MaddpgConfig), ("mappo", PpoConfig)):
+        saved = read_run_config(finished[algo])["train"]
+        assert list(saved) == [f.name for f in fields(cls)]
+
+
+@pytest.mark.parametrize("algo", ["maddpg", "mappo"])
+def test_a_run_written_with_every_algorithms_keys_still_resumes_and_loads(tmp_path, finished, algo):
+    from matsmi.rl.run_dir import load_run_config
+
+    run = tmp_path / "run"
+    shutil.copytree(finished[algo], run)
+    doc = yaml.safe_load((run / "config.yaml").read_text())
+    # the other algorithm's keys, one at a value it never read
+    other = {"maddpg": "ppo_gamma", "mappo": "gamma"}[algo]
+    doc["train"] = {**_every_algorithms_keys(doc["train"]), other: 0.5}
+    (run / "config.yaml").write_text(yaml.safe_dump(doc, sort_keys=False))
+    cfg = make_train_config(**(TINY_PPO if algo == "mappo" else TINY))
+    assert load_run_config(run)[0] == cfg
+    assert train(cfg, SCENARIO, run, resume=True, progress=False).episode == 4
+
+
+def test_a_saved_config_with_a_key_no_algorithm_has_is_refused():
+    from matsmi.rl.run_dir import run_config, run_configs_from_dict
+
+    saved = run_config(make_train_config(**TINY), SCENARIO)
+    saved["train"]["gama"] = 0.9
+    with pytest.raises(ConfigError, match=r"^policy\.pt: unknown training key 'gama'; known"):
+        run_configs_from_dict(saved, "policy.pt")

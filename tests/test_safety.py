@@ -26,11 +26,11 @@ from matsmi.config import (
     load_scenario,
     make_train_config,
     parse_override,
-    read_run_config,
 )
 from matsmi.errors import ConfigError, DataError
 from matsmi.files import check_output_dir, check_output_file, parse_yaml
 from matsmi.reproduce.grid import load_grid
+from matsmi.rl.run_dir import read_run_config
 
 TINY_TRAIN = [
     "--train-set=num_envs=2",

@@ -503,7 +503,7 @@ def train_cmd(
     try:
         trainer = train(train_cfg, config, run_dir, resume=resume)
     except NonFiniteLoss as exc:
-        from matsmi.rl.train import has_checkpoint
+        from matsmi.rl.run_dir import has_checkpoint
 
         kept = (
             f"the last good checkpoint in {str(run_dir)!r} is intact"

@@ -847,9 +847,11 @@ ACTOR_OTHER_ACTIONS = ("buffer", "current")
 
 
 @dataclass(frozen=True)
-class TrainConfig:
-    """MADDPG / MATSMI hyperparameters (paper §2.3, §3.2.2, §3.4; Lowe et al. 2017), and those
-    of MAPPO / IPPO (from ``ppo_gamma`` on; :mod:`matsmi.rl.ppo`).
+class RunConfig:
+    """What every algorithm's run reads: its length, seed, environments, network width, reward
+    scale, gradient clip, evaluation, checkpoints and device. :class:`MaddpgConfig` and
+    :class:`PpoConfig` add each algorithm's own keys (paper §2.3, §3.2.2, §3.4; Lowe et al.
+    2017; :mod:`matsmi.rl.ppo`).
 
     Each default says where it comes from: "MADDPG" = the original paper and code (Lowe et al.,
     NeurIPS 2017), "paper" = the MATSMI paper, "ours" = our tuning in this world.
@@ -867,6 +869,68 @@ class TrainConfig:
     """Environments stepped together to gather experience (ours: throughput on 2 cores)."""
     hidden: int = 64
     """Units in each of the two hidden layers of actors and critics (MADDPG: 64)."""
+    max_grad_norm: float = 0.5
+    """Gradient-norm clip of each agent's actor and critic (MADDPG: 0.5; PPO: one global clip)."""
+    reward_scale: float = 0.1
+    """Rewards are multiplied by this before learning (ours: detection pays 100-200)."""
+    eval_every: int = 500
+    """Episodes between evaluations of the noise-free policy on a fixed episode set."""
+    eval_episodes: int = 100
+    """Episodes of that fixed evaluation set."""
+    eval_seed: int = 1_000_003
+    """Seed of the fixed evaluation set (distinct from training seeds)."""
+    checkpoint_every: int = 250
+    """Episodes between checkpoints (written atomically)."""
+    device: str = "cpu"
+    """Torch device of the PPO learner, ``cpu`` or ``cuda`` (MADDPG runs on the CPU)."""
+    torch_threads: int = 1
+    """CPU threads of torch in the training process (ours: 1, as ``matsmi reproduce`` runs one
+    process per core; one run alone on an idle machine trains faster with one per core,
+    docs/benchmarks.md). Kept with the run: torch promises identical numbers only at one count
+    (1 and 2 gave identical MAPPO parameters in a measured run)."""
+
+    FOR_ALGOS = TRAIN_ALGOS
+    """The algorithms a config of this class trains (each subclass narrows it)."""
+
+    def __post_init__(self) -> None:
+        self.check()
+
+    def check(self) -> None:
+        """Refuse a bad value (ConfigError naming the key); subclasses add their own keys."""
+        check_choice("algo", self.algo, self.FOR_ALGOS)
+        for name in ("episodes", "eval_every", "checkpoint_every"):
+            check_episodes(name, getattr(self, name))
+        check_num_envs("num_envs", self.num_envs)
+        check_num_envs("eval_episodes", self.eval_episodes)  # evaluated side by side
+        check_int("hidden", self.hidden, 1, 4096)
+        check_seed("seed", self.seed)
+        check_seed("eval_seed", self.eval_seed)
+        check_int("torch_threads", self.torch_threads, 1, 256)
+        for name in ("reward_scale", "max_grad_norm"):
+            check_positive(name, getattr(self, name))
+        check_choice("device", self.device, DEVICES)
+        require(
+            self.device == "cpu" or self.algo in PPO_ALGOS,
+            "device",
+            self.device,
+            f"only {' and '.join(PPO_ALGOS)} run on cuda; algo={self.algo} runs on cpu",
+        )
+
+    def warm_starts(self) -> bool:
+        """Whether the actor is cloned from a planner first (:class:`WarmStartConfig`; the
+        MADDPG learners start from scratch)."""
+        return False
+
+    def observation(self) -> str:
+        """The world observation this algorithm needs (MAPPO / IPPO: the paper's map features)."""
+        return "coords" if self.algo == "maddpg" else "matsmi"
+
+
+@dataclass(frozen=True)
+class MaddpgConfig(RunConfig):
+    """A MADDPG / MATSMI run (:mod:`matsmi.rl.maddpg`): the shared keys, then the off-policy
+    learner's: discount, learning rates, target updates, replay and exploration noise."""
+
     actor_lr: float = 1e-3
     """Adam learning rate of the actors (ours; MADDPG used 1e-2 on the particle tasks)."""
     critic_lr: float = 1e-3
@@ -889,23 +953,64 @@ class TrainConfig:
     """Std of the exploration noise at the end of the schedule (ours)."""
     noise_decay_episodes: int = 5_000
     """Episodes over which the noise std falls linearly from start to end (ours)."""
-    max_grad_norm: float = 0.5
-    """Gradient-norm clip of each agent's actor and critic (MADDPG: 0.5)."""
     actor_reg: float = 1e-3
     """Penalty on the squared actor pre-activations, keeps tanh out of saturation (MADDPG)."""
-    reward_scale: float = 0.1
-    """Rewards are multiplied by this before learning (ours: detection pays 100-200)."""
     actor_other_actions: str = "buffer"
     """Eq. 5: the other agents' actions in the actor update, from the replay ``buffer``
     (original MADDPG) or from their ``current`` policies."""
-    eval_every: int = 500
-    """Episodes between evaluations of the noise-free policy on a fixed episode set."""
-    eval_episodes: int = 100
-    """Episodes of that fixed evaluation set."""
-    eval_seed: int = 1_000_003
-    """Seed of the fixed evaluation set (distinct from training seeds)."""
-    checkpoint_every: int = 250
-    """Episodes between checkpoints (written atomically)."""
+
+    FOR_ALGOS = ALGOS
+
+    def check(self) -> None:
+        super().check()
+        check_choice("actor_other_actions", self.actor_other_actions, ACTOR_OTHER_ACTIONS)
+        check_episodes("noise_decay_episodes", self.noise_decay_episodes)
+        check_int("buffer_size", self.buffer_size, 1, 10**8)
+        check_int("batch_size", self.batch_size, 1, self.buffer_size)
+        check_int("learning_starts", self.learning_starts, 0)
+        for name in ("actor_lr", "critic_lr"):
+            check_positive(name, getattr(self, name))
+        for name in ("updates_per_step", "noise_start", "noise_end", "actor_reg"):
+            check_non_negative(name, getattr(self, name))
+        require(
+            is_number(self.gamma) and 0 <= self.gamma < 1, "gamma", self.gamma, "must be in [0, 1)"
+        )
+        require(is_number(self.tau) and 0 <= self.tau <= 1, "tau", self.tau, "must be in [0, 1]")
+
+
+@dataclass(frozen=True)
+class WarmStartConfig:
+    """The warm start of a PPO actor (:mod:`matsmi.rl.warm_start`): behaviour cloning from a
+    planner's route before the first PPO step. Part of every :class:`PpoConfig`."""
+
+    warm_start: str = "none"
+    """PPO only: behaviour-clone the actor from a planner's route first, ``spiral`` or
+    ``optimized``, or ``none`` (ours; :mod:`matsmi.rl.warm_start`; needs observe_step_fraction,
+    and observe_target_speed where the speed class varies)."""
+    warm_rounds: int = 4
+    """DAgger rounds of the warm start: the teacher's rollout, then the student's (ours)."""
+    warm_epochs: int = 5
+    """Passes over the labels gathered so far in each warm-start round (ours)."""
+    warm_value_updates: int = 10
+    """PPO updates after a warm start that train the critic alone, the actor held (ours)."""
+
+    def warm_starts(self) -> bool:
+        return self.warm_start != "none"
+
+    def check_warm_start(self) -> None:
+        """Refuse a bad warm-start value (ConfigError naming the key)."""
+        check_choice("warm_start", self.warm_start, WARM_STARTS)
+        check_int("warm_rounds", self.warm_rounds, 1, 100)
+        check_int("warm_epochs", self.warm_epochs, 1, 1000)
+        check_int("warm_value_updates", self.warm_value_updates, 0)
+
+
+@dataclass(frozen=True)
+class PpoConfig(WarmStartConfig, RunConfig):
+    """A MAPPO / IPPO run (:mod:`matsmi.rl.ppo`): the shared keys, the warm start
+    (:class:`WarmStartConfig`), then the on-policy learner's ``ppo_*`` keys."""
+
+    algo: str = "mappo"
     ppo_gamma: float = 0.99
     """Discount of MAPPO / IPPO (ours: sees ~100 steps, one pass over D; ``gamma`` is MADDPG's)."""
     ppo_lr: float = 3e-4
@@ -926,65 +1031,12 @@ class TrainConfig:
     """Weight of the value loss in the PPO loss (CleanRL: 0.5)."""
     init_action_std: float = 0.5
     """Initial std of the PPO Gaussian actor (a learned, state-independent log-std; ours)."""
-    device: str = "cpu"
-    """Torch device of the PPO learner, ``cpu`` or ``cuda`` (MADDPG runs on the CPU)."""
-    torch_threads: int = 1
-    """CPU threads of torch in the training process (ours: 1, as ``matsmi reproduce`` runs one
-    process per core; one run alone on an idle machine trains faster with one per core,
-    docs/benchmarks.md). Kept with the run: torch promises identical numbers only at one count
-    (1 and 2 gave identical MAPPO parameters in a measured run)."""
-    warm_start: str = "none"
-    """PPO only: behaviour-clone the actor from a planner's route first, ``spiral`` or
-    ``optimized``, or ``none`` (ours; :mod:`matsmi.rl.warm_start`; needs observe_step_fraction,
-    and observe_target_speed where the speed class varies)."""
-    warm_rounds: int = 4
-    """DAgger rounds of the warm start: the teacher's rollout, then the student's (ours)."""
-    warm_epochs: int = 5
-    """Passes over the labels gathered so far in each warm-start round (ours)."""
-    warm_value_updates: int = 10
-    """PPO updates after a warm start that train the critic alone, the actor held (ours)."""
 
-    def __post_init__(self) -> None:
-        check_choice("algo", self.algo, TRAIN_ALGOS)
-        check_choice("actor_other_actions", self.actor_other_actions, ACTOR_OTHER_ACTIONS)
-        for name in ("episodes", "noise_decay_episodes", "eval_every", "checkpoint_every"):
-            check_episodes(name, getattr(self, name))
-        check_num_envs("num_envs", self.num_envs)
-        check_num_envs("eval_episodes", self.eval_episodes)  # evaluated side by side
-        check_int("hidden", self.hidden, 1, 4096)
-        check_int("buffer_size", self.buffer_size, 1, 10**8)
-        check_int("batch_size", self.batch_size, 1, self.buffer_size)
-        check_seed("seed", self.seed)
-        check_seed("eval_seed", self.eval_seed)
-        check_int("learning_starts", self.learning_starts, 0)
-        check_int("torch_threads", self.torch_threads, 1, 256)
-        for name in ("actor_lr", "critic_lr", "reward_scale", "max_grad_norm"):
-            check_positive(name, getattr(self, name))
-        for name in ("updates_per_step", "noise_start", "noise_end", "actor_reg"):
-            check_non_negative(name, getattr(self, name))
-        require(
-            is_number(self.gamma) and 0 <= self.gamma < 1,
-            "gamma",
-            self.gamma,
-            "must be in [0, 1)",
-        )
-        require(
-            is_number(self.tau) and 0 <= self.tau <= 1,
-            "tau",
-            self.tau,
-            "must be in [0, 1]",
-        )
-        self._check_ppo()
+    FOR_ALGOS = PPO_ALGOS
 
-    def _check_ppo(self) -> None:
-        """The MAPPO / IPPO fields (their defaults are valid for MADDPG runs too)."""
-        check_choice("device", self.device, DEVICES)
-        require(
-            self.device == "cpu" or self.algo in PPO_ALGOS,
-            "device",
-            self.device,
-            f"only {' and '.join(PPO_ALGOS)} run on cuda; algo={self.algo} runs on cpu",
-        )
+    def check(self) -> None:
+        super().check()
+        self.check_warm_start()
         require(
             is_number(self.ppo_gamma) and 0 <= self.ppo_gamma < 1,
             "ppo_gamma",
@@ -1004,64 +1056,90 @@ class TrainConfig:
             check_positive(name, getattr(self, name))
         for name in ("entropy_coef", "value_coef"):
             check_non_negative(name, getattr(self, name))
-        check_choice("warm_start", self.warm_start, WARM_STARTS)
-        require(
-            self.warm_start == "none" or self.algo in PPO_ALGOS,
-            "warm_start",
-            self.warm_start,
-            f"only {' and '.join(PPO_ALGOS)} warm-start; algo={self.algo} starts from scratch",
-        )
-        check_int("warm_rounds", self.warm_rounds, 1, 100)
-        check_int("warm_epochs", self.warm_epochs, 1, 1000)
-        check_int("warm_value_updates", self.warm_value_updates, 0)
 
-    def observation(self) -> str:
-        """The world observation this algorithm needs (MAPPO / IPPO: the paper's map features)."""
-        return "coords" if self.algo == "maddpg" else "matsmi"
+
+TrainConfig = MaddpgConfig | PpoConfig
+"""A training run's config: the class its ``algo`` names (:func:`train_config_class`)."""
+
+_NOT_PPO = {
+    "gamma": "PPO's discount is ppo_gamma",
+    "actor_lr": "PPO's learning rate (actor and critic) is ppo_lr",
+    "critic_lr": "PPO's learning rate (actor and critic) is ppo_lr",
+    "tau": "PPO has no target networks",
+    "batch_size": "PPO splits each rollout into minibatches",
+    "buffer_size": "PPO learns from a rollout of rollout_steps steps, not a replay buffer",
+    "learning_starts": "PPO updates after each rollout of rollout_steps steps",
+    "updates_per_step": "PPO makes ppo_epochs passes over each rollout of rollout_steps steps",
+    "noise_start": "PPO explores by its Gaussian actor, whose first std is init_action_std",
+    "noise_end": "PPO explores by its Gaussian actor, whose first std is init_action_std",
+    "noise_decay_episodes": "PPO explores by its Gaussian actor, whose std it learns",
+    "actor_reg": "PPO's actor loss is clipped (clip_ratio) and has an entropy_coef bonus",
+    "actor_other_actions": "PPO's actor update uses no other agent's actions",
+}
+"""For each MADDPG key, what a MAPPO / IPPO run has instead (the refusal says it)."""
+_NOT_MADDPG = {
+    "ppo_gamma": "MADDPG's discount is gamma",
+    "ppo_lr": "MADDPG's learning rates are actor_lr and critic_lr",
+    "rollout_steps": "MADDPG learns from a replay buffer (buffer_size, batch_size)",
+    "ppo_epochs": "MADDPG makes updates_per_step updates per world step",
+    "minibatches": "MADDPG samples batch_size transitions per update",
+    "clip_ratio": "MADDPG's actor follows its critic, unclipped; its penalty is actor_reg",
+    "gae_lambda": "MADDPG's critic learns one-step targets, with discount gamma",
+    "entropy_coef": "MADDPG explores by noise (noise_start, noise_end)",
+    "value_coef": "MADDPG's critics learn with their own rate, critic_lr",
+    "init_action_std": "MADDPG explores by noise on its actions, starting at noise_start",
+    **{
+        f.name: f"only {' and '.join(PPO_ALGOS)} warm-start; MADDPG learners start from scratch"
+        for f in fields(WarmStartConfig)
+    },
+}
+"""For each PPO key, what a MADDPG / MATSMI run has instead (the refusal says it)."""
+
+
+def train_config_class(algo: Any) -> type[MaddpgConfig] | type[PpoConfig]:
+    """The config class of ``algo`` (refused unless one of TRAIN_ALGOS)."""
+    check_choice("algo", algo, TRAIN_ALGOS)
+    return PpoConfig if algo in PPO_ALGOS else MaddpgConfig
+
+
+def train_keys() -> set[str]:
+    """Every training key of every algorithm."""
+    return {f.name for cls in (MaddpgConfig, PpoConfig) for f in fields(cls)}
 
 
 def make_train_config(**values: Any) -> TrainConfig:
-    """A TrainConfig from keyword values, refusing unknown keys with the list of known ones."""
-    known = {f.name for f in fields(TrainConfig)}
+    """The config of ``values["algo"]`` (default matsmi) from keyword values; a key no
+    algorithm has is refused with the list of known ones, and a key of another algorithm
+    (``gamma`` for mappo) with the key this one uses instead."""
+    known = train_keys()
     unknown = sorted(set(values) - known)
     if unknown:
         raise ConfigError(
             f"unknown training key {value_text(unknown[0])}; known keys: {', '.join(sorted(known))}"
         )
-    hints = get_type_hints(TrainConfig)
-    return TrainConfig(**{k: coerce(hints[k], v) for k, v in values.items()})
+    algo = coerce(str, values.get("algo", RunConfig.algo))
+    cls = train_config_class(algo)
+    own = {f.name for f in fields(cls)}
+    foreign = sorted(set(values) - own)
+    if foreign:
+        key = foreign[0]
+        instead = (_NOT_PPO if cls is PpoConfig else _NOT_MADDPG)[key]
+        raise ConfigError(
+            f"training key {key}={value_text(values[key])} is not a{'n' if algo == 'ippo' else ''} "
+            f"{algo} setting: {instead}"
+        )
+    hints = get_type_hints(cls)
+    return cls(**{k: coerce(hints[k], v) for k, v in values.items()})
 
 
-RUN_CONFIG = "config.yaml"
-"""A training run's resolved config (matsmi version, training and scenario values)."""
-
-
-def check_run_config(doc: Any, where: str) -> dict[str, Any]:
-    """``doc`` if it has the shape of a run's config (``matsmi_version``, a ``train`` mapping,
-    a ``scenario`` mapping of the four sections), else a ConfigError saying what is missing.
-
-    Shape only: the values are checked when the configs are built from it.
-    """
-    problem = None
-    if not isinstance(doc, dict):
-        problem = "it is not a mapping"
-    elif not {"matsmi_version", "train", "scenario"} <= set(doc):
-        problem = "it lacks matsmi_version, train or scenario"
-    elif not isinstance(doc["train"], dict) or not isinstance(doc["scenario"], dict):
-        problem = "train and scenario must be mappings"
-    else:
-        scen = doc["scenario"]
-        bad = [s for s in SECTIONS if not isinstance(scen.get(s), dict)]
-        if bad:
-            problem = f"scenario has no {bad[0]} mapping"
-    if problem is not None:
-        raise ConfigError(f"{where} is not a matsmi run's config: {problem}")
-    return doc
-
-
-def read_run_config(run_dir: Path) -> dict[str, Any]:
-    """The checked ``config.yaml`` of a run directory (see :func:`check_run_config`)."""
-    path = Path(run_dir) / RUN_CONFIG
-    if not path.is_file():
-        raise ConfigError(f"{str(run_dir)!r} is not a matsmi run: it has no {RUN_CONFIG}")
-    return check_run_config(read_yaml(path), str(path))
+def own_train_values(values: dict[str, Any]) -> dict[str, Any]:
+    """The keys of a saved run's training values that its algorithm reads: a run's
+    ``config.yaml`` (and the config inside its ``policy.pt``) written before the configs were
+    split per algorithm holds every algorithm's keys, the other algorithm's at values it never
+    read. Keys no algorithm has are kept, for :func:`make_train_config` to refuse."""
+    algo = values.get("algo", RunConfig.algo)
+    if algo not in TRAIN_ALGOS:
+        return dict(values)
+    own = {f.name for f in fields(train_config_class(algo))}
+    known = train_keys()
+    return {k: v for k, v in values.items() if k in own or k not in known}

@@ -30,7 +30,7 @@ def read_run(run_dir: Path) -> tuple[str, dict[str, np.ndarray]]:
     """
     import csv
 
-    from matsmi.config import read_run_config
+    from matsmi.rl.run_dir import METRICS_CSV, read_run_config
 
     run_dir = Path(run_dir)
     if not run_dir.is_dir():
@@ -39,7 +39,7 @@ def read_run(run_dir: Path) -> tuple[str, dict[str, np.ndarray]]:
     speed = config["scenario"]["drift"].get("target_speed")
     algo = str(config["train"].get("algo")).upper()
     label = f"{algo} {speed if speed is not None else 'native'} m/s"
-    path = run_dir / "metrics.csv"
+    path = run_dir / METRICS_CSV
     if not path.is_file():
         raise ConfigError(f"run {str(run_dir)!r} has no finished episode yet (no metrics.csv)")
     text = path.read_bytes().decode("utf-8", errors="replace")

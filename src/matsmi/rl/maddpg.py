@@ -25,7 +25,7 @@ import copy
 import torch
 
 from matsmi import tensorfile
-from matsmi.config import TrainConfig
+from matsmi.config import MaddpgConfig
 from matsmi.rl.networks import Actors, Critics, clip_per_agent, soft_update
 
 
@@ -42,7 +42,7 @@ def _check_finite(name: str, loss: torch.Tensor) -> None:
 class MADDPG:
     """Actors, critics, their targets and optimisers for N agents."""
 
-    def __init__(self, cfg: TrainConfig, num_agents: int, obs_dim: int) -> None:
+    def __init__(self, cfg: MaddpgConfig, num_agents: int, obs_dim: int) -> None:
         self.cfg = cfg
         self.num_agents = num_agents
         self.obs_dim = obs_dim

@@ -117,7 +117,7 @@ class ActorPolicy:
 
 def load_policy(spec: str, config: ScenarioConfig) -> ActorPolicy | MLPPolicy:
     """Load the actors of a run directory or a pretrained name."""
-    from matsmi.rl.train import run_configs_from_dict
+    from matsmi.rl.run_dir import run_configs_from_dict
 
     path = policy_file(spec, config.drift.target_speed)
     state = _load(path)

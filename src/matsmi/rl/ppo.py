@@ -41,7 +41,7 @@ import torch
 from torch import nn
 
 from matsmi import tensorfile
-from matsmi.config import TrainConfig
+from matsmi.config import PpoConfig
 from matsmi.errors import ConfigError, DataError
 from matsmi.rl.maddpg import NonFiniteLoss
 from matsmi.rl.networks import StackedMLP
@@ -246,7 +246,7 @@ class Rollout:
 class PPO:
     """MAPPO (``centralised=True``) or IPPO for N agents sharing one actor."""
 
-    def __init__(self, cfg: TrainConfig, num_agents: int, obs_dim: int, num_envs: int) -> None:
+    def __init__(self, cfg: PpoConfig, num_agents: int, obs_dim: int, num_envs: int) -> None:
         if cfg.device == "cuda" and not torch.cuda.is_available():
             raise ConfigError("device='cuda' is not available: torch sees no CUDA GPU here")
         self.cfg = cfg

@@ -9,18 +9,8 @@ transitions to the replay buffer and earns ``updates_per_step`` learner updates.
 numbered 1..N in the order they finish (environments in index order within a step);
 ``metrics.csv`` gets exactly one row per finished episode up to N.
 
-Run directory:
-
-| file | content |
-| --- | --- |
-| ``config.yaml`` | resolved scenario and training config, matsmi version |
-| ``metrics.csv`` | one row per episode: success, search time, return, reward terms, noise |
-| ``evals.csv`` | periodic evaluations of the noise-free policy on a fixed episode set (with a warm start, a first row at episode 0: the cloned actor) |
-| ``warm_start.csv`` | with ``warm_start``: one row per behaviour-cloning round (:mod:`matsmi.rl.warm_start`) |
-| ``tb/`` | TensorBoard events (``charts/``, ``losses/``, ``eval/``) |
-| ``checkpoint.pt`` | everything needed to continue: networks, optimisers, replay buffer or rollout, world state (plain arrays, ``World.state_dict``), RNG states, episode counter; written to a temporary file, then renamed |
-| ``policy.pt`` | the actors alone, for evaluation |
-| ``matsmi-output.json`` | the marker that makes the folder a matsmi training run's (:class:`matsmi.files.OutputDir`) |
+The run directory (its files, ``config.yaml``, the CSVs and how a resume cuts them) is
+:mod:`matsmi.rl.run_dir`'s.
 
 matsmi trains only into a folder that is new, empty or a run's (marked, or an unmarked run of
 an earlier matsmi: a ``config.yaml`` its reader accepts); a folder of the user's is refused
@@ -50,83 +40,69 @@ the file and the key, and the run directory is left as it was.
 
 from __future__ import annotations
 
-import contextlib
-import csv
-import dataclasses
-import io
-import itertools
 import sys
 import time
 from collections import deque
 from collections.abc import Callable
+from functools import partial
 from pathlib import Path
 from typing import Any, Protocol
 
 import numpy as np
 import torch
-import yaml
 
-from matsmi import __version__, tensorfile
-from matsmi.config import (
-    PPO_ALGOS,
-    RUN_CONFIG,
-    ScenarioConfig,
-    TrainConfig,
-    check_run_config,
-    load_scenario,
-    make_train_config,
-    read_run_config,
-)
+from matsmi import tensorfile
+from matsmi.config import PPO_ALGOS, MaddpgConfig, PpoConfig, ScenarioConfig, TrainConfig
 from matsmi.errors import ConfigError, DataError
-from matsmi.files import OutputDir, atomic_write_bytes, atomic_write_text
+from matsmi.files import OutputDir
 from matsmi.memory import check_training_memory
 from matsmi.policies.rollout import run_episodes
 from matsmi.rl.maddpg import MADDPG
 from matsmi.rl.policy import ActorPolicy
 from matsmi.rl.ppo import PPO
 from matsmi.rl.replay import ReplayBuffer
+from matsmi.rl.run_dir import (
+    CHECKPOINT,
+    EVAL_COLUMNS,
+    EVALS_CSV,
+    METRICS_COLUMNS,
+    METRICS_CSV,
+    POLICY,
+    RUN_FILES,
+    TB,
+    WARM_COLUMNS,
+    WARM_CSV,
+    ResumeError,
+    append_row,
+    check_same_config,
+    clear_unsaved_run,
+    has_checkpoint,
+    load_checkpoint,
+    load_run_config,
+    rows_up_to,
+    run_config,
+    run_configs_from_dict,
+    run_output,
+    unsaved_files,
+    write_rows,
+    write_run_config,
+)
 from matsmi.rl.warm_start import check_warm_start
 from matsmi.sim.rewards import TERMS
 from matsmi.sim.world import World
 
-CHECKPOINT = "checkpoint.pt"
-POLICY = "policy.pt"
-METRICS_COLUMNS = (
-    "episode",
-    "success",
-    "left_area",
-    "search_time",
-    "return",
-    *(f"reward_{t}" for t in TERMS),
-    "noise_std",
-    "env_steps",
-)
-EVAL_COLUMNS = ("episode", "assr", "ast", "ast_success_only", "left_area")
-WARM_COLUMNS = ("round", "agent_steps", "mse", "off_route_m")
-RUN_CSVS = ("metrics.csv", "evals.csv", "warm_start.csv")
-TB = "tb"
-TB_EVENTS = "events.out.tfevents."
-"""How the names of TensorBoard's event files begin (the only files a run writes in ``tb/``)."""
-RUN_FILES = (RUN_CONFIG, *RUN_CSVS, CHECKPOINT, POLICY, f"{TB}/{TB_EVENTS}")
-"""What a run writes in its directory, checked before any work (``tb/`` must be a folder)."""
-CHECKPOINT_KEYS = frozenset(
-    {"world", "obs", "running_return", "running_terms", "recent", "torch_rng"}
-    | {"episode", "env_steps"}  # the counters, checked before anything is cut
-)
-"""Keys of every checkpoint; each algorithm adds its own (:attr:`Algorithm.STATE_KEYS`)."""
-
-
-class ResumeError(ConfigError):
-    """A run directory that cannot be resumed (missing, corrupt, or a different config)."""
-
-
-def run_config(train: TrainConfig, scenario: ScenarioConfig) -> dict[str, Any]:
-    """The full resolved config written to (and checked against) ``config.yaml``."""
-    return {
-        "matsmi_version": __version__,
-        "train": dataclasses.asdict(train),
-        "scenario": scenario.to_dict(),
-    }
+__all__ = [  # the run-directory names importers of this module had before run_dir.py
+    "CHECKPOINT",
+    "POLICY",
+    "ResumeError",
+    "Trainer",
+    "has_checkpoint",
+    "load_run_config",
+    "run_configs_from_dict",
+    "run_output",
+    "train",
+    "training_scenario",
+]
 
 
 def training_scenario(train: TrainConfig, scenario: ScenarioConfig) -> ScenarioConfig:
@@ -134,104 +110,10 @@ def training_scenario(train: TrainConfig, scenario: ScenarioConfig) -> ScenarioC
     return scenario.replace(observation=train.observation())
 
 
-def noise_std(cfg: TrainConfig, episode: int) -> float:
+def noise_std(cfg: MaddpgConfig, episode: int) -> float:
     """Linear schedule from noise_start to noise_end over noise_decay_episodes."""
     frac = min(1.0, episode / cfg.noise_decay_episodes)
     return cfg.noise_start + frac * (cfg.noise_end - cfg.noise_start)
-
-
-def _differences(saved: dict, current: dict, prefix: str = "") -> list[str]:
-    out = []
-    for key in sorted(set(saved) | set(current)):
-        a, b = saved.get(key), current.get(key)
-        if isinstance(a, dict) and isinstance(b, dict):
-            out += _differences(a, b, f"{prefix}{key}.")
-        elif a != b:
-            out.append(f"{prefix}{key}: run has {a!r}, now {b!r}")
-    return out
-
-
-def _row_problem(row: list[str], columns: tuple[str, ...], finite: bool) -> str | None:
-    """Why a CSV row is not a whole row of ``columns`` numbers with a whole episode (round)
-    number first (``finite``: no NaN or infinity either), or None for a whole one."""
-    if len(row) != len(columns):
-        return f"{len(row)} cells, a row has {len(columns)}"
-    for column, cell in zip(columns, row, strict=True):
-        try:
-            value = float(cell)
-        except ValueError:
-            return f"{column} is {tensorfile.shown(cell)}, not a number"
-        if finite and not np.isfinite(value):
-            return f"{column} is {tensorfile.shown(cell)}, not a finite number"
-    if not float(row[0]).is_integer():
-        return f"{columns[0]} is {tensorfile.shown(row[0])}, not a whole number"
-    return None
-
-
-def _rows_up_to(path: Path, episode: int, columns: tuple[str, ...], every: bool) -> list[list[str]]:
-    """The rows of a run's CSV up to the checkpoint's ``episode``, each checked, in order; with
-    ``every`` (metrics.csv) they must be episodes 1..episode, one each, and finite. The lines
-    after the last of them were written after the checkpoint (the last one maybe torn or
-    garbled by a kill), so they are left out and the resumed run writes them again; a line
-    that is not a whole row before it is a DataError naming the file, the line and the cell."""
-    where = f"{path.name} {str(path)!r}"
-    if not path.exists():
-        if every and episode > 0:
-            raise DataError(f"{where} is missing: the checkpoint is at episode {episode}")
-        return []
-    text = path.read_bytes().decode("utf-8", errors="replace")
-    lines = text.splitlines()
-    if lines and not text.endswith("\n"):
-        lines.pop()  # written up to the kill: its last number may be cut short
-    try:
-        header, *rows = list(csv.reader(lines)) or [list(columns)]
-    except csv.Error as exc:
-        raise DataError(f"{where} is not a CSV file ({exc})") from None
-    if tuple(header) != columns:
-        raise DataError(
-            f"{where}: its columns are {tensorfile.shown(header, 60)}, a run's are {list(columns)}"
-        )
-    problems = [_row_problem(row, columns, finite=every) for row in rows]
-    kept = [i for i, bad in enumerate(problems) if bad is None and float(rows[i][0]) <= episode]
-    last = max(kept, default=-1)
-    for i in range(last):
-        if problems[i] is not None:
-            raise DataError(f"{where} line {i + 2}: {problems[i]}")
-    numbers = [int(float(row[0])) for row in rows[: last + 1]]
-    if every and numbers != list(range(1, episode + 1)):
-        raise DataError(
-            f"{where} does not hold episodes 1..{episode} once each, in order, as the "
-            f"checkpoint's episode={episode} needs (it holds {len(numbers)} rows up to it)"
-        )
-    if any(b <= a for a, b in itertools.pairwise(numbers)) or (numbers and numbers[0] < 0):
-        raise DataError(f"{where}: its episodes are not in increasing order")
-    return rows[: last + 1]
-
-
-def _write_rows(path: Path, columns: tuple[str, ...], rows: list[list[str]]) -> None:
-    """Rewrite ``path`` (atomically) as the header and ``rows``: the file cut back to the
-    checkpoint."""
-    if not path.exists():
-        return
-    out = io.StringIO()
-    csv.writer(out).writerows([list(columns), *rows])  # the \r\n rows that _append_row writes
-    atomic_write_bytes(path, out.getvalue().encode())
-
-
-def _is_run_folder(path: Path) -> bool:
-    """A run folder an earlier matsmi wrote before folders were marked: its ``config.yaml`` is
-    one matsmi's own reader accepts."""
-    try:
-        read_run_config(path)
-    except ConfigError:
-        return False
-    return True
-
-
-def run_output(run_dir: Path) -> OutputDir:
-    """The run directory as an output folder of its own kind (:class:`matsmi.files.OutputDir`):
-    matsmi trains only into a new or empty folder, or one that is a run's already."""
-    return OutputDir(Path(run_dir), "train", "--run-dir", legacy=_is_run_folder)
 
 
 class Algorithm(Protocol):
@@ -288,7 +170,7 @@ class MADDPGAlgorithm:
 
     STATE_KEYS = frozenset({"learner", "buffer"})
 
-    def __init__(self, cfg: TrainConfig, num_agents: int, obs_dim: int) -> None:
+    def __init__(self, cfg: MaddpgConfig, num_agents: int, obs_dim: int) -> None:
         self.cfg = cfg
         self.learner = MADDPG(cfg, num_agents, obs_dim)
         self.buffer = ReplayBuffer(cfg.buffer_size, num_agents, obs_dim)
@@ -369,11 +251,11 @@ class PPOAlgorithm:
 
     STATE_KEYS = frozenset({"learner"})
 
-    def __init__(self, cfg: TrainConfig, num_agents: int, obs_dim: int) -> None:
+    def __init__(self, cfg: PpoConfig, num_agents: int, obs_dim: int) -> None:
         self.learner = PPO(cfg, num_agents, obs_dim, cfg.num_envs)
         self.updates = 0
         # after a warm start, the first updates fit the critic to the cloned actor alone
-        self.value_only_updates = cfg.warm_value_updates if cfg.warm_start != "none" else 0
+        self.value_only_updates = cfg.warm_value_updates if cfg.warm_starts() else 0
 
     def act(self, obs: np.ndarray, episode: int) -> np.ndarray:
         return self.learner.act(obs)
@@ -658,97 +540,20 @@ def _check_recent(recent: Any, max_steps: int, where: str) -> None:
         tensorfile.check_int(pair[1], f"recent.{i}.search_time", where, 0, max_steps)
 
 
-def _append_row(path: Path, columns: tuple[str, ...], row: dict) -> None:
-    new = not path.exists()
-    with path.open("a", newline="") as fh:
-        writer = csv.DictWriter(fh, fieldnames=columns)
-        if new:
-            writer.writeheader()
-        writer.writerow(row)
-
-
-def load_checkpoint(run_dir: Path, keys: frozenset[str] = frozenset()) -> dict:
-    """The checkpoint of ``run_dir``, which must hold the loop's keys and ``keys``."""
-    path = run_dir / CHECKPOINT
-    if not path.is_file():
-        raise ResumeError(f"cannot resume {str(run_dir)!r}: no checkpoint ({CHECKPOINT}) in it")
-    try:
-        state = tensorfile.load(path, "checkpoint")
-    except DataError as exc:
-        raise ResumeError(f"cannot resume {str(run_dir)!r}: {exc}") from None
-    needed = CHECKPOINT_KEYS | keys
-    have = set(state) if isinstance(state, dict) else set()
-    if not have >= needed:
-        raise ResumeError(
-            f"cannot resume {str(run_dir)!r}: {CHECKPOINT} is not a matsmi checkpoint "
-            f"(it lacks {', '.join(sorted(needed - have))})"
-        )
-    return state
-
-
-def has_checkpoint(run_dir: Path) -> bool:
-    """Whether a run directory holds a checkpoint to resume from."""
-    return (Path(run_dir) / CHECKPOINT).is_file()
-
-
-def _unsaved_files(run_dir: Path) -> list[Path]:
-    """What a run killed (or stopped) before its first checkpoint left behind, and nothing
-    else: its files, TensorBoard's event files in ``tb/``, and the temporary files of its
-    atomic writes (:func:`matsmi.files.atomic_write_bytes` names them ``.<name>.*.matsmi-tmp``)."""
-    names = (RUN_CONFIG, *RUN_CSVS, POLICY, CHECKPOINT)
-    found = [run_dir / name for name in names if (run_dir / name).is_file()]
-    for name in names:
-        found += [p for p in run_dir.glob(f".{name}.*.matsmi-tmp") if p.is_file()]
-    if (run_dir / TB).is_dir():
-        found += [p for p in (run_dir / TB).glob(f"{TB_EVENTS}*") if p.is_file()]
-    return found
-
-
-def _clear_unsaved_run(run_dir: Path, files: list[Path]) -> None:
-    """Remove ``files`` (:func:`_unsaved_files`) so the run starts again from episode 0; a
-    ``tb/`` left empty goes too, one that holds anything else stays."""
-    for path in files:
-        path.unlink(missing_ok=True)
-    with contextlib.suppress(OSError):
-        (run_dir / TB).rmdir()
-
-
-def _check_same_config(run_dir: Path, config: dict) -> None:
-    """The run's ``config.yaml`` must be the one this resume would write."""
-    if not (run_dir / RUN_CONFIG).is_file():
-        raise ResumeError(
-            f"cannot resume {str(run_dir)!r}: it has no config.yaml (not a matsmi run)"
-        )
-    try:
-        saved = read_run_config(run_dir)
-    except ConfigError as exc:
-        raise ResumeError(f"cannot resume {str(run_dir)!r}: {exc}") from None
-    # a run made before a training key existed ran with that key's default
-    saved_train = {**dataclasses.asdict(TrainConfig()), **saved["train"]}
-    diffs = _differences(
-        {**saved, "train": saved_train, "matsmi_version": None},
-        {**config, "matsmi_version": None},
-    )
-    if diffs:
-        raise ResumeError(
-            f"cannot resume {str(run_dir)!r}: its config differs: " + "; ".join(diffs)
-        )
-
-
 def _resume(trainer: Trainer, output: OutputDir, config: dict) -> None:
     """Restore the run's checkpoint into ``trainer`` and cut its CSVs back to it. Everything
     read (the config, every number of the checkpoint, every row kept) is checked first: a
     damaged or edited file is one ResumeError naming it and its key, and then nothing in the
     run directory has changed."""
     run_dir = Path(output.path)
-    _check_same_config(run_dir, config)
+    check_same_config(run_dir, config)
     state = load_checkpoint(run_dir, trainer.algo.STATE_KEYS)
     where = f"checkpoint {str(run_dir / CHECKPOINT)!r}"
     try:
         trainer.check_state(state, where)
         episode = state["episode"]
-        metrics = _rows_up_to(run_dir / "metrics.csv", episode, METRICS_COLUMNS, every=True)
-        evals = _rows_up_to(run_dir / "evals.csv", episode, EVAL_COLUMNS, every=False)
+        metrics = rows_up_to(run_dir / METRICS_CSV, episode, METRICS_COLUMNS, every=True)
+        evals = rows_up_to(run_dir / EVALS_CSV, episode, EVAL_COLUMNS, every=False)
         try:
             trainer.load_state_dict(state)  # the world checks its own part before it changes
         except DataError as exc:
@@ -759,8 +564,8 @@ def _resume(trainer: Trainer, output: OutputDir, config: dict) -> None:
             "train into a new --run-dir"
         ) from None
     output.claim()
-    _write_rows(run_dir / "metrics.csv", METRICS_COLUMNS, metrics)
-    _write_rows(run_dir / "evals.csv", EVAL_COLUMNS, evals)
+    write_rows(run_dir / METRICS_CSV, METRICS_COLUMNS, metrics)
+    write_rows(run_dir / EVALS_CSV, EVAL_COLUMNS, evals)
 
 
 def _start(trainer: Trainer, output: OutputDir, config: dict) -> None:
@@ -772,21 +577,27 @@ def _start(trainer: Trainer, output: OutputDir, config: dict) -> None:
             f"run directory {str(run_dir)!r} already holds a run: pass --resume to continue "
             "it, or choose another directory"
         )
-    unsaved = _unsaved_files(run_dir)
+    unsaved = unsaved_files(run_dir)
     output.claim()
     if unsaved:
-        _clear_unsaved_run(run_dir, unsaved)
+        clear_unsaved_run(run_dir, unsaved)
         from tqdm import tqdm
 
         tqdm.write(
             f"{run_dir}: no checkpoint was saved there, so the run starts again from episode 0",
             file=sys.stderr,
         )
-    atomic_write_text(run_dir / RUN_CONFIG, yaml.safe_dump(config, sort_keys=False))
-    if trainer.cfg.warm_start != "none":
-        for row in trainer.warm_start():
-            _append_row(run_dir / "warm_start.csv", WARM_COLUMNS, row)
-        _append_row(run_dir / "evals.csv", EVAL_COLUMNS, trainer.evaluate())
+    write_run_config(run_dir, config)
+    if trainer.cfg.warm_starts():
+        _warm_start(trainer)
+
+
+def _warm_start(trainer: Trainer) -> None:
+    """Clone the actor from the planner (``warm_start.csv``), then evaluate the clone: the
+    first row of ``evals.csv``, at episode 0."""
+    for row in trainer.warm_start():
+        append_row(trainer.run_dir / WARM_CSV, WARM_COLUMNS, row)
+    append_row(trainer.run_dir / EVALS_CSV, EVAL_COLUMNS, trainer.evaluate())
 
 
 def train(
@@ -804,9 +615,6 @@ def train(
     ``policy.pt`` or a file named ``tb`` is refused); with ``resume`` and a checkpoint, that
     checkpoint is checked whole (:func:`_resume`). Each refusal is a ConfigError and leaves the
     folder as it was."""
-    from torch.utils.tensorboard import SummaryWriter
-    from tqdm import tqdm
-
     run_dir = Path(run_dir)
     output = run_output(run_dir).check(RUN_FILES)
     # One thread per training process by default: `matsmi reproduce` runs one process per core,
@@ -818,22 +626,20 @@ def train(
         _resume(trainer, output, config)
     else:
         _start(trainer, output, config)
-    writer = SummaryWriter(
-        log_dir=str(run_dir / "tb"), purge_step=trainer.episode if resume else None
-    )
-    cfg = train_cfg
+    _loop(trainer, purge_step=trainer.episode if resume else None, progress=progress)
+    return trainer
+
+
+def _loop(trainer: Trainer, purge_step: int | None, progress: bool) -> None:
+    """Step the run to its last episode: each finished episode a metrics.csv row, the
+    evaluations and checkpoints when due, TensorBoard scalars and the progress bar along.
+    ``purge_step``: TensorBoard drops its events from there (those after the checkpoint)."""
+    from torch.utils.tensorboard import SummaryWriter
+    from tqdm import tqdm
+
+    cfg = trainer.cfg
+    writer = SummaryWriter(log_dir=str(trainer.run_dir / TB), purge_step=purge_step)
     started, steps_at_start = time.perf_counter(), trainer.env_steps
-
-    def on_episode(row: dict) -> None:
-        _append_row(run_dir / "metrics.csv", METRICS_COLUMNS, row)
-        k = row["episode"]
-        writer.add_scalar("charts/episode_return", row["return"], k)
-        writer.add_scalar("charts/search_time", row["search_time"], k)
-        assr, ast = trainer.rolling()
-        writer.add_scalar("charts/rolling_assr", assr, k)
-        writer.add_scalar("charts/rolling_ast", ast, k)
-        bar.update(1)
-
     with tqdm(
         total=cfg.episodes,
         initial=trainer.episode,
@@ -841,6 +647,7 @@ def train(
         unit="ep",
         disable=not progress,
     ) as bar:
+        on_episode = partial(_log_episode, trainer, writer, bar)
         while trainer.episode < cfg.episodes:
             before = trainer.episode
             trainer.step(on_episode)
@@ -849,45 +656,41 @@ def train(
                 sps = (trainer.env_steps - steps_at_start) / max(
                     time.perf_counter() - started, 1e-9
                 )
-                assr, ast = trainer.rolling()
-                bar.set_postfix(
-                    assr=f"{assr:.2f}", ast=f"{ast:.0f}", sps=f"{sps:,.0f}", refresh=False
-                )
-                if trainer.last_losses:
-                    for key, value in trainer.last_losses.items():
-                        writer.add_scalar(f"losses/{key}", value, after)
-                writer.add_scalar("charts/env_steps_per_s", sps, after)
+                _log_step(trainer, writer, bar, sps)
                 if after // cfg.eval_every > before // cfg.eval_every or after == cfg.episodes:
-                    result = trainer.evaluate()
-                    _append_row(run_dir / "evals.csv", EVAL_COLUMNS, result)
-                    for key in ("assr", "ast", "ast_success_only", "left_area"):
-                        writer.add_scalar(f"eval/{key}", result[key], after)
+                    _evaluate(trainer, writer)
             due = after // cfg.checkpoint_every > trainer.saved_episode // cfg.checkpoint_every
             if (due and trainer.algo.at_boundary()) or (after != before and after == cfg.episodes):
                 writer.flush()
                 trainer.save_checkpoint()
     writer.close()
-    return trainer
 
 
-def load_run_config(run_dir: Path) -> tuple[TrainConfig, ScenarioConfig]:
-    """The training and scenario config a run was made with."""
-    path = Path(run_dir) / RUN_CONFIG
-    return run_configs_from_dict(read_run_config(run_dir), str(path))
+def _log_episode(trainer: Trainer, writer: Any, bar: Any, row: dict) -> None:
+    """A finished episode: its metrics.csv row, its scalars, one tick of the bar."""
+    append_row(trainer.run_dir / METRICS_CSV, METRICS_COLUMNS, row)
+    k = row["episode"]
+    writer.add_scalar("charts/episode_return", row["return"], k)
+    writer.add_scalar("charts/search_time", row["search_time"], k)
+    assr, ast = trainer.rolling()
+    writer.add_scalar("charts/rolling_assr", assr, k)
+    writer.add_scalar("charts/rolling_ast", ast, k)
+    bar.update(1)
 
 
-def run_configs_from_dict(
-    saved: Any, where: str = "the run's config"
-) -> tuple[TrainConfig, ScenarioConfig]:
-    """The configs of a run's saved dict (``config.yaml``, or the one inside ``policy.pt``);
-    a dict that is not one, or holds a refused value, is a ConfigError naming ``where``."""
-    check_run_config(saved, where)
-    scen = saved["scenario"]
-    try:
-        train_cfg = make_train_config(**{str(k): v for k, v in saved["train"].items()})
-        flat = {
-            f"{s}.{k}": v for s in ("env", "drift", "map", "reward") for k, v in scen[s].items()
-        }
-        return train_cfg, load_scenario("paper", name=scen.get("name", "run"), **flat)
-    except ConfigError as exc:
-        raise ConfigError(f"{where}: {exc}") from None
+def _log_step(trainer: Trainer, writer: Any, bar: Any, sps: float) -> None:
+    """After a step that finished episodes: the rolling ASSR / AST and the speed on the bar,
+    the last losses and the speed in TensorBoard."""
+    assr, ast = trainer.rolling()
+    bar.set_postfix(assr=f"{assr:.2f}", ast=f"{ast:.0f}", sps=f"{sps:,.0f}", refresh=False)
+    for key, value in trainer.last_losses.items():
+        writer.add_scalar(f"losses/{key}", value, trainer.episode)
+    writer.add_scalar("charts/env_steps_per_s", sps, trainer.episode)
+
+
+def _evaluate(trainer: Trainer, writer: Any) -> None:
+    """Evaluate the noise-free policy now: an evals.csv row and its scalars."""
+    result = trainer.evaluate()
+    append_row(trainer.run_dir / EVALS_CSV, EVAL_COLUMNS, result)
+    for key in ("assr", "ast", "ast_success_only", "left_area"):
+        writer.add_scalar(f"eval/{key}", result[key], trainer.episode)

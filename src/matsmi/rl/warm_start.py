@@ -31,7 +31,7 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from matsmi.config import ScenarioConfig, TrainConfig
+from matsmi.config import PpoConfig, ScenarioConfig, TrainConfig
 from matsmi.errors import ConfigError
 from matsmi.rl.ppo import PPO, one_hot_inputs
 from matsmi.sim.world import World
@@ -98,7 +98,7 @@ def tracking_actions(
 
 def check_warm_start(train: TrainConfig, scenario: ScenarioConfig) -> None:
     """Refuse a warm start the run cannot use, before anything is trained or planned."""
-    if train.warm_start == "none":
+    if not train.warm_starts():
         return
     if not scenario.env.observe_step_fraction:
         raise ConfigError(
@@ -114,7 +114,7 @@ def check_warm_start(train: TrainConfig, scenario: ScenarioConfig) -> None:
 
 
 def behaviour_clone(
-    learner: PPO, train: TrainConfig, scenario: ScenarioConfig, route_m: np.ndarray
+    learner: PPO, train: PpoConfig, scenario: ScenarioConfig, route_m: np.ndarray
 ) -> list[dict[str, float]]:
     """Fit ``learner.actor``'s mean to the tracking teacher by DAgger (module docstring);
     ``route_m`` [C, T + 1, N, 2] from :func:`teacher_route`.
@@ -184,7 +184,7 @@ def _fit(
     optimizer: torch.optim.Optimizer,
     obs: torch.Tensor,
     labels: torch.Tensor,
-    train: TrainConfig,
+    train: PpoConfig,
     generator: torch.Generator,
 ) -> float:
     """``warm_epochs`` passes of MSE on (obs [M, D], labels [M, 2]); returns the last pass's

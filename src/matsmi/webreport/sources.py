@@ -38,6 +38,7 @@ from matsmi import __version__
 from matsmi.config import ALGO_LABELS, ScenarioConfig, is_int, is_number, load_scenario, speed_text
 from matsmi.errors import ConfigError, DataError
 from matsmi.files import sha256_file
+from matsmi.rl.run_dir import METRICS_CSV
 from matsmi.webreport.episodes import EPISODES_CSV, read_episodes_csv
 
 GRID_FILE = "grid.yaml"
@@ -436,7 +437,7 @@ def read_reproduce(out: Path) -> Source:
                 data.found = np.asarray(first["found"], dtype=bool)
             if first_spec["kind"] == "learned":
                 runs_here = [trial_dir(out, s["id"]) / "run" for s in here]
-                data.run_dirs = [r for r in runs_here if (r / "metrics.csv").is_file()]
+                data.run_dirs = [r for r in runs_here if (r / METRICS_CSV).is_file()]
                 run = runs_here[0]
                 seed_text = f"seed {first_spec['seed']}"
                 if (run / "policy.pt").is_file():
@@ -575,7 +576,7 @@ def _method_of_result(result: dict[str, Any], d: Path) -> MethodData:
         run, data.replay_note = _policy_from_file(result, d, "run_dir", "run_sha256", "policy.pt")
         if run is not None:
             data.spec = str(run)
-            if (run / "metrics.csv").is_file():
+            if (run / METRICS_CSV).is_file():
                 data.run_dirs = [run]
     elif "plan_file" in result:
         plan, data.replay_note = _policy_from_file(result, d, "plan_file", "plan_sha256", None)
