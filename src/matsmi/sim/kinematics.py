@@ -7,8 +7,9 @@ current carrying the AUVs (``auv_in_current``) adds its displacement. A move lea
 D = [0, area_m]^2 is clipped to the boundary and flagged as a wall bump. Everything is batched
 over leading ``[B, N]`` axes. :class:`matsmi.sim.world.World` steps with :func:`move`, and
 :func:`matsmi.planning.routes.fly_step` flies a plan with it, so a plan's predicted positions
-are the world's to the last bit. Cancelling moves that bring two AUVs too close stays in the
-world: plans that would need it are refused (:meth:`matsmi.planning.routes.SearchPlan.check`).
+are the world's to the last bit. Moves that would bring two AUVs too close are cancelled
+(:class:`Separation`, the world's only); plans that would need it are refused
+(:meth:`matsmi.planning.routes.SearchPlan.check`).
 """
 
 from __future__ import annotations
@@ -56,3 +57,42 @@ def move(
     clipped = np.minimum(np.maximum(proposed, 0.0), area_m)
     bumped = clipped != proposed  # [B, N, 2]
     return clipped, bumped[..., 0] | bumped[..., 1]
+
+
+class Separation:
+    """The world's separation rule: moves that would bring two AUVs closer than
+    ``min_separation_m`` are cancelled for both, repeated until no conflict is left (positions
+    before the step are always valid, so this ends within N rounds). The agent pairs are
+    worked out once per world."""
+
+    def __init__(self, num_agents: int, min_separation_m: float) -> None:
+        self.num_agents = num_agents
+        self.separation2 = min_separation_m**2
+        self.pairs = np.triu_indices(num_agents, k=1)  # [P] agent indices of unordered pairs
+        rows = np.arange(len(self.pairs[0]))
+        self.pair_incidence = np.zeros((len(rows), num_agents), dtype=bool)  # [P, N]
+        self.pair_incidence[rows, self.pairs[0]] = True
+        self.pair_incidence[rows, self.pairs[1]] = True
+
+    def cancel(self, before_m: np.ndarray, proposed_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The positions [B, N, 2] after the step from ``before_m`` to ``proposed_m`` (both
+        [B, N, 2]; ``proposed_m`` itself when nothing is cancelled) and the cancelled moves
+        [B, N] bool."""
+        cancelled = np.zeros(proposed_m.shape[:2], dtype=bool)
+        if self.separation2 == 0.0 or self.num_agents == 1:
+            return proposed_m, cancelled
+        first, second = self.pairs
+        cand = proposed_m  # [B, N, 2] positions if the moves not yet cancelled are made
+        for _ in range(self.num_agents):
+            # .take, not cand[:, first]: several times faster at any batch size.
+            delta = cand.take(first, axis=1) - cand.take(second, axis=1)  # [B, P, 2]
+            square = delta * delta
+            close = square[..., 0] + square[..., 1] < self.separation2  # [B, P]
+            if not np.count_nonzero(close):
+                break
+            conflict = (close @ self.pair_incidence) & ~cancelled  # [B, N]: in a close pair
+            if not np.count_nonzero(conflict):
+                break
+            cancelled |= conflict
+            cand = np.where(cancelled[..., None], before_m, proposed_m)
+        return cand, cancelled

@@ -48,7 +48,7 @@ from matsmi.sim.belief import BeliefMass
 from matsmi.sim.drift import DRIFT_MEMBERS, DriftModel, make_drift
 from matsmi.sim.exploration import ExplorationMap
 from matsmi.sim.futures import target_starts
-from matsmi.sim.kinematics import move, tame_actions
+from matsmi.sim.kinematics import Separation, move, tame_actions
 from matsmi.sim.observations import NUM_FEATURES, ObservationBuilder
 from matsmi.sim.rewards import RewardTerms, reward_table
 from matsmi.sim.statedict import array_like, load_arrays, save_arrays
@@ -88,7 +88,6 @@ class World:
         self.max_steps = e.max_steps
         self.seed = rng.check_seed("seed", seed)
         self._max_move_m = e.max_speed_mps * e.step_s
-        self._sep2 = e.min_separation_m**2
         self._range2 = e.sonar_range_m**2
         self._arc_rad = sonar.sweep_arc_rad(e)
         self._starts_m = np.asarray(e.starts(), dtype=np.float64)  # [N, 2]
@@ -97,11 +96,7 @@ class World:
         self._speed_classes_mps = np.asarray(classes if classes is not None else [np.nan])  # [C]
         self._one_class = np.zeros(num_envs, dtype=np.int64)  # [B] every episode's class: 0
         self._one_class.flags.writeable = False
-        self._pairs = np.triu_indices(self.num_agents, k=1)
-        pairs = np.arange(len(self._pairs[0]))
-        self._pair_incidence = np.zeros((len(pairs), self.num_agents), dtype=bool)  # [P, N]
-        self._pair_incidence[pairs, self._pairs[0]] = True
-        self._pair_incidence[pairs, self._pairs[1]] = True
+        self._separation = Separation(self.num_agents, e.min_separation_m)
         # flags [B, N] @ this [N] = any over the agents: a bool matmul, several times faster than
         # .any(axis=1) (numpy reduces a short last axis row by row; benchmarks at 1 024 envs).
         self._any_agent = np.ones(self.num_agents, dtype=bool)
@@ -329,7 +324,7 @@ class World:
         if e.auv_in_current:
             carried_m = self._current_at_auvs(old_target, t_next) * e.step_s  # [B, N, 2]
         clipped, wall_bump = move(self.pos_m, actions, self._max_move_m, self.area_m, carried_m)
-        self.pos_m, cancelled = self._cancel_collisions(clipped)
+        self.pos_m, cancelled = self._separation.cancel(self.pos_m, clipped)
         self.t = t_next
 
         beam = self._beam()
@@ -409,31 +404,6 @@ class World:
         if np.count_nonzero(np.isfinite(actions)) != actions.size:  # cheaper than .all()
             raise ValueError("actions contain NaN or infinite values")
         return tame_actions(actions)
-
-    def _cancel_collisions(self, proposed_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Cancel the moves that would bring two AUVs closer than min_separation_m.
-
-        Returns the positions [B, N, 2] after the step (``proposed_m`` itself when nothing is
-        cancelled) and the cancelled moves [B, N] bool.
-        """
-        cancelled = np.zeros(proposed_m.shape[:2], dtype=bool)
-        if self._sep2 == 0.0 or self.num_agents == 1:
-            return proposed_m, cancelled
-        first, second = self._pairs  # [P] agent indices of every unordered pair
-        cand = proposed_m  # [B, N, 2] positions if the moves not yet cancelled are made
-        for _ in range(self.num_agents):
-            # .take, not cand[:, first]: several times faster at any batch size.
-            delta = cand.take(first, axis=1) - cand.take(second, axis=1)  # [B, P, 2]
-            square = delta * delta
-            close = square[..., 0] + square[..., 1] < self._sep2  # [B, P]
-            if not np.count_nonzero(close):
-                break
-            conflict = (close @ self._pair_incidence) & ~cancelled  # [B, N]: in a close pair
-            if not np.count_nonzero(conflict):
-                break
-            cancelled |= conflict
-            cand = np.where(cancelled[..., None], self.pos_m, proposed_m)
-        return cand, cancelled
 
     def _current_at_auvs(self, old_target_m: np.ndarray, t_next: np.ndarray) -> np.ndarray:
         """Current carrying the AUVs this step, [B, N, 2] m/s (docs/design.md, "Drift", ``auv_in_current``)."""
@@ -540,6 +510,7 @@ class World:
             self,
             self.drift,
             self.drift.windows,
+            self._separation,
             self.map,
             self.belief,
             self._noise,
