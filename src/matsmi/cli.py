@@ -570,8 +570,9 @@ def reproduce_cmd(
     preset: Annotated[
         str,
         typer.Option(
-            help="Grid preset (smoke: a tiny grid in under a minute; paper: the paper's budget) "
-            "or a YAML file with the keys of the shipped presets (matsmi/configs/grids/)."
+            help="Grid preset (smoke: a tiny grid in under a minute; paper: the paper's budget; "
+            "mappo: MAPPO warm-started from the optimised plan) or a YAML file with the keys of "
+            "the shipped presets (matsmi/configs/grids/)."
         ),
     ] = "paper",
     ray_address: Annotated[

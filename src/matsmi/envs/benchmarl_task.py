@@ -15,6 +15,9 @@ vectorised already, so BenchMARL steps ``num_envs`` searches as one batch.
 | action | ``("agents", "action")`` [N, 2] in [-1, 1], continuous only |
 | max_steps | the scenario's ``max_steps`` (evaluation rollouts) |
 
+The keys are :mod:`matsmi.envs.torchrl_env`'s, and what they hold is the env card of
+:mod:`matsmi.envs.parallel` (``tests/test_docs.py`` checks both).
+
 ``reward_scale`` multiplies the rewards the learner sees (a TorchRL ``RewardScaling`` on the
 env), as matsmi's own trainer does with its ``reward_scale`` (docs/training.md): detection pays
 100-200, which would otherwise dominate value losses. Seeds: BenchMARL passes its experiment

@@ -1,12 +1,16 @@
 """PettingZoo ``ParallelEnv`` over one search world (paper §3.1, §4.1).
 
+The env card below is matsmi's one description of the environment (the defaults are the
+``paper`` scenario's); the TorchRL and BenchMARL adapters describe only their own layout of it,
+and ``tests/test_docs.py`` checks this card, those layouts and docs/design.md against the code.
+
 | | |
 | --- | --- |
 | agents | ``auv_0`` .. ``auv_{N-1}`` (default 4), starting at (0,0), (L,0), (0,L), (L,L) (eq. 6) |
 | action | ``Box(-1, 1, (2,), float32)``: commanded velocity / ``max_speed_mps`` (4 m/s); a vector longer than 1 is scaled back to length 1; one step lasts ``step_s`` (120 s) |
 | observation | ``Box(low, high, (obs_dim,), float32)``, in [0, 1] by default: [0:2] own noisy x, y / L; [2:2N] the other agents' noisy x, y / L in agent order; with ``observation="matsmi"`` 8 map features in [0, 1] at 0°, 45°, ..., 315°; with ``observe_step_fraction`` t / max_steps; the optional entries of :mod:`matsmi.sim.observations` (belief features, start, speed class) with their own bounds (``ObservationBuilder.bounds``) |
 | state | ``Box`` of ``(N * obs_dim,)``, the observation's bounds per agent: every agent's observation, agent order (centralised critic) |
-| rewards | ``target`` (detection, larger when earlier), ``wall`` (-R_punish per wall bump), ``new_cells`` and ``revisits`` (exploration map), ``step``; shared by the team by default; each term in ``infos[agent]["reward_<term>"]`` |
+| rewards | ``target`` (detection, larger when earlier), ``wall`` (-R_punish per wall bump), ``new_cells`` and ``revisits`` (exploration map), ``step`` (``step_penalty`` per step, 0 by default), ``exit`` (``exit_penalty`` when the target leaves D unfound, 0 by default); shared by the team by default; each term in ``infos[agent]["reward_<term>"]`` |
 | endings | termination on detection (``found``) or when the target leaves D (``left_area``); truncation at ``max_steps`` (400) |
 | info | the same flat keys with numeric values at ``reset()`` and at every ``step()``: ``found``, ``left_area``, ``wall_bump``, ``collision`` (bool), ``detection_step`` (-1 until found), ``search_time`` (0 at reset), ``episode_id``, ``steps`` (int), ``reward_<term>`` (float, 0 at reset) for every reward term. Wrappers that build their specs from the first infos (TorchRL's ``PettingZooWrapper``) see every key from the start |
 

@@ -9,7 +9,9 @@
 | ``"state"`` | ``[B, N * obs_dim]`` float32, every agent's observation (centralised critics) |
 | ``"done"``, ``"terminated"``, ``"truncated"`` | ``[B, 1]`` bool at the root, as ``VmasEnv`` has them (group-level done flags are the root ones expanded, which BenchMARL and TorchRL's multi-agent losses do themselves) |
 
-The group map is ``{"agents": ["auv_0", ..., "auv_{N-1}"]}``.
+The group map is ``{"agents": ["auv_0", ..., "auv_{N-1}"]}``. What the observation, the action
+and the reward hold is the env card of :mod:`matsmi.envs.parallel`; this table is only their
+layout here (``tests/test_docs.py`` checks its keys against the env's specs).
 
 Autoreset, the TorchRL way. The world resets a finished environment inside ``step`` and hands
 back the new episode's first observation, keeping the finished episode's last one in

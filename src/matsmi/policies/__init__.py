@@ -1,7 +1,9 @@
-"""Everything that acts: ``act(observations [B, N, D]) -> actions [B, N, 2]``, plus ``reset``.
+"""Policies, ``act(observations [B, N, D]) -> actions [B, N, 2]`` plus ``reset``: every one but
+the trained matsmi actors, which need torch and live with the learners (:mod:`matsmi.rl.policy`).
 
 ================ ==================================================================
 spec             what a ``--policy`` string names (torch-free), ``all`` expanded
+base             the ``Policy`` protocol every policy implements
 registry         planners by name: ``make_policy("spiral", config, num_envs, seed)``
 planners         the classical planners (random, spiral, sweep, bayes) and waypoints
 plans            policies flying a search plan (a plan file, ``optimized``)
