@@ -258,7 +258,10 @@ def test_invariants_when_speed_class_and_starts_vary(seed, steps, spread, choice
     )
     world.reset(seed)
     start = world.pos_m.copy()
-    assert np.abs(start - np.asarray(world.config.env.starts())).max() <= spread * (1 + 1e-12)
+    # Moving a corner start and reflecting it back into D rounds to D's float spacing (a spread
+    # of 6e-12 m moves a start at 20 km by up to two spacings, 7e-12 m).
+    bound_m = spread * (1 + 1e-12) + 2 * np.spacing(20_000.0)
+    assert np.abs(start - np.asarray(world.config.env.starts())).max() <= bound_m
     assert start.min() >= 0 and start.max() <= 20_000
     for _ in range(steps):
         before_target = world.target_m.copy()
