@@ -9,7 +9,7 @@ algorithm's training defaults, and counts env-steps (environments x world steps)
 wall clock, collection and updates together. MAPPO / IPPO use 1 024 environments; the MADDPG
 row is the MATSMI learner at its defaults (32 environments, 0.5 updates per world step), timed
 after its replay buffer passed ``learning_starts``. The belief row adds the belief reward
-(K = 256 futures); the recipe row is docs/results.md's MAPPO recipe after its warm start
+(K = 256 futures); the recipe row is docs/results/mappo.md's MAPPO recipe after its warm start
 (belief reward, step fraction, 128 hidden units). The world alone (zero actions, 1 024
 environments, map features, with and without the belief reward, and with the belief features
 of ``observe_belief``) is the reference. All rows are measured in the same run, round-robin ``--repeats`` times (so a busy

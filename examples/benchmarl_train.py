@@ -66,7 +66,7 @@ class MaddpgTargetActor(Maddpg):
     """BenchMARL's MADDPG with a target actor in its TD target, as the original MADDPG (Lowe
     et al. 2017) and matsmi's learner have. TorchRL's ``DDPGLoss`` keeps none unless
     ``delay_actor=True``, and BenchMARL does not set it; without it BenchMARL's MADDPG drives its
-    actors to the bounds here (docs/results.md, BenchMARL check).
+    actors to the bounds here (docs/results/benchmarl.md).
 
     ``_get_loss`` is the method BenchMARL's ``Algorithm`` declares for an algorithm to implement
     (``benchmarl/algorithms/common.py``); this is ``Maddpg._get_loss`` of BenchMARL 1.5 with

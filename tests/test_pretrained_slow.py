@@ -61,7 +61,7 @@ def test_shipped_3mps_policies_are_reproduced_by_training(tmp_path, algo):
 
 @pytest.mark.slow
 def test_shipped_3mps_mappo_is_reproduced_by_training(tmp_path, monkeypatch):
-    """The recipe of docs/results.md, "A learned searcher from the optimised plan" (plans the
+    """The recipe of docs/results/mappo.md (plans the
     3 m/s scenario into a fresh cache first)."""
     _same_simd_path("mappo")
     monkeypatch.setenv("MATSMI_CACHE_DIR", str(tmp_path / "cache"))

@@ -1,4 +1,4 @@
-"""A scenario whose speed class and AUV starts vary per episode (docs/results.md, section 8)."""
+"""A scenario whose speed class and AUV starts vary per episode (docs/results/varying.md)."""
 
 import math
 

@@ -4,7 +4,7 @@ The episode set of seed S with N episodes is episode ids 0..N-1 of seed S: each 
 target's start, its drift window and rotation (or drift noise), the sonar's start bearings and
 the position noise (:mod:`matsmi.sim.rng`), whatever the policy and the batch size. Every
 policy evaluated at one seed therefore meets the same targets, and differences between
-policies are paired. The tables in ``docs/results.md`` use seed 0 unless they say otherwise.
+policies are paired. The tables in ``docs/results/`` use seed 0 unless they say otherwise.
 """
 
 from __future__ import annotations

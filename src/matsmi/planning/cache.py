@@ -53,7 +53,7 @@ from matsmi.planning.routes import check_plannable
 
 DEFAULT_SAMPLES = 20_000
 """Target futures a plan is optimised on, and as many again that predict its POD
-(docs/results.md: plan quality against sample size)."""
+(docs/results/plans.md: plan quality against sample size)."""
 _CHUNK = 16_384  # futures drawn at a time
 
 

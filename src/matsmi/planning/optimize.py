@@ -27,10 +27,10 @@ coordinate ascent (docs/design.md, "Optimal search plans"):
 The winner's curse. A DP chooses among astronomically many routes, so the route it finds is the
 best on its sample partly by chance: a plan's POD on the sample it was optimised on is
 optimistic. :mod:`matsmi.planning.cache` therefore predicts a plan's POD on an independent
-validation sample, and docs/results.md reports both beside the ASSR on evaluation episodes.
+validation sample, and docs/results/plans.md reports both beside the ASSR on evaluation episodes.
 The DP can also be fed another sample than the one that scores (``proposals``), which keeps
 the accepted gains from being the DP's fit to its own tracks; measured, it finds fewer real
-gains than one sample does (docs/results.md, the quality table), so the default is one.
+gains than one sample does (docs/results/plans.md, the quality table), so the default is one.
 
 The DP's reward for arriving at node c at step t with move m is the residual weight of the
 tracks within sonar range of c at t that were not within range of the previous node c - m at
@@ -60,14 +60,14 @@ from matsmi.planning.objective import Outcome, PlanningSample, first_detections
 from matsmi.planning.routes import SearchPlan, fly_policy_routes, plan_from_positions
 
 PATROL_INSETS_M = (1500.0, 2000.0, 2500.0, 3000.0, 3500.0, 4000.0)
-"""Insets of the perimeter patrols tried as starts (docs/results.md: 2.5-3 km do best)."""
+"""Insets of the perimeter patrols tried as starts (docs/results/plans.md: 2.5-3 km do best)."""
 
 _BLOCK_STEPS = 8  # steps whose rewards are built together (memory: block x headings x nodes)
 
 
 @dataclass(frozen=True)
 class OptimizerSettings:
-    """The optimiser's knobs; every default was chosen by measurement (docs/results.md)."""
+    """The optimiser's knobs; every default was chosen by measurement (docs/results/plans.md)."""
 
     rounds: int = 2
     """Coordinate-ascent rounds over all AUVs."""

@@ -11,7 +11,7 @@ Loading checks the file against the scenario it is to be flown in: a corrupt fil
 number of AUVs, or another world (area, starts, step, speeds, separation, sonar, time limit) is
 refused with a :class:`~matsmi.errors.DataError` naming the problem. Another *drift* (model,
 speed class, tracks) is allowed, because flying a plan made for one drift model in another is
-how its robustness is measured (docs/results.md); :func:`drift_differences` lists what differs
+how its robustness is measured (docs/results/plans.md); :func:`drift_differences` lists what differs
 so the caller can say so.
 """
 

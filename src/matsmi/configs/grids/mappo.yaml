@@ -1,4 +1,4 @@
-# The learned searcher of docs/results.md ("A learned searcher from the optimised plan"): MAPPO
+# The learned searcher of docs/results/mappo.md: MAPPO
 # warm-started from the optimised plan, with the belief reward and the step fraction in its
 # observation, at 1, 2 and 3 m/s with three seeds, against spiral and the plan itself, all on
 # the same 1 000 episodes of seed 0. About 40 minutes on two cores (planning included).
