@@ -95,6 +95,8 @@ def test_a_tiny_mappo_grid_with_a_warm_start_runs_end_to_end(tmp_path):
         target_speeds=[1.0],
         seeds=[0],
         train_episodes=24,
+        # the smoke grid's shared keys; its replay and noise keys are MADDPG's, refused here
+        train_set={"num_envs": 8, "eval_every": 30, "eval_episodes": 8, "checkpoint_every": 20},
         planners=["spiral"],
         eval_episodes=20,
         algo_set={

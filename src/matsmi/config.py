@@ -1102,44 +1102,61 @@ def train_config_class(algo: Any) -> type[MaddpgConfig] | type[PpoConfig]:
     return PpoConfig if algo in PPO_ALGOS else MaddpgConfig
 
 
+def algo_keys(algo: Any) -> set[str]:
+    """The training keys ``algo`` reads: the shared ones and its own."""
+    return {f.name for f in fields(train_config_class(algo))}
+
+
 def train_keys() -> set[str]:
     """Every training key of every algorithm."""
-    return {f.name for cls in (MaddpgConfig, PpoConfig) for f in fields(cls)}
+    return algo_keys(ALGOS[0]) | algo_keys(PPO_ALGOS[0])
 
 
-def make_train_config(**values: Any) -> TrainConfig:
-    """The config of ``values["algo"]`` (default matsmi) from keyword values; a key no
-    algorithm has is refused with the list of known ones, and a key of another algorithm
-    (``gamma`` for mappo) with the key this one uses instead."""
+def _refuse_unknown_keys(values: dict[str, Any]) -> None:
     known = train_keys()
     unknown = sorted(set(values) - known)
     if unknown:
         raise ConfigError(
             f"unknown training key {value_text(unknown[0])}; known keys: {', '.join(sorted(known))}"
         )
-    algo = coerce(str, values.get("algo", RunConfig.algo))
-    cls = train_config_class(algo)
-    own = {f.name for f in fields(cls)}
-    foreign = sorted(set(values) - own)
+
+
+def refuse_other_algorithms_keys(algo: Any, values: dict[str, Any]) -> None:
+    """A ConfigError for the first key of ``values`` that ``algo`` does not read, naming the
+    key it reads instead (``gamma`` for mappo: "PPO's discount is ppo_gamma"); a key no
+    algorithm has, with the list of known ones."""
+    _refuse_unknown_keys(values)
+    foreign = sorted(set(values) - algo_keys(algo))
     if foreign:
         key = foreign[0]
-        instead = (_NOT_PPO if cls is PpoConfig else _NOT_MADDPG)[key]
+        instead = (_NOT_PPO if algo in PPO_ALGOS else _NOT_MADDPG)[key]
         raise ConfigError(
             f"training key {key}={value_text(values[key])} is not a{'n' if algo == 'ippo' else ''} "
             f"{algo} setting: {instead}"
         )
+
+
+def make_train_config(**values: Any) -> TrainConfig:
+    """The config of ``values["algo"]`` (default matsmi) from keyword values; a key no
+    algorithm has is refused with the list of known ones, and a key of another algorithm
+    (``gamma`` for mappo) with the key this one uses instead
+    (:func:`refuse_other_algorithms_keys`)."""
+    _refuse_unknown_keys(values)
+    algo = coerce(str, values.get("algo", RunConfig.algo))
+    cls = train_config_class(algo)
+    refuse_other_algorithms_keys(algo, values)
     hints = get_type_hints(cls)
     return cls(**{k: coerce(hints[k], v) for k, v in values.items()})
 
 
-def own_train_values(values: dict[str, Any]) -> dict[str, Any]:
-    """The keys of a saved run's training values that its algorithm reads: a run's
+def own_train_values(values: dict[str, Any], algo: Any = None) -> dict[str, Any]:
+    """The keys of ``values`` that ``algo`` (default: ``values["algo"]``, or matsmi) reads,
+    and any key no algorithm has (for :func:`make_train_config` to refuse). A run's
     ``config.yaml`` (and the config inside its ``policy.pt``) written before the configs were
     split per algorithm holds every algorithm's keys, the other algorithm's at values it never
-    read. Keys no algorithm has are kept, for :func:`make_train_config` to refuse."""
-    algo = values.get("algo", RunConfig.algo)
+    read; a grid's shared ``train_set`` holds the keys of each of its algorithms."""
+    algo = values.get("algo", RunConfig.algo) if algo is None else algo
     if algo not in TRAIN_ALGOS:
         return dict(values)
-    own = {f.name for f in fields(train_config_class(algo))}
-    known = train_keys()
+    own, known = algo_keys(algo), train_keys()
     return {k: v for k, v in values.items() if k in own or k not in known}

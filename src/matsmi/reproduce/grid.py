@@ -42,7 +42,8 @@ class GridConfig:
     scenario_set: dict[str, Any] = field(default_factory=dict)
     """Scenario overrides (as ``--set``) applied in every trial."""
     train_set: dict[str, Any] = field(default_factory=dict)
-    """Training hyperparameter overrides (as ``--train-set``) for every training trial."""
+    """Training hyperparameter overrides (as ``--train-set``) for every training trial: each
+    algorithm takes the keys it reads; a key no algorithm of the grid reads is refused."""
     algos: tuple[str, ...] = ALGOS
     """Learned algorithms to train: the paper's ``matsmi`` and ``maddpg`` by default; ``mappo``
     and ``ippo`` when listed."""
@@ -223,9 +224,16 @@ def _check_training(grid: GridConfig, where: str) -> None:
     """Build each learned trial's training config now, so a bad ``train_set`` value
     (``num_envs: 0``, say) is refused before any trial runs rather than failing them all;
     and refuse two trials of one id (a last guard behind :func:`_check_distinct`)."""
-    from matsmi.config import make_train_config
+    from matsmi.config import algo_keys, make_train_config, refuse_other_algorithms_keys
     from matsmi.reproduce.trials import trial_specs
 
+    read = set().union(*(algo_keys(a) for a in grid.algos))
+    unread = {k: v for k, v in grid.train_set.items() if k not in read}
+    if grid.algos and unread:
+        try:
+            refuse_other_algorithms_keys(grid.algos[0], unread)
+        except ConfigError as exc:
+            raise ConfigError(f"{where}: train_set: {exc}") from None
     seen: set[str] = set()
     for spec in trial_specs(grid):
         if spec["id"] in seen:

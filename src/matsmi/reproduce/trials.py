@@ -31,6 +31,7 @@ try:
 except ImportError:  # not POSIX: no advisory locks, one run at a time is the user's to keep
     fcntl = None
 
+from matsmi.config import own_train_values
 from matsmi.files import atomic_write_bytes
 from matsmi.reproduce.grid import GridConfig
 
@@ -114,7 +115,8 @@ def trial_specs(grid: GridConfig) -> list[dict[str, Any]]:
         recipe = grid.algo_set.get(algo, {})
         for speed in grid.target_speeds:
             for seed in grid.seeds:
-                train = {**grid.train_set, **recipe.get("train_set", {}), "algo": algo}
+                shared = own_train_values(grid.train_set, algo)  # the keys algo reads
+                train = {**shared, **recipe.get("train_set", {}), "algo": algo}
                 train.update(seed=seed, episodes=grid.train_episodes)
                 trial_id = f"{algo}-{speed_tag(speed)}-seed{seed}"
                 # trained in its own scenario variant, evaluated on the grid's (paired) one
