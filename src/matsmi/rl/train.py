@@ -16,16 +16,17 @@ matsmi trains only into a folder that is new, empty or a run's (marked, or an un
 an earlier matsmi: a ``config.yaml`` its reader accepts); a folder of the user's is refused
 before any work and nothing in it changes, and so is a run folder where a file above would be a
 directory (or ``tb`` a file). A run's folder without a checkpoint (killed before its first one)
-starts again from episode 0, and only the files of the table, TensorBoard's event files and the
-temporaries of the run's own writes are removed: anything else the user put there stays.
+starts again from episode 0, and only the run's own files
+(:data:`~matsmi.rl.run_dir.RUN_FILES`), TensorBoard's event files and the temporaries of the
+run's own writes are removed: anything else the user put there stays.
 
 A checkpoint is due every ``checkpoint_every`` episodes and is taken at the algorithm's next
 clean point (:meth:`Algorithm.at_boundary`: any step for MADDPG, right after an update for
 PPO, so a PPO checkpoint holds no half-filled rollout), and always at the end.
 
-Both files hold tensors, numbers, strings and plain containers only and are read with
-``torch.load(weights_only=True)`` (:mod:`matsmi.tensorfile`): a file holding anything else is
-refused, never executed.
+``checkpoint.pt`` and ``policy.pt`` hold tensors, numbers, strings and plain containers only
+and are read with ``torch.load(weights_only=True)`` (:mod:`matsmi.tensorfile`): a file holding
+anything else is refused, never executed.
 
 Resume restores the checkpoint and cuts ``metrics.csv`` and ``evals.csv`` back to the
 checkpoint's episode, so an episode finished after the checkpoint is neither lost nor counted
