@@ -87,7 +87,7 @@ def _wait_gone(pids, seconds: float = 15.0) -> list[int]:
     return _live(pids)
 
 
-EPISODES = 80
+EPISODES = 160
 """Training episodes of each learned trial: enough that the signal comes mid-training."""
 
 

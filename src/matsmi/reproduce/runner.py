@@ -35,6 +35,7 @@ Interruptions and two runs at once:
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import os
@@ -386,7 +387,8 @@ def _stop_pool(pool: ProcessPoolExecutor) -> None:
     """Cancel the queued trials and end the running ones' processes now: SIGTERM, then
     SIGKILL for a worker still alive after :data:`STOP_GRACE_S`."""
     processes = list((getattr(pool, "_processes", None) or {}).values())
-    pool.shutdown(wait=False, cancel_futures=True)
+    with contextlib.suppress(OSError):  # the pool's pipes may already be gone: it is torn down
+        pool.shutdown(wait=False, cancel_futures=True)
     for process in processes:
         process.terminate()
     deadline = time.monotonic() + STOP_GRACE_S
@@ -395,7 +397,8 @@ def _stop_pool(pool: ProcessPoolExecutor) -> None:
         if process.is_alive():
             process.kill()
             process.join()
-    pool.shutdown(wait=True)  # its thread sees the workers gone, and frees its queues
+    with contextlib.suppress(OSError):  # a wake-up of the pool's thread on a closed pipe
+        pool.shutdown(wait=True)  # its thread sees the workers gone, and frees its queues
 
 
 def _local(
