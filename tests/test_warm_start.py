@@ -124,7 +124,10 @@ def test_warm_start_through_the_cli(tmp_path):
 def test_bad_warm_starts_are_refused():
     with pytest.raises(ConfigError, match=r"warm_start='bayes' is not allowed: must be one of"):
         make_train_config(algo="mappo", warm_start="bayes")
-    with pytest.raises(ConfigError, match=r"warm_start='spiral' is not a matsmi setting: only mappo and ippo warm-start"):
+    with pytest.raises(
+        ConfigError,
+        match=r"warm_start='spiral' is not a matsmi setting: only mappo and ippo warm-start",
+    ):
         make_train_config(algo="matsmi", warm_start="spiral")
     with pytest.raises(ConfigError, match=r"warm_rounds=0 is not allowed"):
         make_train_config(algo="mappo", warm_rounds=0)
