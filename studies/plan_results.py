@@ -5,8 +5,8 @@
     python -m studies.plan_results transfer DIR...          # ASSR of every policy per DIR
 
 ``DIR`` is a ``matsmi evaluate --out DIR`` directory, read with matsmi's own readers (its
-``episodes.csv`` through :func:`matsmi.webreport.episodes.read_episodes_csv`, its ``results.json``
-through :func:`matsmi.webreport.sources.read_results_json`); ``PLAN.json`` a ``matsmi plan``
+``episodes.csv`` through :func:`matsmi.evaluation.outputs.read_episodes_csv`, its ``results.json``
+through :func:`matsmi.evaluation.outputs.read_results_json`); ``PLAN.json`` a ``matsmi plan``
 file. Paired differences are the mean of (found by the policy - found by spiral) over the same
 episodes, with the 95 % bootstrap interval of :func:`matsmi.evaluation.stats.paired_difference`.
 """
@@ -19,9 +19,8 @@ from pathlib import Path
 
 import numpy as np
 
+from matsmi.evaluation.outputs import read_episodes_csv, read_results_json
 from matsmi.evaluation.stats import paired_difference
-from matsmi.webreport.episodes import read_episodes_csv
-from matsmi.webreport.sources import read_results_json
 
 
 def found_by_policy(directory: Path) -> dict[str, np.ndarray]:

@@ -8,6 +8,14 @@ import pytest
 from matsmi import make_world
 from matsmi.config import load_scenario
 from matsmi.evaluation.evaluate import evaluate, reference_curves
+from matsmi.evaluation.outputs import (
+    EVALUATE_FILES,
+    evaluate_dir,
+    evaluation_table,
+    read_episodes_csv,
+    read_results_json,
+    write_evaluate_dir,
+)
 from matsmi.evaluation.stats import (
     bootstrap_ci,
     detection_curve,
@@ -26,7 +34,7 @@ def _records(found, times, left=None):
     left = np.zeros_like(found) if left is None else np.asarray(left, bool)
     n = len(found)
     return EpisodeRecords(
-        np.arange(n), found, left, np.asarray(times), np.zeros(n), np.zeros((n, 2))
+        np.arange(n), found, left, np.asarray(times), np.zeros(n), np.zeros((n, 2)), np.full(n, -1)
     )
 
 
@@ -142,3 +150,38 @@ def test_a_directory_named_like_a_planner_does_not_replace_it(tmp_path, monkeypa
     assert result.summary["policy"] == "spiral"
     with pytest.raises(ValueError, match=r"policy file 'spiral/policy\.pt' cannot be read"):
         evaluate("./spiral", load_scenario("tiny"), episodes=2, seed=0)
+
+
+def test_the_evaluate_folder_reads_back_what_was_written(tmp_path):
+    """write_evaluate_dir then read_results_json / read_episodes_csv give the same results:
+    the scenario, every summary and curve, and each episode's outcome and search time."""
+    config = load_scenario("tiny")
+    results = [evaluate(p, config, episodes=6, seed=2) for p in ("random", "spiral")]
+    folder = evaluate_dir(tmp_path / "ev").check(whole=True)
+    table = evaluation_table(results, config)
+    write_evaluate_dir(folder, results, config, seed=2, episodes=6, table=table)
+    assert sorted(
+        p.name for p in (tmp_path / "ev").iterdir() if p.name in EVALUATE_FILES
+    ) == sorted(EVALUATE_FILES)
+    assert (tmp_path / "ev" / "table.md").read_text() == table
+    read_config, read = read_results_json(tmp_path / "ev" / "results.json")
+    assert read_config == config
+    assert read == [r.to_json() for r in results]
+    episodes = read_episodes_csv(tmp_path / "ev" / "episodes.csv")
+    assert list(episodes) == ["random", "spiral"]
+    for r in results:
+        found = [o == "found" for o in episodes[r.policy]["outcome"]]
+        assert found == r.records.found.tolist()
+        left = [o == "left_area" for o in episodes[r.policy]["outcome"]]
+        assert left == (r.records.left_area & ~r.records.found).tolist()
+        np.testing.assert_array_equal(episodes[r.policy]["search_time"], r.records.search_time)
+    # the folder is the command's own: writing again replaces it whole
+    write_evaluate_dir(
+        evaluate_dir(tmp_path / "ev").check(whole=True),
+        results[:1],
+        config,
+        seed=2,
+        episodes=6,
+        table=table,
+    )
+    assert list(read_episodes_csv(tmp_path / "ev" / "episodes.csv")) == ["random"]

@@ -22,9 +22,9 @@ from matsmi import __version__
 from matsmi.cli import app
 from matsmi.config import load_scenario
 from matsmi.errors import ConfigError, DataError
+from matsmi.evaluation.outputs import OUTCOMES
 from matsmi.sim.exploration import ExplorationMap
 from matsmi.webreport import write_report
-from matsmi.webreport.episodes import OUTCOMES
 
 EPISODES = 12
 

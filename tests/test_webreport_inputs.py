@@ -25,8 +25,9 @@ from json_edits import edited
 from test_webreport import EPISODES, evaluated, half_grid  # noqa: F401 (module fixtures)
 
 from matsmi.errors import ConfigError, DataError
+from matsmi.evaluation.checks import non_finite_key
+from matsmi.evaluation.outputs import read_results_json
 from matsmi.webreport import write_report
-from matsmi.webreport.sources import non_finite_key, read_results_json
 
 
 def _edit_json(path: Path, change) -> None:

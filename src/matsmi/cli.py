@@ -15,7 +15,6 @@ import sys
 from pathlib import Path
 from typing import Annotated, Any
 
-import numpy as np
 import typer
 
 from matsmi import __version__
@@ -29,6 +28,7 @@ from matsmi.config import (
     preset_names,
 )
 from matsmi.errors import ConfigError, DataError
+from matsmi.evaluation.outputs import written_by_matsmi
 from matsmi.files import (
     OutputDir,
     atomic_write_text,
@@ -154,8 +154,8 @@ def simulate_cmd(
         records = run_episodes(world, policy, episodes, seed, on_episode=bar.update)
     one = World(config, num_envs=1, seed=seed)
     solo = RandomHeading(1, e.num_agents, e.area_m, e.max_speed_mps * e.step_s, seed)
-    auv, target, info = record_episode(one, solo, seed)
-    found = bool(info["found"][0])
+    auv, target, first = record_episode(one, solo, seed)
+    found = bool(first.found[0])
     frame = draw_episode(
         e.area_m,
         auv,
@@ -188,36 +188,12 @@ def simulate_cmd(
 
 
 SIMULATE_FILES = ("episode0.png", "summary.json")
-EVALUATE_FILES = (
-    "table.md",
-    "detection_curves.png",
-    "detection_curves.json",
-    "episodes.csv",
-    "results.json",
-)
 PLOT_FILES = ("fig3_learning_curves.png", "fig4_matsmi_vs_maddpg.png")
-
-
-def _written_by_matsmi(name: str) -> Any:
-    """``legacy`` test of an output folder written before folders were marked: its ``name``
-    is a JSON object that records the matsmi version."""
-
-    def legacy(folder: Path) -> bool:
-        head = read_json_head(folder / name)
-        return isinstance(head, dict) and "matsmi_version" in head
-
-    return legacy
 
 
 def simulate_dir(out: Path) -> OutputDir:
     return OutputDir(
-        out, "simulate", legacy=_written_by_matsmi("summary.json"), files=SIMULATE_FILES
-    )
-
-
-def evaluate_dir(out: Path) -> OutputDir:
-    return OutputDir(
-        out, "evaluate", legacy=_written_by_matsmi("results.json"), files=EVALUATE_FILES
+        out, "simulate", legacy=written_by_matsmi("summary.json"), files=SIMULATE_FILES
     )
 
 
@@ -278,10 +254,14 @@ def evaluate_cmd(
     """Evaluate policies on a fixed, paired episode set: ASSR, AST, 95 % bootstrap intervals."""
     from tqdm import tqdm
 
-    from matsmi.evaluation.evaluate import evaluate, policy_kind, reference_curves, scenario_for
-    from matsmi.evaluation.paper import paper_rows
-    from matsmi.plots import plot_detection_curves, results_table
-    from matsmi.webreport.episodes import episodes_csv
+    from matsmi.evaluation.evaluate import evaluate, policy_kind, scenario_for
+    from matsmi.evaluation.outputs import (
+        EVALUATE_FILES,
+        evaluate_dir,
+        evaluation_table,
+        json_document,
+        write_evaluate_dir,
+    )
 
     config = resolve(scenario, sets, target_speed, tracks)
     check_episodes("--episodes", episodes)
@@ -311,35 +291,13 @@ def evaluate_cmd(
                     on_episode=bar.update,
                 )
             )
-    summaries = [r.summary for r in results]
-    table = results_table(summaries, paper_rows(config.drift.target_speed))
+    table = evaluation_table(results, config)
     typer.echo(table, nl=False)
-    listed = {  # the shape --out always writes; --json flattens a single result
-        "results": [r.to_json() for r in results],
-        "config": config.to_dict(),
-        "matsmi_version": __version__,
-    }
-    payload = listed
-    if len(results) == 1:
-        payload = {**results[0].to_json(), "config": config.to_dict()}
     if json_path is not None:
-        atomic_write_text(json_path, json.dumps(payload, indent=2))
+        atomic_write_text(json_path, json.dumps(json_document(results, config), indent=2))
         typer.echo(f"wrote {json_path}")
-    if folder is not None:  # built beside it and swapped in whole: the old output or the new
-        refs = reference_curves(config)
-        curves = {r.policy: r.curve for r in results}
-        speed = config.drift.target_speed
-        title = f"{config.name}, target speed {speed if speed is not None else 'native'} m/s, seed {seed}, {episodes} episodes"
-        numbers = {
-            "step": list(range(config.env.max_steps + 1)),
-            **{k: np.round(v, 6).tolist() for k, v in {**curves, **refs}.items()},
-        }
-        with folder.replace() as staging:
-            atomic_write_text(staging / "table.md", table)
-            plot_detection_curves(curves, refs, staging / "detection_curves.png", title)
-            atomic_write_text(staging / "detection_curves.json", json.dumps(numbers))
-            atomic_write_text(staging / "episodes.csv", episodes_csv(results))
-            atomic_write_text(staging / "results.json", json.dumps(listed, indent=2))
+    if folder is not None:
+        write_evaluate_dir(folder, results, config, seed=seed, episodes=episodes, table=table)
         typer.echo(f"wrote {out}: " + ", ".join(EVALUATE_FILES))
 
 

@@ -261,7 +261,8 @@ def write_figures(grid: GridConfig, results: Sequence[dict[str, Any]], out: Path
     method (Figures 5-7), per target speed."""
     from matsmi.evaluation.episode_figure import render_policy_episode
     from matsmi.evaluation.evaluate import reference_curves, scenario_for
-    from matsmi.plots import plot_detection_curves, plot_learning_curves
+    from matsmi.evaluation.figures import plot_detection_curves
+    from matsmi.plots import plot_learning_curves
     from matsmi.reproduce.trials import scenario_at
 
     figures = out / "figures"

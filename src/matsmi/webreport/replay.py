@@ -4,7 +4,8 @@ A report stores only a few episodes per target speed: the first ``FIRST_EPISODES
 evaluation set, and for every ordered pair of methods (A, B) the first id among the first W
 where A found the target and B did not. Each method flies episode ids 0..W-1 of the
 evaluation seed in one batched world of W environments (environment b runs id b first, as in
-``matsmi evaluate``, :mod:`matsmi.policies.rollout`), and the chosen ones are kept.
+``matsmi evaluate``, in the one loop :func:`matsmi.policies.rollout.run_episodes`), and the
+chosen ones are kept.
 
 An episode's target, drift and noise are fixed by (seed, episode id), so every method meets
 the same target. Deterministic policies (spiral, sweep, the oracle, trained actors) fly the
@@ -24,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from matsmi.config import ScenarioConfig
-from matsmi.webreport.episodes import outcome_names
+from matsmi.evaluation.outputs import outcome_names
 
 FIRST_EPISODES = 4
 """Episode ids 0..FIRST_EPISODES-1 are always replayed."""
@@ -52,36 +53,18 @@ class Flights:
 def fly_first_episodes(spec: str, config: ScenarioConfig, seed: int, count: int) -> Flights:
     """Fly episode ids 0..count-1 of ``seed`` with policy ``spec`` and record every step."""
     from matsmi.evaluation.evaluate import build_policy, scenario_for
+    from matsmi.policies.rollout import run_episodes
     from matsmi.sim.world import World
 
     config = scenario_for(spec, config)
     world = World(config, num_envs=count, seed=seed)
     policy = build_policy(spec, config, world, seed)
-    obs = world.reset(seed)
-    policy.reset(np.ones(count, dtype=bool))
-    auv = [world.pos_m.copy()]  # T x [B, N, 2]
-    target = [world.target_m.copy()]  # T x [B, 2]
-    end = np.full(count, -1)
-    found = np.zeros(count, dtype=bool)
-    left = np.zeros(count, dtype=bool)
-    detector = np.full(count, -1)
-    while (end < 0).any():
-        obs, _, terminated, truncated, info = world.step(policy.act(obs))
-        auv.append(world.final_pos_m.copy())
-        target.append(world.final_target_m.copy())
-        done = terminated | truncated
-        first = done & (end < 0)
-        end[first] = len(auv) - 1
-        found[first] = info["found"][first]
-        left[first] = info["left_area"][first]
-        detector[first] = info["detector"][first]
-        policy.reset(done)
-    auv_m, target_m = np.stack(auv, axis=1), np.stack(target, axis=1)  # [B, T, N, 2], [B, T, 2]
+    records = run_episodes(world, policy, count, seed, track=range(count))
     return Flights(
-        [auv_m[b, : end[b] + 1] for b in range(count)],
-        [target_m[b, : end[b] + 1] for b in range(count)],
-        outcome_names(found, left),
-        detector,
+        [records.tracks[b].auv_m for b in range(count)],
+        [records.tracks[b].target_m for b in range(count)],
+        outcome_names(records.found, records.left_area),
+        records.detector,
     )
 
 

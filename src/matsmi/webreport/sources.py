@@ -26,7 +26,6 @@ without its replay (and, for a run, its learning curves).
 from __future__ import annotations
 
 import csv
-import json
 import math
 from dataclasses import dataclass, field, fields
 from pathlib import Path
@@ -34,15 +33,26 @@ from typing import Any
 
 import numpy as np
 
-from matsmi import __version__
-from matsmi.config import ALGO_LABELS, ScenarioConfig, is_int, is_number, load_scenario, speed_text
+from matsmi.config import ALGO_LABELS, ScenarioConfig, speed_text
 from matsmi.errors import ConfigError, DataError
+from matsmi.evaluation.checks import (
+    check_summary,
+    check_version,
+    curve_of,
+    refuse_non_finite,
+    take,
+)
+from matsmi.evaluation.outputs import (
+    EPISODES_CSV,
+    RERUN_EVALUATE,
+    RESULTS_JSON,
+    read_episodes_csv,
+    read_results_json,
+)
 from matsmi.files import sha256_file
 from matsmi.rl.run_dir import METRICS_CSV
-from matsmi.webreport.episodes import EPISODES_CSV, read_episodes_csv
 
 GRID_FILE = "grid.yaml"
-RESULTS_JSON = "results.json"
 
 
 @dataclass
@@ -87,126 +97,7 @@ class Source:
     notes: list[str]
 
 
-RERUN_EVALUATE = "run `matsmi evaluate --out` again"
 RERUN_REPRODUCE = "remove that trial's result.json and run `matsmi reproduce` again"
-
-
-def non_finite_key(doc: Any) -> str | None:
-    """Where the first NaN or infinite number in plain data sits (``results[0].assr``), or
-    None; iterative, so data nested as deep as a reader allows is walked too."""
-    stack: list[tuple[str, Any]] = [("", doc)]
-    while stack:
-        where, value = stack.pop()
-        if isinstance(value, float) and not math.isfinite(value):
-            return f"{where or 'the top level'} ({value})"
-        if isinstance(value, dict):
-            items = [(f"{where}.{k}" if where else str(k), v) for k, v in value.items()]
-        elif isinstance(value, list):
-            items = [(f"{where}[{i}]", v) for i, v in enumerate(value)]
-        else:
-            continue
-        stack.extend(reversed(items))
-    return None
-
-
-def read_json_data(path: Path, rerun: str) -> Any:
-    """The plain data of a JSON file matsmi wrote, every number in it finite."""
-    try:
-        doc = json.loads(path.read_bytes())
-    except OSError as exc:
-        raise DataError(f"{str(path)!r} cannot be read ({exc.strerror or exc})") from None
-    except (ValueError, RecursionError) as exc:
-        reason = "nested too deeply" if isinstance(exc, RecursionError) else str(exc)
-        raise DataError(f"{str(path)!r} cannot be read as JSON ({reason}); {rerun}") from None
-    refuse_non_finite(doc, str(path), rerun)
-    return doc
-
-
-def refuse_non_finite(doc: Any, where: str, rerun: str) -> None:
-    bad = non_finite_key(doc)
-    if bad is not None:
-        raise DataError(
-            f"{where!r}: {bad} is not a finite number (JSON has no NaN or infinity); {rerun}"
-        )
-
-
-def _shown(value: Any) -> str:
-    """A value for an error line: short, and never a deep structure printed whole."""
-    if isinstance(value, dict | list):
-        return f"a {'mapping' if isinstance(value, dict) else 'list'} of {len(value)}"
-    text = repr(value)
-    return text if len(text) <= 60 else text[:57] + "..."
-
-
-def _take(doc: dict, key: str, where: str, rerun: str, ok, wanted: str) -> Any:
-    """``doc[key]`` if ``ok`` accepts it, else a DataError naming where, the key and the value."""
-    if key not in doc:
-        raise DataError(f"{where} has no {key!r}; {rerun}")
-    value = doc[key]
-    if not ok(value):
-        raise DataError(f"{where}: {key} is {_shown(value)}, not {wanted}; {rerun}")
-    return value
-
-
-def _within(lo: float, hi: float):
-    return lambda v: is_number(v) and lo <= v <= hi
-
-
-def _interval(inside):
-    return lambda v: (
-        isinstance(v, list) and len(v) == 2 and all(inside(x) for x in v) and v[0] <= v[1]
-    )
-
-
-def _curve(length: int):
-    fraction = _within(0.0, 1.0)
-    return lambda v: isinstance(v, list) and len(v) == length and all(fraction(x) for x in v)
-
-
-def _text(v: Any) -> bool:
-    return isinstance(v, str) and v != ""
-
-
-def _digest(v: Any) -> bool:
-    return isinstance(v, str) and len(v) == 64 and all(c in "0123456789abcdef" for c in v)
-
-
-def check_summary(summary: Any, where: str, rerun: str, max_steps: int) -> dict[str, Any]:
-    """An evaluation summary's numbers as Table 1 shows them: ASSR and its interval in
-    [0, 1], AST and its interval in [0, max_steps] steps, AST of successes or null (nothing
-    found), the fraction of failures that left D."""
-    if not isinstance(summary, dict):
-        raise DataError(f"{where}: the summary is {_shown(summary)}, not a mapping; {rerun}")
-    fraction, steps = _within(0.0, 1.0), _within(0.0, float(max_steps))
-    ranges = f"a number of steps in [0, {max_steps}]"
-    _take(summary, "assr", where, rerun, fraction, "a number in [0, 1]")
-    _take(summary, "assr_ci95", where, rerun, _interval(fraction), "an interval [lo, hi] in [0, 1]")
-    _take(summary, "ast", where, rerun, steps, ranges)
-    _take(summary, "ast_ci95", where, rerun, _interval(steps), f"an interval [lo, hi] of {ranges}")
-    if summary.get("ast_success_only") is not None:
-        _take(summary, "ast_success_only", where, rerun, steps, f"null or {ranges}")
-    _take(summary, "failures_left_area", where, rerun, fraction, "a number in [0, 1]")
-    return summary
-
-
-def _check_version(version: Any, path: Path, rerun: str) -> None:
-    if version != __version__:
-        raise DataError(
-            f"{str(path)!r} was written by matsmi {version or '(unknown version)'}, this is "
-            f"matsmi {__version__}: its numbers may not match this version's world; {rerun} "
-            "with this version"
-        )
-
-
-def scenario_from_dict(saved: dict[str, Any], where: str) -> ScenarioConfig:
-    """A scenario rebuilt from ``ScenarioConfig.to_dict()`` (as results files store it)."""
-    try:
-        flat = {
-            f"{s}.{k}": v for s in ("env", "drift", "map", "reward") for k, v in saved[s].items()
-        }
-        return load_scenario("paper", name=saved["name"], **flat)
-    except (KeyError, TypeError, AttributeError, ConfigError) as exc:
-        raise DataError(f"{where}: the stored scenario cannot be rebuilt ({exc})") from None
 
 
 def read_source(dirs: list[Path]) -> Source:
@@ -248,7 +139,7 @@ def read_grid_file(path: Path):
     doc = read_yaml(path)
     if not isinstance(doc, dict) or not isinstance(doc.get("grid"), dict):
         raise DataError(f"{str(path)!r} holds no grid mapping")
-    _check_version(doc.get("matsmi_version"), path, "run `matsmi reproduce` again")
+    check_version(doc.get("matsmi_version"), path, "run `matsmi reproduce` again")
     values = doc["grid"]
     # every key is written; one missing would silently read a default, except the override
     # mappings, whose absence (a grid written before the key existed) means "no overrides"
@@ -339,7 +230,7 @@ def _trial_result(path: Path) -> dict[str, Any]:
 
     result = read_result(path)
     refuse_non_finite(result, str(path), RERUN_REPRODUCE)
-    _check_version(result["summary"].get("matsmi_version"), path, "run `matsmi reproduce` again")
+    check_version(result["summary"].get("matsmi_version"), path, "run `matsmi reproduce` again")
     return result
 
 
@@ -351,7 +242,7 @@ def _check_trial(result: dict[str, Any], where: str, max_steps: int, grid) -> No
     if result.get("from_csv"):
         return
     episodes = grid.eval_episodes
-    _take(
+    take(
         result,
         "found",
         where,
@@ -360,12 +251,12 @@ def _check_trial(result: dict[str, Any], where: str, max_steps: int, grid) -> No
         f"a list of {episodes} found flags (eval_episodes of the grid)",
     )
     if "detection_curve" in result:
-        _take(
+        take(
             result,
             "detection_curve",
             where,
             rerun,
-            _curve(max_steps + 1),
+            curve_of(max_steps + 1),
             f"a list of {max_steps + 1} fractions (steps 0..max_steps)",
         )
 
@@ -474,53 +365,6 @@ def _comparable(config: ScenarioConfig) -> dict[str, Any]:
     d = config.to_dict()
     d["drift"] = {k: v for k, v in d["drift"].items() if k != "target_speed"}
     return d
-
-
-def read_results_json(path: Path) -> tuple[ScenarioConfig, list[dict[str, Any]]]:
-    """The scenario and the results of an evaluate directory's ``results.json``, each value
-    the report reads checked: a refusal names the file, the result and the key."""
-    doc = read_json_data(path, RERUN_EVALUATE)
-    where = repr(str(path))
-    if not isinstance(doc, dict) or not isinstance(doc.get("results"), list):
-        raise DataError(f"{where} has no 'results' list: not a matsmi evaluate output")
-    if not doc["results"]:
-        raise DataError(f"{where} holds no result; {RERUN_EVALUATE}")
-    _check_version(doc.get("matsmi_version"), path, RERUN_EVALUATE)
-    saved = doc.get("config")
-    if not isinstance(saved, dict):
-        raise DataError(f"{where} has no 'config' mapping; {RERUN_EVALUATE}")
-    config = scenario_from_dict(saved, where)
-    max_steps = config.env.max_steps
-    results = []
-    for i, result in enumerate(doc["results"]):
-        here = f"{where} results[{i}]"
-        if not isinstance(result, dict):
-            raise DataError(f"{here} is {_shown(result)}, not a mapping; {RERUN_EVALUATE}")
-        _take(result, "policy", here, RERUN_EVALUATE, _text, "a policy name")
-        _take(result, "seed", here, RERUN_EVALUATE, lambda v: is_int(v) and v >= 0, "a seed >= 0")
-        _take(
-            result, "episodes", here, RERUN_EVALUATE, lambda v: is_int(v) and v >= 1, "a count >= 1"
-        )
-        _check_version(result.get("matsmi_version"), path, RERUN_EVALUATE)
-        check_summary(result, here, RERUN_EVALUATE, max_steps)
-        curve_wanted = f"a list of {max_steps + 1} fractions (steps 0..max_steps)"
-        _take(result, "detection_curve", here, RERUN_EVALUATE, _curve(max_steps + 1), curve_wanted)
-        if "privileged" in result:
-            _take(
-                result,
-                "privileged",
-                here,
-                RERUN_EVALUATE,
-                lambda v: isinstance(v, bool),
-                "true or false",
-            )
-        for path_key, digest_key in (("run_dir", "run_sha256"), ("plan_file", "plan_sha256")):
-            if path_key in result:
-                _take(result, path_key, here, RERUN_EVALUATE, _text, "a path")
-            if digest_key in result:
-                _take(result, digest_key, here, RERUN_EVALUATE, _digest, "a sha256 digest")
-        results.append(result)
-    return config, results
 
 
 def _named_policy(name: str) -> bool:
