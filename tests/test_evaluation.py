@@ -26,7 +26,7 @@ from matsmi.evaluation.stats import (
     sweep_rate_per_step,
 )
 from matsmi.policies.registry import make_policy
-from matsmi.policies.rollout import EpisodeRecords, run_episodes
+from matsmi.policies.rollout import EpisodeRecords, record_episode, run_episodes
 
 
 def _records(found, times, left=None):
@@ -111,6 +111,54 @@ def test_run_episodes_counts_each_episode_once():
     assert sum(seen) == 9 and len(r.found) == 9
     assert ((r.search_time >= 1) & (r.search_time <= world.max_steps)).all()
     assert (r.search_time[~r.found] == world.max_steps).all()
+
+
+def test_tracked_episodes_are_the_recorded_ones_in_any_batch():
+    # one loop: a track kept in a batch of 3 is the episode a one-env world flies from its id
+    config = load_scenario("tiny")
+    batch = run_episodes(
+        make_world(3, scenario="tiny", seed=2),
+        make_policy("spiral", config, 3, 2),
+        7,
+        2,
+        track=[1, 5],
+    )
+    assert sorted(batch.tracks) == [1, 5]
+    for k in (1, 5):
+        world = make_world(1, scenario="tiny", seed=2)
+        auv, target, one = record_episode(world, make_policy("spiral", config, 1, 2), 2, k)
+        track = batch.tracks[k]
+        np.testing.assert_array_equal(track.auv_m, auv)
+        np.testing.assert_array_equal(track.target_m, target)
+        np.testing.assert_array_equal(track.target_m[0], batch.target_start_m[k])
+        assert one.episode_id.tolist() == [k] and one.found[0] == batch.found[k]
+        assert len(auv) - 1 == batch.search_time[k] or not batch.found[k]
+        assert (batch.detector[k] >= 0) == batch.found[k]
+
+
+def test_a_later_first_episode_runs_those_ids():
+    config = load_scenario("tiny")
+    whole = run_episodes(
+        make_world(2, scenario="tiny", seed=0), make_policy("spiral", config, 2, 0), 6, 0
+    )
+    tail = run_episodes(
+        make_world(2, scenario="tiny", seed=0),
+        make_policy("spiral", config, 2, 0),
+        2,
+        0,
+        first_episode=4,
+    )
+    assert tail.episode_id.tolist() == [4, 5]
+    np.testing.assert_array_equal(tail.target_start_m, whole.target_start_m[4:])
+    with pytest.raises(ValueError, match=r"track=\[3\] must lie in 4\.\.5"):
+        run_episodes(
+            make_world(2, scenario="tiny", seed=0),
+            make_policy("spiral", config, 2, 0),
+            2,
+            0,
+            first_episode=4,
+            track=[3],
+        )
 
 
 def test_oracle_is_a_ceiling_over_random():

@@ -211,9 +211,9 @@ def test_render_starts_the_requested_episode_directly(tmp_path):
     records = run_episodes(batch, make_policy("spiral", config, 3, 5), 7, 5)
     for k in (0, 4, 6):
         world = World(config, num_envs=1, seed=5)
-        auv, target, info = record_episode(world, make_policy("spiral", config, 1, 5), 5, k)
+        auv, target, one = record_episode(world, make_policy("spiral", config, 1, 5), 5, k)
         np.testing.assert_allclose(target[0], records.target_start_m[k])
-        assert bool(info["found"][0]) == records.found[k]
+        assert bool(one.found[0]) == records.found[k]
         assert len(auv) - 1 == records.search_time[k] or not records.found[k]
     far = World(config, num_envs=1, seed=5)
     _, target, _ = record_episode(far, make_policy("spiral", config, 1, 5), 5, 10**12)

@@ -31,14 +31,14 @@ def render_policy_episode(
     out = Path(out)
     world = World(config, num_envs=1, seed=seed)
     actor = build_policy(spec, config, world, seed)
-    auv, target, info = record_episode(world, actor, seed, episode)
-    found = bool(info["found"][0])
+    auv, target, records = record_episode(world, actor, seed, episode)
+    found = bool(records.found[0])
     steps = len(auv) - 1
     name = getattr(actor, "name", spec)
     outcome = (
         f"found at step {steps}"
         if found
-        else ("target left D" if info["left_area"][0] else "not found")
+        else ("target left D" if records.left_area[0] else "not found")
     )
     e = config.env
 
