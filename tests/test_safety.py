@@ -152,7 +152,8 @@ def test_an_interrupted_write_leaves_the_old_file_whole(tmp_path, monkeypatch):
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    from matsmi import files, plots, render
+    from matsmi import files, render
+    from matsmi.evaluation import figures
 
     text, png = tmp_path / "results.json", tmp_path / "curves.png"
     files.atomic_write_text(text, "old")
@@ -165,7 +166,7 @@ def test_an_interrupted_write_leaves_the_old_file_whole(tmp_path, monkeypatch):
     with pytest.raises(KeyboardInterrupt):
         files.atomic_write_text(text, "new")
     with pytest.raises(KeyboardInterrupt):
-        plots._write_png(FigureCanvasAgg(Figure()), png)
+        figures.write_png(FigureCanvasAgg(Figure()), png)
     with pytest.raises(KeyboardInterrupt):
         render.save_png(np.zeros((4, 4, 3), dtype=np.uint8), png)
     assert text.read_text() == "old" and png.read_bytes() == b"old figure"
