@@ -17,6 +17,8 @@ from matsmi.evaluation.outputs import (
     write_evaluate_dir,
 )
 from matsmi.evaluation.stats import (
+    assr,
+    ast,
     bootstrap_ci,
     detection_curve,
     exhaustive_bound,
@@ -42,8 +44,8 @@ def test_assr_and_ast_by_hand():
     # 3 of 4 found at steps 10, 20, 30; the failure costs max_steps = 100 (docs/design.md, "The world")
     r = _records([1, 1, 1, 0], [10, 20, 30, 100], left=[0, 0, 0, 1])
     s = summarise(r, 100)
-    assert s["assr"] == 0.75
-    assert s["ast"] == 40.0
+    assert s["assr"] == assr(r) == r.assr == 0.75
+    assert s["ast"] == ast(r) == r.ast == 40.0
     assert s["ast_success_only"] == 20.0
     assert s["failures_left_area"] == 0.25 and s["failures_time_limit"] == 0.0
     assert s["ast_std"] == pytest.approx(np.std([10, 20, 30, 100], ddof=1))

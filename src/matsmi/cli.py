@@ -138,6 +138,7 @@ def simulate_cmd(
     """Simulate episodes with the random-heading search and draw episode 0."""
     from tqdm import tqdm
 
+    from matsmi.evaluation.stats import assr, ast
     from matsmi.policies.planners.random_heading import RandomHeading
     from matsmi.policies.rollout import record_episode, run_episodes
     from matsmi.render import draw_episode, save_png
@@ -171,8 +172,8 @@ def simulate_cmd(
         "scenario": config.name,
         "seed": seed,
         "episodes": episodes,
-        "assr": records.assr,
-        "ast": records.ast,
+        "assr": assr(records),
+        "ast": ast(records),
         "left_area": float(records.left_area.mean()),
         "matsmi_version": __version__,
         "config": config.to_dict(),
@@ -181,7 +182,7 @@ def simulate_cmd(
         save_png(frame, staging / "episode0.png")
         atomic_write_text(staging / "summary.json", json.dumps(summary, indent=2))
     typer.echo(
-        f"{episodes} episodes, random heading: ASSR {records.assr:.1%}, AST {records.ast:.1f} "
+        f"{episodes} episodes, random heading: ASSR {assr(records):.1%}, AST {ast(records):.1f} "
         f"steps, target left D unfound in {records.left_area.mean():.1%}"
     )
     typer.echo(f"wrote {out / 'episode0.png'} and {out / 'summary.json'}")

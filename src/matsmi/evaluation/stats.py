@@ -49,6 +49,16 @@ def paired_difference(a: np.ndarray, b: np.ndarray, level: float = 0.95) -> dict
     return {"mean": float(diff.mean()), "ci95": list(bootstrap_ci(diff, level))}
 
 
+def assr(records: EpisodeRecords) -> float:
+    """Average search success rate (eq. 1): the fraction of episodes that found the target."""
+    return float(records.found.mean())
+
+
+def ast(records: EpisodeRecords) -> float:
+    """Average search time (eq. 2) over all episodes, a failure counting ``max_steps``."""
+    return float(records.search_time.mean())
+
+
 def summarise(records: EpisodeRecords, max_steps: int) -> dict[str, Any]:
     """ASSR, AST and their spreads and intervals for one evaluation (the evaluation JSON fields of docs/design.md, "Metrics")."""
     found = records.found.astype(np.float64)
@@ -57,10 +67,10 @@ def summarise(records: EpisodeRecords, max_steps: int) -> dict[str, Any]:
     n = found.size
     return {
         "episodes": int(n),
-        "assr": float(found.mean()),
+        "assr": assr(records),
         "assr_std": float(found.std(ddof=1)) if n > 1 else 0.0,
         "assr_ci95": list(bootstrap_ci(found)),
-        "ast": float(time.mean()),
+        "ast": ast(records),
         "ast_std": float(time.std(ddof=1)) if n > 1 else 0.0,
         "ast_ci95": list(bootstrap_ci(time)),
         "ast_success_only": float(success_times.mean()) if success_times.size else None,

@@ -42,12 +42,13 @@ class EpisodeRecords:
 
     @property
     def assr(self) -> float:
-        """Average search success rate (eq. 1)."""
+        """ASSR as :func:`matsmi.evaluation.stats.assr` defines it (eq. 1), for readers below
+        the evaluation layer (the trainer's evaluation, layer 4, may not import it)."""
         return float(self.found.mean())
 
     @property
     def ast(self) -> float:
-        """Average search time (eq. 2), failures counted at max_steps."""
+        """AST as :func:`matsmi.evaluation.stats.ast` defines it (eq. 2), for the same readers."""
         return float(self.search_time.mean())
 
 
