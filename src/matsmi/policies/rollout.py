@@ -97,7 +97,7 @@ def run_episodes(
         if not done.any():
             continue
         ids = info["episode_id"]
-        keep = done & (ids >= first_episode) & (ids < last)
+        keep = done & (ids < last)
         k = ids[keep] - first_episode
         found[k] = info["found"][keep]
         left[k] = info["left_area"][keep]
@@ -105,12 +105,13 @@ def run_episodes(
         returns[k] = running_return[keep]
         starts[k] = info["target_start_m"][keep]
         detector[k] = info["detector"][keep]
-        ended = np.flatnonzero(done)
-        for env in ended:
-            if env in live:
-                auv, target = live.pop(env)
-                tracks[int(ids[env])] = Track(np.stack(auv), np.stack(target))
-        live.update(_start_tracks(world, ended, chosen))
+        if chosen:  # untracked runs (every evaluation) skip the per-environment bookkeeping
+            ended = np.flatnonzero(done)
+            for env in ended:
+                if env in live:
+                    auv, target = live.pop(env)
+                    tracks[int(ids[env])] = Track(np.stack(auv), np.stack(target))
+            live.update(_start_tracks(world, ended, chosen))
         running_return[done] = 0.0
         policy.reset(done)
         recorded += int(keep.sum())
