@@ -18,8 +18,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from matsmi.evaluation.stats import paired_difference
-from matsmi.reproduce.report import mean_interval
+from matsmi.evaluation.stats import mean_interval, paired_difference
 from studies.plan_results import found_by_policy
 
 

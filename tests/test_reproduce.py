@@ -18,8 +18,8 @@ from cli_helpers import run
 from grid_helpers import grid_file, result_times
 
 from matsmi.errors import ConfigError
+from matsmi.evaluation.stats import mean_interval
 from matsmi.reproduce.grid import load_grid
-from matsmi.reproduce.report import mean_interval
 from matsmi.reproduce.runner import run_grid
 from matsmi.reproduce.trials import trial_specs
 
@@ -196,3 +196,8 @@ def test_convergence_counts_full_windows_only():
     assert episodes_to_fraction(np.zeros(50), window=10) is None
     never = np.array([0] * 90 + [1] * 10)  # final level 1.0 over the last 10, reached at 100
     assert episodes_to_fraction(never, window=10, tail=10) == 100
+
+
+def test_mean_interval_is_clipped_to_the_bounds():
+    mean, lo, hi = mean_interval([0.02, 0.9], 0.0, 1.0)  # half-width 5.6: past both bounds
+    assert (mean, lo, hi) == (pytest.approx(0.46), 0.0, 1.0)

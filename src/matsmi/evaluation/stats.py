@@ -14,9 +14,11 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
+import scipy.stats as sps
 
 from matsmi.policies.rollout import EpisodeRecords
 
@@ -47,6 +49,20 @@ def paired_difference(a: np.ndarray, b: np.ndarray, level: float = 0.95) -> dict
         raise ValueError(f"paired samples must have the same shape, got {a.shape} and {b.shape}")
     diff = a - b
     return {"mean": float(diff.mean()), "ci95": list(bootstrap_ci(diff, level))}
+
+
+def mean_interval(
+    values: Sequence[float], low: float = -math.inf, high: float = math.inf
+) -> tuple[float, float, float]:
+    """Mean and 95 % Student-t interval over seeds (the mean twice for one value), clipped to
+    ``[low, high]``: a t-interval over few seeds can overshoot a rate's 0..1 or a time's
+    0..max_steps. The seed-level interval of Table 1 and the web report."""
+    x = np.asarray(values, dtype=np.float64)
+    mean = float(x.mean())
+    if x.size < 2:
+        return mean, mean, mean
+    half = float(sps.t.ppf(0.975, x.size - 1) * x.std(ddof=1) / np.sqrt(x.size))
+    return mean, max(mean - half, low), min(mean + half, high)
 
 
 def assr(records: EpisodeRecords) -> float:

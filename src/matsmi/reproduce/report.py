@@ -21,12 +21,11 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from scipy import stats as sps
 
 from matsmi.config import ALGO_LABELS, is_number
 from matsmi.errors import DataError
 from matsmi.evaluation.paper import paper_rows
-from matsmi.evaluation.stats import paired_difference
+from matsmi.evaluation.stats import mean_interval, paired_difference
 from matsmi.files import atomic_write_text
 from matsmi.reproduce.grid import GridConfig
 from matsmi.reproduce.trials import speed_tag, trial_dir
@@ -115,24 +114,13 @@ def timings_csv(results: Sequence[dict[str, Any]]) -> str:
     return out.getvalue()
 
 
-def mean_interval(values: Sequence[float]) -> tuple[float, float, float]:
-    """Mean and 95 % Student-t interval over seeds (the mean twice for one value)."""
-    x = np.asarray(values, dtype=np.float64)
-    mean = float(x.mean())
-    if x.size < 2:
-        return mean, mean, mean
-    half = float(sps.t.ppf(0.975, x.size - 1) * x.std(ddof=1) / np.sqrt(x.size))
-    return mean, mean - half, mean + half
-
-
 def _cell(results: list[dict[str, Any]], key: str, scale: float, digits: int) -> str:
     if len(results) == 1:
         r = results[0]
         mean, lo, hi = (_number(r, key), _number(r, f"{key}_ci95", 0), _number(r, f"{key}_ci95", 1))
     else:
-        mean, lo, hi = mean_interval([_number(r, key) for r in results])
         top = 1.0 if key == "assr" else results[0]["summary"]["max_steps"]
-        lo, hi = max(lo, 0.0), min(hi, top)  # a t-interval over few seeds can overshoot
+        mean, lo, hi = mean_interval([_number(r, key) for r in results], 0.0, top)
     return f"{scale * mean:.{digits}f} [{scale * lo:.{digits}f}, {scale * hi:.{digits}f}]"
 
 

@@ -52,7 +52,7 @@ def check_site(site: Path, dirs: list[Path]) -> None:
 
 def _cell(data: MethodData, max_steps: int, paper: tuple[str, str] | None) -> dict[str, Any]:
     """One method at one speed as Table 1 shows it (the rule of ``reproduce/report.py``)."""
-    from matsmi.reproduce.report import mean_interval
+    from matsmi.evaluation.stats import mean_interval
 
     runs = data.summaries
     cell: dict[str, Any] = {"runs": len(runs)}
@@ -60,8 +60,7 @@ def _cell(data: MethodData, max_steps: int, paper: tuple[str, str] | None) -> di
         if len(runs) == 1:
             mean, (lo, hi) = runs[0][key], runs[0][f"{key}_ci95"]
         else:
-            mean, lo, hi = mean_interval([r[key] for r in runs])
-            lo, hi = max(lo, 0.0), min(hi, top)  # a t-interval over few seeds can overshoot
+            mean, lo, hi = mean_interval([r[key] for r in runs], 0.0, top)
         cell[key], cell[f"{key}_ci95"] = round(mean, 6), [round(lo, 6), round(hi, 6)]
     success = [r["ast_success_only"] for r in runs if r.get("ast_success_only") is not None]
     cell["ast_success_only"] = round(float(np.mean(success)), 3) if success else None
