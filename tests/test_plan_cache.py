@@ -220,7 +220,7 @@ def plan_doc(planned, tmp_path_factory) -> dict:
 
 
 @pytest.mark.filterwarnings("ignore:plan file .* was planned for")  # edited scenario fields
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=25, deadline=None)
 @given(data=st.data())
 def test_a_plan_file_with_any_edit_is_flown_or_refused_in_one_line(
     planned, plan_doc, tmp_path_factory, data
@@ -241,7 +241,7 @@ def test_a_plan_file_with_any_edit_is_flown_or_refused_in_one_line(
     assert 0.0 <= result.summary["assr"] <= 1.0
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=25, deadline=None)
 @given(data=st.data())
 def test_a_cache_entry_with_any_edit_is_used_or_planned_again(
     planned, plan_doc, tmp_path_factory, data

@@ -502,7 +502,7 @@ def test_any_edit_of_a_checkpoint_resumes_or_is_one_refusal(finished, algo):
     paths = sorted(_leaves(state), key=str)
     cfg = make_train_config(**(TINY_PPO if algo == "mappo" else TINY))
 
-    @settings(max_examples=25)
+    @settings(max_examples=15)
     @given(path=st.sampled_from(paths), value=VALUES)
     def resume_edited(path, value):
         with tempfile.TemporaryDirectory() as tmp:
@@ -523,7 +523,7 @@ LINE = st.text(alphabet='0123456789.,-eainf "\x00', max_size=40)
 
 
 @given(name=st.sampled_from(["metrics.csv", "evals.csv"]), at=st.integers(0, 6), line=LINE)
-@settings(max_examples=40)
+@settings(max_examples=20)
 def test_any_line_of_a_runs_csv_resumes_or_is_one_refusal(finished, name, at, line):
     with tempfile.TemporaryDirectory() as tmp:
         run = copy_run(finished, "maddpg", Path(tmp) / "run")

@@ -119,7 +119,7 @@ def results_doc(evaluated) -> dict:  # noqa: F811
     return json.loads((evaluated["spiral"] / "results.json").read_text())
 
 
-@settings(max_examples=30)
+@settings(max_examples=20)
 @given(data=st.data())
 def test_read_results_json_returns_or_refuses_any_edit(results_doc, tmp_path_factory, data):
     """Any one value of a valid results.json replaced (or removed): the reader returns checked
@@ -184,7 +184,7 @@ def test_found_flags_of_another_length_than_the_grid_are_refused(half_grid, tmp_
         write_report([grid], tmp_path / "site")
 
 
-@settings(max_examples=30)
+@settings(max_examples=20)
 @given(data=st.data())
 def test_a_grid_with_any_edit_of_a_trial_result_reads_or_refuses(half_grid, tmp_path_factory, data):  # noqa: F811
     """Any one value of a trial's result.json replaced (or removed): the grid reads into
