@@ -201,3 +201,17 @@ def test_convergence_counts_full_windows_only():
 def test_mean_interval_is_clipped_to_the_bounds():
     mean, lo, hi = mean_interval([0.02, 0.9], 0.0, 1.0)  # half-width 5.6: past both bounds
     assert (mean, lo, hi) == (pytest.approx(0.46), 0.0, 1.0)
+
+
+def test_results_csv_reads_back_what_it_wrote(tmp_path):
+    from matsmi.reproduce.report import read_results_csv, results_csv
+
+    summary = {"assr": 0.5, "assr_ci95": [0.4, 0.6], "ast": 210.25, "ast_ci95": [200.0, 220.5],
+               "ast_success_only": None, "failures_left_area": 0.125, "max_steps": 400}  # fmt: skip
+    trial = {"id": "spiral-1mps", "kind": "planner", "policy": "spiral", "target_speed": 1.0,
+             "seed": None, "summary": summary}  # fmt: skip
+    (tmp_path / "results.csv").write_text(results_csv([trial]))
+    assert read_results_csv(tmp_path / "results.csv") == {
+        "spiral-1mps": {k: summary[k] for k in summary if k != "max_steps"}
+    }
+    assert read_results_csv(tmp_path / "absent.csv") == {}

@@ -16,6 +16,7 @@ import csv
 import hashlib
 import io
 import json
+import math
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -103,6 +104,45 @@ def results_csv(results: Sequence[dict[str, Any]]) -> str:
                 ]
             )
     return out.getvalue()
+
+
+def read_results_csv(path: Path) -> dict[str, dict[str, Any]]:
+    """trial id -> the summary fields :func:`results_csv` keeps (every value finite or empty):
+    the one reader of the file this module writes; {} where there is none."""
+    if not path.is_file():
+        return {}
+    rows: dict[str, dict[str, float | None]] = {}
+    try:
+        with path.open(newline="") as fh:
+            for line, row in enumerate(csv.DictReader(fh), start=2):
+                value = row["value"]
+                number = float(value) if value != "" else None
+                if number is not None and not math.isfinite(number):
+                    raise DataError(
+                        f"{str(path)!r} line {line}: {row['metric']} of trial {row['trial']} "
+                        f"is {value!r}, not a finite number; run `matsmi reproduce` again"
+                    )
+                rows.setdefault(row["trial"], {})[row["metric"]] = number
+    except DataError:
+        raise
+    except OSError as exc:
+        raise DataError(f"{str(path)!r} cannot be read ({exc.strerror or exc})") from None
+    except (KeyError, ValueError, csv.Error, UnicodeDecodeError) as exc:
+        raise DataError(f"{str(path)!r} is not a matsmi results.csv ({exc})") from None
+    out = {}
+    for trial, m in rows.items():
+        try:
+            out[trial] = {
+                "assr": m["assr"],
+                "assr_ci95": [m["assr_ci95_lo"], m["assr_ci95_hi"]],
+                "ast": m["ast"],
+                "ast_ci95": [m["ast_ci95_lo"], m["ast_ci95_hi"]],
+                "ast_success_only": m.get("ast_success_only"),
+                "failures_left_area": m["failures_left_area"],
+            }
+        except KeyError as exc:
+            raise DataError(f"{str(path)!r}: trial {trial} has no {exc} row") from None
+    return out
 
 
 def timings_csv(results: Sequence[dict[str, Any]]) -> str:

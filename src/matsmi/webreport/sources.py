@@ -25,8 +25,6 @@ without its replay (and, for a run, its learning curves).
 
 from __future__ import annotations
 
-import csv
-import math
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
@@ -155,44 +153,6 @@ def read_grid_file(path: Path):
         raise DataError(str(exc)) from None
 
 
-def _csv_summaries(path: Path) -> dict[str, dict[str, Any]]:
-    """trial id -> the summary fields ``results.csv`` keeps (every value finite or empty)."""
-    if not path.is_file():
-        return {}
-    rows: dict[str, dict[str, float | None]] = {}
-    try:
-        with path.open(newline="") as fh:
-            for line, row in enumerate(csv.DictReader(fh), start=2):
-                value = row["value"]
-                number = float(value) if value != "" else None
-                if number is not None and not math.isfinite(number):
-                    raise DataError(
-                        f"{str(path)!r} line {line}: {row['metric']} of trial {row['trial']} "
-                        f"is {value!r}, not a finite number; run `matsmi reproduce` again"
-                    )
-                rows.setdefault(row["trial"], {})[row["metric"]] = number
-    except DataError:
-        raise
-    except OSError as exc:
-        raise DataError(f"{str(path)!r} cannot be read ({exc.strerror or exc})") from None
-    except (KeyError, ValueError, csv.Error, UnicodeDecodeError) as exc:
-        raise DataError(f"{str(path)!r} is not a matsmi results.csv ({exc})") from None
-    out = {}
-    for trial, m in rows.items():
-        try:
-            out[trial] = {
-                "assr": m["assr"],
-                "assr_ci95": [m["assr_ci95_lo"], m["assr_ci95_hi"]],
-                "ast": m["ast"],
-                "ast_ci95": [m["ast_ci95_lo"], m["ast_ci95_hi"]],
-                "ast_success_only": m.get("ast_success_only"),
-                "failures_left_area": m["failures_left_area"],
-            }
-        except KeyError as exc:
-            raise DataError(f"{str(path)!r}: trial {trial} has no {exc} row") from None
-    return out
-
-
 def _pretrained_twin(spec: dict[str, Any]) -> str | None:
     """The shipped pretrained policy name when its saved training run is this trial's: the
     same training config and the same training scenario (missing keys read as defaults)."""
@@ -263,10 +223,11 @@ def _check_trial(result: dict[str, Any], where: str, max_steps: int, grid) -> No
 
 def read_reproduce(out: Path) -> Source:
     """A ``matsmi reproduce`` directory: its grid, finished trials, or results.csv."""
+    from matsmi.reproduce.report import read_results_csv
     from matsmi.reproduce.trials import RESULT, scenario_at, trial_dir, trial_specs
 
     grid = read_grid_file(out / GRID_FILE)
-    from_csv = _csv_summaries(out / "results.csv")
+    from_csv = read_results_csv(out / "results.csv")
     notes: list[str] = []
     results: dict[str, dict[str, Any]] = {}
     where: dict[str, str] = {}  # trial id -> the file its result came from, for error lines
