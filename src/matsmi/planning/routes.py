@@ -141,7 +141,7 @@ class SearchPlan:
 def fly_step(pos_m: np.ndarray, actions: np.ndarray, max_move_m: float, area_m: float):
     """One step of commanded moves [B, N, 2] from ``pos_m`` [B, N, 2]: the world's own move
     (:func:`matsmi.sim.kinematics.move`; a plan never needs a move cancelled)."""
-    return kinematics.move(pos_m, kinematics.tame_actions(actions), max_move_m, area_m)[0]
+    return kinematics.move(pos_m, actions, max_move_m, area_m)[0]
 
 
 def plan_from_positions(

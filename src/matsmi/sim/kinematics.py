@@ -33,8 +33,9 @@ def tame_actions(actions: np.ndarray) -> np.ndarray:
 
 
 def scaled_moves(actions: np.ndarray, max_move_m: float) -> np.ndarray:
-    """Moves [B, N, 2] of tamed actions: ``action * max_move_m``, an action longer than 1 scaled
-    back to length 1."""
+    """Moves [B, N, 2] of ``actions`` [B, N, 2]: ``action * max_move_m``, an action longer than
+    1 scaled back to length 1 (tamed first, so a huge one cannot overflow its square)."""
+    actions = tame_actions(actions)
     square = actions * actions
     norm = np.sqrt(square[..., 0] + square[..., 1])  # [B, N]
     return actions * (max_move_m / np.maximum(norm, 1.0))[..., None]
@@ -47,8 +48,7 @@ def move(
     area_m: float,
     carried_m: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """One step from ``pos_m`` [B, N, 2] under tamed ``actions`` [B, N, 2] (:func:`tame_actions`),
-    plus ``carried_m`` [B, N, 2], the displacement by a current (None: none). Returns the
+    """One step from ``pos_m`` [B, N, 2] under finite ``actions`` [B, N, 2], plus ``carried_m`` [B, N, 2], the displacement by a current (None: none). Returns the
     positions clipped to D [B, N, 2] and the wall bumps [B, N] bool (a move clipped)."""
     step_m = scaled_moves(actions, max_move_m)
     if carried_m is not None:

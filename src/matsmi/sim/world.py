@@ -48,7 +48,7 @@ from matsmi.sim.belief import BeliefMass
 from matsmi.sim.drift import DRIFT_MEMBERS, DriftModel, make_drift
 from matsmi.sim.exploration import ExplorationMap
 from matsmi.sim.futures import target_starts
-from matsmi.sim.kinematics import Separation, move, tame_actions
+from matsmi.sim.kinematics import Separation, move
 from matsmi.sim.observations import NUM_FEATURES, ObservationBuilder
 from matsmi.sim.rewards import RewardTerms, reward_table
 from matsmi.sim.statedict import array_like, load_arrays, save_arrays
@@ -403,7 +403,7 @@ class World:
             raise ValueError(f"actions must have shape {expected}, got {actions.shape}")
         if np.count_nonzero(np.isfinite(actions)) != actions.size:  # cheaper than .all()
             raise ValueError("actions contain NaN or infinite values")
-        return tame_actions(actions)
+        return actions
 
     def _current_at_auvs(self, old_target_m: np.ndarray, t_next: np.ndarray) -> np.ndarray:
         """Current carrying the AUVs this step, [B, N, 2] m/s (docs/design.md, "Drift", ``auv_in_current``)."""
