@@ -242,7 +242,13 @@ def _plan_file(tmp_path, config=TINY):
     routes = tuple(np.array([[1.0, s[0] + d, s[1]]]) for s, d in zip(starts, inward, strict=True))
     e = config.env
     plan = SearchPlan(starts, routes, e.max_speed_mps * e.step_s, e.area_m)
-    predicted = {"pod": 0.5, "expected_search_time": 30.0, "pod_curve": [0.0] * (e.max_steps + 1)}
+    predicted = {
+        "pod": 0.5,
+        "spiral_pod": 0.4,
+        "optimisation_pod": 0.55,
+        "expected_search_time": 30.0,
+        "pod_curve": [0.0] * (e.max_steps + 1),
+    }
     plan_file = PlanFile(plan, config.to_dict(), 10, 0, {}, predicted)
     return save_plan(plan_file, tmp_path / "plan.json")
 
@@ -346,3 +352,10 @@ def test_a_seed_past_the_range_is_one_error_line():
         f"error: Invalid value for '--seed': Input should be less than or equal to {MAX_SEED} "
         "(see 'matsmi evaluate --help')"
     )
+
+
+@pytest.mark.parametrize("key", ["spiral_pod", "optimisation_pod"])
+def test_every_pod_a_plan_prints_is_checked(tmp_path, key):
+    path = _edit(_plan_file(tmp_path), lambda d: d["predicted"].__setitem__(key, 1.5))
+    with pytest.raises(DataError, match=rf"predicted {key}=1.5 must be a number in \[0, 1\]"):
+        read_plan(path)

@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import math
 import os
 import sys
 import tempfile
@@ -156,26 +155,11 @@ def _warn(message: str) -> None:
     tqdm.write(f"warning: {message}", file=sys.stderr)
 
 
-def _check_predicted(plan_file: PlanFile, config: ScenarioConfig, samples: int, seed: int) -> None:
-    """Refuse (DataError) an entry whose numbers a caller prints or flies but which its
-    checksum alone does not vouch for: the prediction's numbers, its POD curve, the sample."""
+def _check_sample(plan_file: PlanFile, samples: int, seed: int) -> None:
+    """Refuse (DataError) an entry planned on another sample than its key says (the plan file's
+    reader checks its numbers, :func:`matsmi.planning.plan_file.read_plan`)."""
     if (plan_file.samples, plan_file.seed) != (samples, seed):
         raise DataError(f"it was planned on {plan_file.samples} futures of seed {plan_file.seed}")
-    predicted = plan_file.predicted
-    for key in ("pod", "spiral_pod", "optimisation_pod", "expected_search_time"):
-        value = predicted.get(key)
-        top = config.env.max_steps if key == "expected_search_time" else 1.0
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise DataError(f"predicted {key} is {value!r}, not a number")
-        if not (math.isfinite(value) and 0.0 <= value <= top):
-            raise DataError(f"predicted {key} is {value!r}, not a number from 0 to {top:g}")
-    curve = predicted.get("pod_curve")
-    if not isinstance(curve, list) or len(curve) != config.env.max_steps + 1:
-        raise DataError("its predicted POD curve is not one value per step")
-    if not all(
-        isinstance(v, (int, float)) and not isinstance(v, bool) and 0.0 <= v <= 1.0 for v in curve
-    ):
-        raise DataError("its predicted POD curve holds values that are not from 0 to 1")
 
 
 def _read_entry(path: Path, config: ScenarioConfig, samples: int, seed: int) -> PlanFile | None:
@@ -186,7 +170,7 @@ def _read_entry(path: Path, config: ScenarioConfig, samples: int, seed: int) -> 
     try:
         plan_file = read_plan(path)
         check_plan(plan_file, config)
-        _check_predicted(plan_file, config, samples, seed)
+        _check_sample(plan_file, samples, seed)
     except (ValueError, TypeError, KeyError, AttributeError, OverflowError, RecursionError) as exc:
         _warn(f"plan cache entry {str(path)!r} is damaged ({exc}): planning it again")
         return None
