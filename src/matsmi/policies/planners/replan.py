@@ -336,6 +336,38 @@ def swept(tracks: np.ndarray, future: np.ndarray, range_m: float) -> np.ndarray:
     return seen.any(axis=(1, 3)).sum(axis=1)
 
 
+CHOOSE_BLOCK_ENVS = 16
+"""Environments per block of :func:`_seen_over_horizon`: a block's [k, N, C, Q] scratch planes
+(800 kB each at N = 4, C = 13, Q = 128) stay in cache across the horizon's steps."""
+
+
+def _seen_over_horizon(tracks: np.ndarray, future: np.ndarray, range_m: float) -> np.ndarray:
+    """[K, N, C, Q] whether each candidate track [K, N, C, h, 2] comes within ``range_m`` of
+    each particle ``future`` [K, Q, h, 2] at some step of the horizon: the same float64 test as
+    :func:`matsmi.sim.sonar.offsets_in_range`, in blocks of :data:`CHOOSE_BLOCK_ENVS`
+    environments on reused coordinate planes (no [K, N, C, Q, 2] temporaries: 3x faster)."""
+    k, n, c, h, _ = tracks.shape
+    q = future.shape[1]
+    seen = np.zeros((k, n, c, q), dtype=bool)
+    track_x = np.ascontiguousarray(np.moveaxis(tracks[..., 0], 3, 0))  # [h, K, N, C]
+    track_y = np.ascontiguousarray(np.moveaxis(tracks[..., 1], 3, 0))
+    future_x = np.ascontiguousarray(np.moveaxis(future[..., 0], 2, 0))  # [h, K, Q]
+    future_y = np.ascontiguousarray(np.moveaxis(future[..., 1], 2, 0))
+    size = min(k, CHOOSE_BLOCK_ENVS)
+    dx, dy = np.empty((size, n, c, q)), np.empty((size, n, c, q))
+    near = np.empty((size, n, c, q), dtype=bool)
+    for lo in range(0, k, size):  # blocks of environments, each kept in cache
+        hi = min(lo + size, k)
+        m = hi - lo
+        bx, by, hit, block = dx[:m], dy[:m], near[:m], seen[lo:hi]
+        for step in range(h):  # the horizon's steps, each a [k, N, C, Q] test
+            np.subtract(track_x[step, lo:hi, :, :, None], future_x[step, lo:hi, None, None], out=bx)
+            np.subtract(track_y[step, lo:hi, :, :, None], future_y[step, lo:hi, None, None], out=by)
+            sonar.offsets_in_range(bx, by, range_m, out=hit, overwrite=True)
+            block |= hit
+    return seen
+
+
 def choose(
     tracks: np.ndarray, future: np.ndarray, range_m: float
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -346,11 +378,8 @@ def choose(
     The AUVs pick in turn the track sweeping the most particles not yet claimed, and claim
     them (Stone 1975, greedy allocation); where the joint greedy choice sweeps fewer particles
     than every AUV's plan together, the plan is chosen: never fewer than the plan."""
-    k, n, c, h, _ = tracks.shape
-    seen = np.zeros((k, n, c, future.shape[1]), dtype=bool)  # [K, N, C, Q]
-    for step in range(h):  # the horizon's steps, each a [K, N, C, Q] test
-        gap = tracks[:, :, :, None, step] - future[:, None, None, :, step]
-        seen |= sonar.offsets_in_range(gap[..., 0], gap[..., 1], range_m)
+    k, n, c = tracks.shape[:3]
+    seen = _seen_over_horizon(tracks, future, range_m)  # [K, N, C, Q]
     alive = np.ones((k, future.shape[1]), dtype=bool)
     choice = np.empty((k, n), dtype=np.int64)
     for i in range(n):  # the AUVs claim in turn (the greedy allocation is sequential)
