@@ -1,9 +1,13 @@
 """Belief features (``observe_belief``): a summary of the undetected mass, by hand."""
 
+import math
+
 import numpy as np
 import pytest
 
 from matsmi.config import load_scenario
+from matsmi.errors import DataError
+from matsmi.sim import pinger
 from matsmi.sim.belief import LEAVE_STEPS, BeliefMass
 from matsmi.sim.world import World
 
@@ -71,3 +75,108 @@ def test_belief_features_at_autoreset_are_the_new_episode_s(choices):
     for _ in range(45):  # past max_steps: every environment restarted at least once
         obs, *_ = world.step(rng.uniform(-1, 1, (6, 4, 2)))
         np.testing.assert_allclose(obs, world.observe(), rtol=1e-6)
+
+
+# ------------------------------------------------------------------ evidence (the pinger)
+
+PINGER = load_scenario("pinger", position_noise_m=0.0)
+
+
+def test_a_ping_rules_out_the_far_half():
+    # two futures within hearing of the AUV at the origin, two 15 km away: a ping heard there
+    # leaves the near two, weighted by their hearing probabilities (bearing exactly east)
+    e = PINGER.env
+    points = [[1000.0, 0.0], [2500.0, 0.0], [15000.0, 0.0], [16000.0, 0.0]]
+    belief = BeliefMass(_still_track(points), num_envs=1, area_m=20000.0, sonar_range_m=10.0)
+    auv = np.zeros((1, 1, 2))
+    futures = belief.positions(np.array([1]))
+    np.testing.assert_array_equal(futures[0], points)
+    lik = pinger.likelihood(auv, np.array([[True]]), np.array([[0.0]]), futures, e)
+    p_near = pinger.hear_probability(np.array([1000.0, 2500.0]), e)
+    np.testing.assert_allclose(lik[0], [*p_near, 0.0, 0.0])
+    belief.weigh(lik)
+    np.testing.assert_allclose(belief.weight[0], [1.0, p_near[1] / p_near[0], 0.0, 0.0])
+    got = belief.features(slice(None), np.array([1]), auv)
+    cx = (1000.0 * p_near[0] + 2500.0 * p_near[1]) / p_near.sum()
+    np.testing.assert_allclose(got[0, 0, :3], [cx / 20000.0, 0.0, 1.0], atol=1e-6)
+
+
+def test_silence_weighs_down_the_futures_the_auv_would_have_heard():
+    e = PINGER.env
+    belief = BeliefMass(_still_track([[500.0, 0.0], [9000.0, 0.0]]), 1, 20000.0, 10.0)
+    futures = belief.positions(np.array([0]))
+    lik = pinger.likelihood(
+        np.zeros((1, 1, 2)), np.array([[False]]), np.full((1, 1), np.nan), futures, e
+    )
+    np.testing.assert_allclose(lik[0], [1.0 - pinger.hear_probability(np.array(500.0), e), 1.0])
+
+
+def test_a_bearing_rules_out_the_futures_off_it():
+    # heard at 1 km, bearing east with the preset's 10 degree noise: the future north of the AUV
+    # is 9 standard deviations off it
+    e = PINGER.env
+    futures = np.array([[[1000.0, 0.0], [0.0, 1000.0]]])
+    lik = pinger.likelihood(np.zeros((1, 1, 2)), np.array([[True]]), np.array([[0.0]]), futures, e)
+    p = pinger.hear_probability(np.array(1000.0), e)
+    sigma = math.radians(e.pinger_bearing_noise_deg)
+    np.testing.assert_allclose(lik[0], [p, p * math.exp(-0.5 * (math.pi / 2 / sigma) ** 2)])
+
+
+def test_evidence_against_every_alive_future_leaves_an_empty_finite_belief():
+    belief = BeliefMass(_still_track([[500.0, 0.0], [900.0, 0.0]]), 2, 20000.0, 10.0)
+    belief.weigh(np.array([[0.0, 0.0], [0.5, 0.25]]))
+    np.testing.assert_allclose(belief.weight, [[0.0, 0.0], [1.0, 0.5]])
+    got = belief.features(slice(None), np.array([0, 0]), np.zeros((2, 1, 2)))
+    assert np.isfinite(got).all()
+    np.testing.assert_allclose(got[0, 0, 2:4], [0.0, 0.0])
+    belief.reset(np.array([0]))
+    np.testing.assert_array_equal(belief.weight, [[1.0, 1.0], [1.0, 0.5]])
+
+
+def _roll_pinger(world, steps, seed=0):
+    rng = np.random.default_rng(seed)
+    for _ in range(steps):
+        obs, *_ = world.step(rng.uniform(-1, 1, (world.num_envs, world.num_agents, 2)))
+    return obs
+
+
+def test_the_pinger_world_weighs_its_belief_by_what_the_auvs_heard():
+    config = load_scenario("pinger", observe_belief=True, belief_samples=256)
+    world = World(config, num_envs=64, seed=3)
+    world.reset(0)
+    reach = pinger.reach_m(config.env)
+    checked = 0
+    rng = np.random.default_rng(0)
+    for _ in range(120):
+        world.step(rng.uniform(-1, 1, (64, 4, 2)))
+        futures = world.belief.positions(world.t, world.speed_class)  # [B, K, 2]
+        for b, n in zip(*np.nonzero(world.heard), strict=True):
+            far = np.hypot(*(futures[b] - world.pos_m[b, n]).T) > reach * (1 + 1e-6)
+            assert (world.belief.weight[b, far] == 0.0).all()  # heard: none beyond reach
+            checked += 1
+    assert checked > 0
+    assert (world.belief.weight >= 0.0).all()
+    assert np.isin(world.belief.weight.max(axis=1), [0.0, 1.0]).all()  # rescaled to 1
+    assert (world.belief.weight < 1.0).any()  # some silence or some ping weighed a future
+
+
+def test_without_a_beacon_the_weights_stay_one():
+    world = World(load_scenario("tiny", observe_belief=True, belief_samples=16), 4, seed=1)
+    world.reset(0)
+    _roll_pinger(world, 30)
+    np.testing.assert_array_equal(world.belief.weight, 1.0)
+
+
+def test_the_belief_weights_resume_from_the_world_state():
+    config = load_scenario("pinger", observe_belief=True, belief_samples=64)
+    a, b = World(config, num_envs=8, seed=5), World(config, num_envs=8, seed=5)
+    a.reset(0)
+    b.reset(0)
+    _roll_pinger(a, 60)
+    b.load_state_dict(a.state_dict())
+    np.testing.assert_array_equal(b.belief.weight, a.belief.weight)
+    np.testing.assert_array_equal(_roll_pinger(a, 20, seed=2), _roll_pinger(b, 20, seed=2))
+    state = a.state_dict()
+    del state["belief"]["weight"]
+    with pytest.raises(DataError, match=r"belief state has no 'weight'"):
+        b.load_state_dict(state)

@@ -7,6 +7,12 @@ The sample is drawn once per world from the scenario's own prior
 ``observe_belief`` adds :data:`NUM_BELIEF_FEATURES` features per agent
 (:mod:`matsmi.sim.observations`). Detection is the world's own sonar test
 (:mod:`matsmi.sim.sonar`), on float32 offsets.
+
+Information before detection weighs the futures (:meth:`BeliefMass.weigh`): in the pinger
+world each step multiplies every future's weight by the likelihood of what the AUVs heard were
+the target on it (:func:`matsmi.sim.pinger.likelihood`), so the features and the reward are of
+the posterior, not the prior (Bayes on a fixed sample: importance weights, Stone 1975, §2.2).
+Without evidence every weight stays 1 and every value is the unweighted count's, bit for bit.
 """
 
 from __future__ import annotations
@@ -50,11 +56,31 @@ class BeliefMass:
         self.area_m = float(area_m)
         self.range_m = float(sonar_range_m)
         self.alive = np.ones((num_envs, self.num_tracks), dtype=bool)  # [B, K]
+        # [B, K] each future's likelihood of the evidence so far, rescaled to a largest weight
+        # of 1 (ratios are what count); 1 everywhere without evidence
+        self.weight = np.ones((num_envs, self.num_tracks))
         self._scratch: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
     def reset(self, env: np.ndarray) -> None:
         """A new episode in environments ``env`` [E]: every future is undetected again."""
         self.alive[env] = True
+        self.weight[env] = 1.0
+
+    def positions(self, t: np.ndarray, speed_class: np.ndarray | None = None) -> np.ndarray:
+        """[B, K, 2] the futures' positions at steps ``t`` [B], metres (float64)."""
+        fx, fy = self._at(t, speed_class)
+        return np.stack([fx, fy], axis=2).astype(np.float64)
+
+    def weigh(self, likelihood: np.ndarray) -> None:
+        """Multiply the weights [B, K] by ``likelihood`` [B, K] (>= 0: the probability of the
+        step's evidence were the target on each future), then rescale each environment's so
+        the largest is 1 (the ratios are the posterior; no weight overflows, and the total
+        stays >= 1). An environment whose every alive future the evidence rules out, or
+        weighs below 1e-308 of a detected one, reads an empty belief (alive fraction 0) until
+        the episode ends: the sample cannot hold the truth."""
+        self.weight *= likelihood
+        top = self.weight.max(axis=1, keepdims=True)  # [B, 1]
+        np.divide(self.weight, top, out=self.weight, where=top > 0)
 
     def _at(self, t: np.ndarray, speed_class: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
         """The futures' x and y [E, K] at steps ``t`` [E], each from its episode's set
@@ -98,7 +124,10 @@ class BeliefMass:
         detected = np.logical_or.reduce(seen, axis=0) & self.alive  # [B, K]
         outside = (fx < 0.0) | (fx > self.area_m) | (fy < 0.0) | (fy > self.area_m)  # [B, K]
         self.alive &= ~(detected | outside)
-        return np.count_nonzero(detected, axis=1) / self.num_tracks
+        # the weighted fraction; with weights 1 the count over K exactly
+        total = self.weight.sum(axis=1)  # [B]
+        found = np.einsum("bk,bk->b", detected.astype(np.float64), self.weight)
+        return np.divide(found, total, out=np.zeros_like(total), where=total > 0)
 
     def features(
         self,
@@ -117,9 +146,11 @@ class BeliefMass:
         fx, fy = self._at(t, speed_class)  # [E, K]
         hx, hy = self._at(np.minimum(t + LEAVE_STEPS, self.x_m.shape[1] - 1), speed_class)
         mask = self.alive[env]  # [E, K] bool
-        alive = mask.astype(np.float32)
-        count = np.count_nonzero(mask, axis=1).astype(np.float64)  # [E]
-        safe = np.maximum(count, 1.0)
+        weight = self.weight[env]  # [E, K]
+        alive = (mask * weight).astype(np.float32)  # [E, K] each alive future's weight
+        count = alive.sum(axis=1, dtype=np.float64)  # [E] (the alive count with weights 1)
+        total = weight.sum(axis=1)  # [E] (K with weights 1)
+        safe = np.where(count > 0.0, count, 1.0)
 
         # sums over K as float32 row dot products (einsum: one pass, no [E, K] temporaries);
         # the spread from E[x^2] - E[x]^2 is good to a few metres in a 20 km square
@@ -131,20 +162,27 @@ class BeliefMass:
         sx = np.sqrt(np.maximum(mean(fx, fx) - cx * cx, 0.0))
         sy = np.sqrt(np.maximum(mean(fy, fy) - cy * cy, 0.0))
         leaving = (hx < 0.0) | (hx > self.area_m) | (hy < 0.0) | (hy > self.area_m)
-        leave = np.count_nonzero(leaving & mask, axis=1)
+        leave = np.einsum("ek,ek->e", leaving.astype(np.float32), alive, dtype=np.float64)
         unit = 1.0 / self.area_m
         centroid = np.stack([cx, cy], axis=1)[:, None, :]  # [E, 1, 2]
         offset = (centroid - auv_m) * unit  # [E, N, 2]
-        k = 1.0 / self.num_tracks
+        # 1 / K times the counts with weights 1, as ever; the rescaled weights keep total >= 1
+        k = 1.0 / np.where(total > 0.0, total, 1.0)  # [E]
         team = np.stack([count * k, leave * k, sx * unit, sy * unit], axis=1)  # [E, 4]
         team = np.broadcast_to(team[:, None, :], (*offset.shape[:2], 4))
         return np.concatenate([offset, team], axis=2)
 
     def state_dict(self) -> dict[str, Any]:
-        return {"alive": self.alive.copy()}
+        return {"alive": self.alive.copy(), "weight": self.weight.copy()}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
         alive = np.asarray(state["alive"], dtype=bool)
         if alive.shape != self.alive.shape:
             raise DataError(f"belief mask of shape {alive.shape}, this world {self.alive.shape}")
         self.alive = alive.copy()
+        if "weight" not in state:
+            raise DataError("belief state has no 'weight' (saved by an older matsmi)")
+        weight = np.asarray(state["weight"], dtype=np.float64)
+        if weight.shape != self.alive.shape:
+            raise DataError(f"belief weights of shape {weight.shape}, this world {alive.shape}")
+        self.weight = weight.copy()

@@ -7,7 +7,7 @@ Layout of agent i's observation vector (float32):
 | 0, 1 | agent i's own observed (noisy) x, y | metres / area_m, clipped to [0, 1] |
 | 2 .. 2N-1 | the other agents' observed x, y, in agent order (i skipped) | metres / area_m, clipped to [0, 1] |
 | 2N .. 2N+7 | (``observation=matsmi``) the 8 map features at 0°, 45°, ..., 315° | in [0, 1] (see exploration) |
-| next 6 | (``observe_belief``) offset to the undetected mass's centroid (x, y), its alive fraction, the fraction about to leave D, its spread (x, y) | metres / area_m, fractions (see :meth:`matsmi.sim.belief.BeliefMass.features`) |
+| next 6 | (``observe_belief``) offset to the undetected mass's centroid (x, y), its alive fraction, the fraction about to leave D, its spread (x, y) | metres / area_m, fractions; weighed by what the AUVs heard where a beacon pings (see :meth:`matsmi.sim.belief.BeliefMass.features`) |
 | next 2 | (``observe_start``) the agent's own start position this episode (x, y) | metres / area_m |
 | next 2N | (``measure_currents``) the current each AUV measured where it is, (east, north): agent i's own first, then the others in agent order | m/s / max_speed_mps, clipped to [-1, 1] |
 | next 3N | (``pinger_range_m``) whether each agent heard the beacon this step, agent i first, then the others in agent order (N flags), then the bearing each heard as (sin, cos) pairs in the same order (2N) | flags 0 / 1; sin, cos in [-1, 1] of the bearing from the agent to the target, counter-clockwise from east; (0, 0) where not heard or without bearings (``pinger_bearing_noise_deg`` unset) |

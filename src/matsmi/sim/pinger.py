@@ -43,7 +43,8 @@ bearing from its true position to the true target, radians counter-clockwise fro
 plus Gaussian noise of that std, wrapped into [-pi, pi). Not heard, or bearings off: NaN.
 
 The physics is written once here, for the world (:func:`draw`) and for every belief or planner
-that reasons about pings (:func:`hear_probability`, :func:`reach_m`, :func:`bearing_noise_rad`).
+that reasons about pings (:func:`likelihood`, :func:`hear_probability`, :func:`reach_m`,
+:func:`bearing_noise_rad`).
 """
 
 from __future__ import annotations
@@ -74,6 +75,10 @@ FADING_STD_DB = 5.6
 _UNIT_FLOOR = 2.0**-54
 """The smallest uniform the bearing noise's inverse CDF reads (the generator draws 0 once in
 2**53; its inverse would be -inf): noises stay within 8.3 standard deviations."""
+MIN_BEARING_SIGMA_RAD = 1e-3
+"""Smallest bearing noise :func:`likelihood` assumes, radians: an exact bearing (0 degrees) is
+weighed as one of a milliradian, since a hypothesis exactly on it is a measure-zero event
+among finitely many."""
 FLOOR_SIGMAS = 3.0
 """Signal excess below ``-FLOOR_SIGMAS * FADING_STD_DB`` is never heard (probability
 ``Phi(-3)`` = 0.13 % and less is set to 0): the beacon has a finite reach."""
@@ -193,3 +198,48 @@ def draw(
     wrapped[wrapped >= math.pi] = -math.pi  # mod can round up to its divisor
     bearing[rows] = np.where(heard_rows, wrapped, np.nan)  # [-pi, pi) where heard
     return heard, bearing
+
+
+def likelihood(
+    auv_m: np.ndarray,
+    heard: np.ndarray,
+    bearing_rad: np.ndarray,
+    target_m: np.ndarray,
+    env: EnvConfig,
+) -> np.ndarray:
+    """[K, P] the probability of what the N AUVs at ``auv_m`` [K, N, 2] heard in one step
+    (``heard`` [K, N] bool, ``bearing_rad`` [K, N], NaN where none) were the target at each of
+    ``target_m`` [K, P, 2]: per AUV the hearing probability where it heard and its complement
+    where it did not (:func:`hear_probability`), times, with bearings, the Gaussian of the
+    wrapped gap between the measured bearing and the bearing to the hypothesis (std
+    :func:`bearing_noise_rad`, at least :data:`MIN_BEARING_SIGMA_RAD`); AUVs independent.
+
+    Only hypotheses within :func:`reach_m` of an AUV are evaluated (elsewhere an AUV hears
+    with probability 0: factor 0 if it heard, 1 if not), so a step far from every hypothesis
+    costs one distance test."""
+    p = target_m.shape[1]
+    target_x = np.ascontiguousarray(target_m[..., 0])  # [K, P] planes: unit-stride broadcasts
+    target_y = np.ascontiguousarray(target_m[..., 1])
+    dx = target_x[:, None, :] - auv_m[..., 0, None]  # [K, N, P]
+    dy = target_y[:, None, :] - auv_m[..., 1, None]
+    distance2 = dx * dx
+    distance2 += dy * dy
+    reach = reach_m(env)
+    near = np.flatnonzero(distance2 < reach * reach * (1.0 + 1e-9))  # flat [K, N, P], a margin
+    factor = np.ones(dx.shape)  # an AUV that did not hear, beyond reach: 1
+    heard_k, heard_n = np.nonzero(heard)  # one that heard gives 0 beyond reach (rare rows)
+    if heard_k.size:
+        factor[heard_k, heard_n] = 0.0
+    if near.size:
+        ndx, ndy = dx.ravel()[near], dy.ravel()[near]
+        p_hear = hear_probability(np.hypot(ndx, ndy), env)
+        told = heard.ravel()[near // p]
+        factor.ravel()[near] = np.where(told, p_hear, 1.0 - p_hear)
+        sigma = bearing_noise_rad(env)
+        if sigma is not None:
+            measured = bearing_rad.ravel()[near // p]
+            told &= np.isfinite(measured)  # a bearing was measured
+            gap = np.angle(np.exp(1j * (measured[told] - np.arctan2(ndy[told], ndx[told]))))
+            sigma = max(sigma, MIN_BEARING_SIGMA_RAD)
+            factor.ravel()[near[told]] *= np.exp(-0.5 * (gap / sigma) ** 2)
+    return factor.prod(axis=1)

@@ -411,6 +411,11 @@ class World:
             self.heard, self.ping_bearing_rad = pinger.draw(
                 self.seed, self.episode_id, t_next, self.pos_m, self.target_m, e
             )  # [B, N] each
+            if self.belief is not None:  # the belief sample's posterior (sim.belief)
+                futures_m = self.belief.positions(t_next, self.speed_class)  # [B, K, 2]
+                self.belief.weigh(
+                    pinger.likelihood(self.pos_m, self.heard, self.ping_bearing_rad, futures_m, e)
+                )
         found = detected_by @ self._any_agent  # [B]
         off = (self.target_m < 0.0) | (self.target_m > self.area_m)  # [B, 2]
         outside = off[:, 0] | off[:, 1]  # [B]

@@ -41,10 +41,6 @@ DEAD_WEIGHT = 1e-12
 """Total weight below which a belief counts as explained away (relative to its seeding)."""
 
 
-MIN_BEARING_SIGMA_RAD = 1e-3
-"""Smallest bearing noise the likelihood assumes, radians."""
-
-
 class PingEvidence:
     """The likelihood of a step's hearing: which AUVs heard the beacon and at what bearing."""
 
@@ -60,11 +56,7 @@ class PingEvidence:
         self.heard_col = names.index("ping_heard_self")
         self.sin_col = names.index("ping_sin_self")
         self.cos_col = names.index("ping_cos_self")
-        sigma = pinger.bearing_noise_rad(e)
-        self.bearings = sigma is not None
-        # An exact bearing (0 degrees) is weighed as one of a milliradian: a particle exactly on
-        # it is a measure-zero event among finitely many particles.
-        self.bearing_sigma_rad = max(sigma or 0.0, MIN_BEARING_SIGMA_RAD)
+        self.bearings = pinger.bearing_noise_rad(e) is not None
         self.reach_m = pinger.reach_m(e)
 
     def read(self, observations: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -77,17 +69,9 @@ class PingEvidence:
         self, auv_m: np.ndarray, heard: np.ndarray, bearing: np.ndarray, particle_m: np.ndarray
     ) -> np.ndarray:
         """[K, P]: the probability of what each of the N AUVs at ``auv_m`` [K, N, 2] heard
-        (``heard`` [K, N], ``bearing`` [K, N]) were the target at ``particle_m`` [K, P, 2]."""
-        dx = particle_m[:, None, :, 0] - auv_m[..., 0, None]  # [K, N, P]
-        dy = particle_m[:, None, :, 1] - auv_m[..., 1, None]
-        p_hear = pinger.hear_probability(np.hypot(dx, dy), self.env)  # [K, N, P]
-        lik = np.where(heard[..., None], p_hear, 1.0 - p_hear)
-        if self.bearings:
-            gap = np.angle(np.exp(1j * (bearing[..., None] - np.arctan2(dy, dx))))
-            told = (heard & np.isfinite(bearing))[..., None]  # [K, N, 1] a bearing was measured
-            factor = np.exp(-0.5 * (np.where(told, gap, 0.0) / self.bearing_sigma_rad) ** 2)
-            lik = lik * factor
-        return lik.prod(axis=1)
+        (``heard`` [K, N], ``bearing`` [K, N]) were the target at ``particle_m`` [K, P, 2]
+        (:func:`matsmi.sim.pinger.likelihood`)."""
+        return pinger.likelihood(auv_m, heard, bearing, particle_m, self.env)
 
 
 class RecedingHorizon:
