@@ -3,6 +3,8 @@ searcher, the bounds, on the same paired episodes (docs/results/information.md).
 
     python -m studies.information [--worlds pinger measured-currents] [--speeds 1 2 3]
         [--episodes 1000] [--seed 7] [--ablations] [--out docs/results/information/information.json]
+    python -m studies.information --cases liferaft-norway piw-new-jersey [--episodes 1000]
+        [--seed 7] [--out docs/results/information/cases-pinger.json]
 
 For every world preset and target speed, each row flies one policy on episodes 0..E-1 of the
 seed (an unseen one: the plans are made on seed 0's planning sample) and records its success
@@ -19,6 +21,10 @@ rate with a bootstrap interval and its paired difference from ``optimized``:
 - ``heard-is-found`` (pinger): the ``optimized`` plan of the same world whose sonar reaches the
   beacon's hearing range: the bound where hearing the beacon counts as finding it;
 - ``oracle``: the full-information intercept (privileged).
+
+``--cases`` plays the pinger's rows in shipped search cases instead (``matsmi case list``):
+each case's own world (its drift ensemble, vehicles and window) with the pinger preset's
+beacon (3 km hearing range, 10 degree bearings), one column per case.
 
 ``--ablations`` adds, at the first speed, the pinger's hearing range (2 and 4 km against the
 preset's 3) and its bearings (none against the preset's 10 degrees). The file holds no wall-clock, so a rerun reproduces it bit for bit; the
@@ -121,6 +127,23 @@ ROWS: dict[str, list[Row]] = {
 }
 
 
+CASES_WORLD = "pinger in the search cases"
+"""The report's world name of ``--cases``: its columns are the cases."""
+
+
+def case_with_beacon(name: str) -> ScenarioConfig:
+    """The world of search case ``name`` with the pinger preset's beacon."""
+    from matsmi.cases.case_file import load_case
+    from matsmi.cases.scenario import case_world
+
+    beacon = load_scenario("pinger").env
+    return case_world(
+        load_case(name),
+        pinger_range_m=beacon.pinger_range_m,
+        pinger_bearing_noise_deg=beacon.pinger_bearing_noise_deg,
+    ).config
+
+
 def ablations(world: str) -> list[tuple[str, dict]]:
     """(label, overrides) of the ablation variants of ``world`` (the preset itself first)."""
     if world == "pinger":
@@ -204,9 +227,20 @@ def main() -> None:
     parser.add_argument(
         "--out", type=Path, default=Path("docs/results/information/information.json")
     )
+    parser.add_argument(
+        "--cases", nargs="+", metavar="CASE", help="the pinger's rows in these search cases"
+    )
     args = parser.parse_args()
     check_output_file(args.out)
     report: dict = {"episodes": args.episodes, "seed": args.seed, "worlds": {}}
+    if args.cases:
+        report["worlds"][CASES_WORLD] = {
+            name: run_world(
+                "pinger", case_with_beacon(name), args.episodes, args.seed, ROWS["pinger"]
+            )
+            for name in args.cases
+        }
+        args.worlds = []
     for world in args.worlds:
         per_world: dict = {}
         variants = ablations(world) if args.ablations else [("preset", {})]

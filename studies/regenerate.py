@@ -316,9 +316,21 @@ def _studies() -> dict[str, Study]:
         )
         for world, extra in (("pinger", " --ablations"), ("measured-currents", ""))
     }
+    information_cases = Study(
+        "docs/results/information.md",
+        "the pinger's rows in the shipped search cases, 1 000 paired episodes of seed 7",
+        (
+            Step(
+                "python -m studies.information --cases liferaft-norway piw-new-jersey "
+                f"--episodes 1000 --seed 7 --out {info}/cases-pinger.json",
+                (f"{info}/cases-pinger.json",),
+            ),
+        ),
+    )
     return {
         "information-pinger": information["pinger"],
         "information-currents": information["measured-currents"],
+        "information-cases": information_cases,
         "cases": Study(
             "docs/results/cases.md",
             "the shipped search cases: IAMSAR patterns, optimized, the oracle and the coverage "

@@ -271,3 +271,29 @@ def test_information_headroom(tmp_path, monkeypatch, capsys):
     report = {"worlds": {"pinger": {"1 m/s": rows}}}
     table = information.markdown(report)
     assert "| heard-then-oracle (privileged) |" in table and "| replan |" in table
+
+
+def test_information_in_a_search_case(tmp_path, monkeypatch, capsys):
+    """``--cases`` plays the pinger's rows in a case's own world with the preset's beacon."""
+    import yaml
+    from case_helpers import case_doc, plant
+
+    from matsmi.cases.case_file import read_case
+
+    monkeypatch.setenv("MATSMI_CACHE_DIR", str(tmp_path / "cache"))
+    case_file = tmp_path / "grid.yaml"
+    case_file.write_text(yaml.safe_dump(case_doc()))
+    plant(read_case(case_file))
+    out = tmp_path / "cases.json"
+    study(
+        monkeypatch, capsys, "information", "--cases", str(case_file), "--episodes", "6",
+        "--seed", "0", "--out", str(out),
+    )  # fmt: skip
+    report = json.loads(out.read_text())
+    rows = report["worlds"]["pinger in the search cases"][str(case_file)]
+    assert list(rows) == ["optimized", "replan", "heard-then-oracle", "heard-is-found", "oracle"]
+    from studies import information
+
+    config = information.case_with_beacon(str(case_file))
+    assert config.drift.drift == "particles" and config.env.pinger_range_m == 3000.0
+    assert config.env.pinger_bearing_noise_deg == 10.0
