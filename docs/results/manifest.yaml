@@ -114,6 +114,21 @@ studies:
           sha256: afcc60cccd1a44bdba0a98678297c1568c856a4842fb399f053a31ed9e416322
           bytes: 174960
           in_git: true
+  information-cases:
+    page: docs/results/information.md
+    about: the pinger's rows in the shipped search cases, 1 000 paired episodes of seed 7
+    regenerated_at:
+      commit: da519a3
+      date: '2026-12-20'
+      command: python -m studies.regenerate information-cases --update
+    steps:
+    - command: python -m studies.information --cases liferaft-norway piw-new-jersey --episodes 1000 --seed 7 --out docs/results/information/cases-pinger.json
+      regenerated: true
+      files:
+        docs/results/information/cases-pinger.json:
+          sha256: a3f5f416f423a3e07b03c77ab79ddaaf4c85e7d23d62a8e97f729385b654a89d
+          bytes: 2736
+          in_git: true
   information-pinger:
     page: docs/results/information.md
     about: 'the pinger world: the open-loop plan, the closed-loop searcher and the bounds, 1 000 paired episodes of seed 7 at 1, 2, 3 m/s, ablations'
