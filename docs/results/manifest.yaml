@@ -129,6 +129,21 @@ studies:
           sha256: a3f5f416f423a3e07b03c77ab79ddaaf4c85e7d23d62a8e97f729385b654a89d
           bytes: 2736
           in_git: true
+  information-currents:
+    page: docs/results/information.md
+    about: 'the measured-currents world: the open-loop plan, the closed-loop searcher and the bounds, 1 000 paired episodes of seed 7 at 1, 2, 3 m/s'
+    regenerated_at:
+      commit: 44d1af9
+      date: '2026-12-20'
+      command: python -m studies.regenerate information-currents --update
+    steps:
+    - command: python -m studies.information --worlds measured-currents --episodes 1000 --seed 7 --out docs/results/information/measured-currents.json
+      regenerated: true
+      files:
+        docs/results/information/measured-currents.json:
+          sha256: 76ca7650f8a5fb9893e38df13e94faf617043114580fc8b461c79ac2823695a8
+          bytes: 3183
+          in_git: true
   information-pinger:
     page: docs/results/information.md
     about: 'the pinger world: the open-loop plan, the closed-loop searcher and the bounds, 1 000 paired episodes of seed 7 at 1, 2, 3 m/s, ablations'

@@ -1031,7 +1031,7 @@ TRAIN_ALGOS = ALGOS + PPO_ALGOS
 """Every algorithm ``matsmi train`` takes."""
 ALGO_LABELS = {"matsmi": "MATSMI", "maddpg": "MADDPG", "mappo": "MAPPO", "ippo": "IPPO"}
 """How tables and reports name each algorithm."""
-WARM_STARTS = ("none", "spiral", "optimized")
+WARM_STARTS = ("none", "spiral", "optimized", "replan")
 """Warm starts of the PPO actor: none, or the planner whose route is cloned first."""
 DEVICES = ("cpu", "cuda")
 ACTOR_OTHER_ACTIONS = ("buffer", "current")
@@ -1175,9 +1175,10 @@ class WarmStartConfig:
     planner's route before the first PPO step. Part of every :class:`PpoConfig`."""
 
     warm_start: str = "none"
-    """PPO only: behaviour-clone the actor from a planner's route first, ``spiral`` or
-    ``optimized``, or ``none`` (ours; :mod:`matsmi.rl.warm_start`; needs observe_step_fraction,
-    and observe_target_speed where the speed class varies)."""
+    """PPO only: behaviour-clone the actor from a planner first: a route, ``spiral`` or
+    ``optimized``; the closed-loop ``replan`` (worlds with a beacon or measured currents); or
+    ``none`` (ours; :mod:`matsmi.rl.warm_start`; needs observe_step_fraction, and
+    observe_target_speed where the speed class varies)."""
     warm_rounds: int = 4
     """DAgger rounds of the warm start: the teacher's rollout, then the student's (ours)."""
     warm_epochs: int = 5

@@ -136,3 +136,46 @@ def test_bad_warm_starts_are_refused():
         Trainer(cfg, load_scenario("tiny"), "unused")
     with pytest.raises(ConfigError, match=r"warm_start='sweep' names no teacher"):
         teacher_route("sweep", _scenario(), 0)
+
+
+# ------------------------------------------------------------------ the closed-loop teacher
+
+BEACON = {"pinger_range_m": 2000.0, "pinger_bearing_noise_deg": 10.0, "observe_belief": True}
+
+
+def test_the_closed_loop_teacher_labels_what_replan_does_on_its_own_rollout(tmp_path, monkeypatch):
+    """Round 0 drives with the labels: they are replan's own actions, autoresets included."""
+    from matsmi.policies.registry import make_policy
+    from matsmi.rl.warm_start import PolicyTeacher, make_teacher
+
+    monkeypatch.setenv("MATSMI_CACHE_DIR", str(tmp_path))
+    scen = _scenario(**BEACON)
+    teacher = make_teacher("replan", scen, 0, 6)
+    assert isinstance(teacher, PolicyTeacher)
+    own = make_policy("replan", scen, 6, 0)
+    worlds = [World(scen, num_envs=6, seed=2) for _ in range(2)]
+    obs = [w.reset(2) for w in worlds]
+    own.reset(np.ones(6, dtype=bool))
+    heard = 0
+    for _ in range(2 * scen.env.max_steps):  # past max_steps: autoresets on both sides
+        label, off_m = teacher.label(worlds[0], obs[0])
+        action = own.act(obs[1])
+        np.testing.assert_array_equal(label, action)
+        assert np.isnan(off_m)
+        obs[0] = worlds[0].step(label)[0]
+        obs[1], _, terminated, truncated, _ = worlds[1].step(action)
+        own.reset(terminated | truncated)
+        heard += int(worlds[0].heard.any())
+    assert heard > 0  # the teacher had pings to act on
+
+
+def test_a_replan_warm_start_trains_and_needs_information_before_detection(tmp_path, monkeypatch):
+    monkeypatch.setenv("MATSMI_CACHE_DIR", str(tmp_path / "cache"))
+    cfg = make_train_config(**{**WARM, "warm_start": "replan", "warm_rounds": 2, "warm_epochs": 2})
+    with pytest.raises(ConfigError, match=r"warm_start=replan needs information before detection"):
+        Trainer(cfg, _scenario(), "unused")
+    train(cfg, _scenario(**BEACON), tmp_path / "run", progress=False)
+    rounds = _rows(tmp_path / "run" / "warm_start.csv")
+    assert [int(r["round"]) for r in rounds] == [0, 1]
+    assert all(r["off_route_m"] == "nan" for r in rounds)  # no route to be off
+    assert all(float(r["mse"]) >= 0.0 for r in rounds)

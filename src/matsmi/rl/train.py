@@ -490,12 +490,15 @@ class Trainer:
         }
 
     def warm_start(self) -> list[dict[str, float]]:
-        """Behaviour-clone the PPO actor from the configured planner's route, before the first
-        step (:mod:`matsmi.rl.warm_start`); returns its per-round statistics."""
-        from matsmi.rl.warm_start import behaviour_clone, teacher_route
+        """Behaviour-clone the PPO actor from the configured planner (its route, or the
+        closed-loop ``replan``), before the first step (:mod:`matsmi.rl.warm_start`); returns
+        its per-round statistics."""
+        from matsmi.rl.warm_start import behaviour_clone, make_teacher, rollout_envs
 
-        route_m = teacher_route(self.cfg.warm_start, self.scenario, self.cfg.seed)
-        return behaviour_clone(self.learner, self.cfg, self.scenario, route_m)
+        teacher = make_teacher(
+            self.cfg.warm_start, self.scenario, self.cfg.seed, rollout_envs(self.cfg)
+        )
+        return behaviour_clone(self.learner, self.cfg, self.scenario, teacher)
 
     def rolling(self) -> tuple[float, float]:
         if not self.recent:

@@ -24,6 +24,14 @@ class (``observe_target_speed``); with ``start_spread_m`` the teacher's route is
 episode's start offset (clipped into D), as the plan's own commands would shift it. Rollouts
 run in their own world on episode ids no training or evaluation episode uses
 (:data:`WARM_EPISODE_OFFSET`).
+
+``replan`` is a closed-loop teacher (:class:`PolicyTeacher`): in a world with information
+before detection (a beacon) its action depends on what the AUVs heard, not on the step alone.
+It runs beside the student, observing every step of the states the student reaches and
+keeping its own belief along them, and labels each state with the action it would take there
+(DAgger with a stateful expert). The student observes one step, not the history, so what it
+can copy is what the observation holds of the teacher's belief: the ping columns and, with
+``observe_belief``, the belief features weighed by the pings (:mod:`matsmi.sim.belief`).
 """
 
 from __future__ import annotations
@@ -41,6 +49,63 @@ WARM_EPISODE_OFFSET = 1 << 41
 evaluation set or the planning sample (from 2**40 + its size, far below this) uses."""
 _MINIBATCH = 4096  # agent-steps per behaviour-cloning gradient step
 _BC_LR = 1e-3
+
+
+class RouteTeacher:
+    """The tracking controller of a planner's route (``spiral``, ``optimized``): labels a state
+    by :func:`tracking_actions` toward the episode's route (:func:`episode_routes`)."""
+
+    def __init__(self, route_m: np.ndarray, scenario: ScenarioConfig, num_envs: int) -> None:
+        e = scenario.env
+        self.route_m = route_m  # [C, T + 1, N, 2]
+        self.routes = np.empty((num_envs, *route_m.shape[1:]))  # [B, T + 1, N, 2], set at t = 0
+        self.nominal_m = np.asarray(e.starts(), dtype=np.float64)  # [N, 2]
+        self.max_move_m = e.max_speed_mps * e.step_s
+        self.area_m = e.area_m
+
+    def label(self, world: World, obs: np.ndarray) -> tuple[np.ndarray, float]:
+        """(the teacher's actions [B, N, 2], the AUVs' mean distance from the route, m)."""
+        started = np.flatnonzero(world.t == 0)
+        if started.size:  # new episodes (and autoresets): their class and start offset
+            self.routes[started] = episode_routes(
+                self.route_m,
+                world.speed_class[started],
+                world.pos_m[started] - self.nominal_m,
+                self.area_m,
+            )
+        routes = self.routes
+        label = tracking_actions(routes, world.pos_m, world.t, self.max_move_m)
+        now = routes[np.arange(len(routes)), np.minimum(world.t, routes.shape[1] - 1)]
+        gap = world.pos_m - now
+        return label, float(np.sqrt((gap * gap).sum(-1)).mean())
+
+
+class PolicyTeacher:
+    """A closed-loop planner (``replan``) labelling the states the student reaches (module
+    docstring): reset with every episode that starts, then asked every step."""
+
+    def __init__(self, policy) -> None:
+        self.policy = policy
+
+    def label(self, world: World, obs: np.ndarray) -> tuple[np.ndarray, float]:
+        """(the teacher's actions [B, N, 2], NaN: a closed-loop teacher has no route)."""
+        self.policy.reset(world.t == 0)
+        return np.asarray(self.policy.act(obs), dtype=np.float64), float("nan")
+
+
+def make_teacher(teacher: str, scenario: ScenarioConfig, seed: int, num_envs: int):
+    """The warm start's teacher for ``num_envs`` rollout environments: a route's tracking
+    controller (``spiral``, ``optimized``) or the closed-loop ``replan``."""
+    if teacher == "replan":
+        from matsmi.policies.registry import make_policy
+
+        return PolicyTeacher(make_policy("replan", scenario, num_envs, seed))
+    return RouteTeacher(teacher_route(teacher, scenario, seed), scenario, num_envs)
+
+
+def rollout_envs(train: PpoConfig) -> int:
+    """Environments of the warm start's rollouts."""
+    return min(train.num_envs, 256)
 
 
 def teacher_route(teacher: str, scenario: ScenarioConfig, seed: int) -> np.ndarray:
@@ -64,7 +129,9 @@ def teacher_route(teacher: str, scenario: ScenarioConfig, seed: int) -> np.ndarr
             plan_file, _, _ = cached_plan(config, seed=seed)
             routes.append(plan_file.plan.positions_m(steps))
         else:
-            raise ConfigError(f"warm_start={teacher!r} names no teacher: use spiral or optimized")
+            raise ConfigError(
+                f"warm_start={teacher!r} names no teacher: use spiral, optimized or replan"
+            )
     return np.stack(routes)
 
 
@@ -105,6 +172,12 @@ def check_warm_start(train: TrainConfig, scenario: ScenarioConfig) -> None:
             f"warm_start={train.warm_start} needs --set observe_step_fraction=true: a route is a "
             "function of time, and the actor must see the step to follow it"
         )
+    e = scenario.env
+    if train.warm_start == "replan" and e.pinger_range_m is None and not e.measure_currents:
+        raise ConfigError(
+            "warm_start=replan needs information before detection to replan on: a beacon "
+            "(--scenario pinger) or measured currents (--scenario measured-currents)"
+        )
     if scenario.drift.target_speed_choices is not None and not scenario.env.observe_target_speed:
         raise ConfigError(
             f"warm_start={train.warm_start} with target_speed_choices needs --set "
@@ -114,22 +187,21 @@ def check_warm_start(train: TrainConfig, scenario: ScenarioConfig) -> None:
 
 
 def behaviour_clone(
-    learner: PPO, train: PpoConfig, scenario: ScenarioConfig, route_m: np.ndarray
+    learner: PPO, train: PpoConfig, scenario: ScenarioConfig, teacher
 ) -> list[dict[str, float]]:
-    """Fit ``learner.actor``'s mean to the tracking teacher by DAgger (module docstring);
-    ``route_m`` [C, T + 1, N, 2] from :func:`teacher_route`.
+    """Fit ``learner.actor``'s mean to ``teacher`` by DAgger (module docstring): a
+    :func:`make_teacher` for :func:`rollout_envs` environments.
 
     Returns one row per round: the round, the agent-steps gathered so far, the fit's mean
     squared error, and the distance of the driven AUVs from the route (metres, mean over the
-    round's steps), which falls as the student learns to fly the route.
+    round's steps; NaN for a closed-loop teacher), which falls as the student learns to fly
+    the route.
     """
     e = scenario.env
-    num_envs = min(train.num_envs, 256)
+    num_envs = rollout_envs(train)
     # the rollouts need states, not rewards: the paper's reward spares a belief sample
     world = World(scenario.replace(reward="paper"), num_envs=num_envs, seed=train.seed)
     ids = WARM_EPISODE_OFFSET + np.arange(num_envs, dtype=np.int64)
-    max_move_m = e.max_speed_mps * e.step_s
-    nominal_m = np.asarray(e.starts(), dtype=np.float64)  # [N, 2]
     generator = torch.Generator().manual_seed(train.seed + 1)
     actor = learner.actor
     device = learner.device
@@ -139,21 +211,10 @@ def behaviour_clone(
     rows = []
     for round_ in range(train.warm_rounds):
         obs = world.reset(train.seed, episode_ids=ids + round_ * num_envs)
-        routes = np.empty((num_envs, *route_m.shape[1:]))  # [B, T + 1, N, 2], set at t = 0
         round_obs, round_labels, off_route_m = [], [], 0.0
         for _ in range(e.max_steps):
-            started = np.flatnonzero(world.t == 0)
-            if started.size:  # new episodes (and autoresets): their class and start offset
-                routes[started] = episode_routes(
-                    route_m,
-                    world.speed_class[started],
-                    world.pos_m[started] - nominal_m,
-                    e.area_m,
-                )
-            label = tracking_actions(routes, world.pos_m, world.t, max_move_m)
-            now = routes[np.arange(num_envs), np.minimum(world.t, routes.shape[1] - 1)]
-            gap = world.pos_m - now
-            off_route_m += float(np.sqrt((gap * gap).sum(-1)).mean())
+            label, off_m = teacher.label(world, obs)  # [B, N, 2], metres
+            off_route_m += off_m
             round_obs.append(obs)
             round_labels.append(label)
             if round_ == 0:
