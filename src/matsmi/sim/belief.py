@@ -67,9 +67,9 @@ class BeliefMass:
         self.weight[env] = 1.0
 
     def positions(self, t: np.ndarray, speed_class: np.ndarray | None = None) -> np.ndarray:
-        """[B, K, 2] the futures' positions at steps ``t`` [B], metres (float64)."""
+        """[B, K, 2] float32 the futures' positions at steps ``t`` [B], metres."""
         fx, fy = self._at(t, speed_class)
-        return np.stack([fx, fy], axis=2).astype(np.float64)
+        return np.stack([fx, fy], axis=2)
 
     def weigh(self, likelihood: np.ndarray) -> None:
         """Multiply the weights [B, K] by ``likelihood`` [B, K] (>= 0: the probability of the

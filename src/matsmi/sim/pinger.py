@@ -216,7 +216,8 @@ def likelihood(
 
     Only hypotheses within :func:`reach_m` of an AUV are evaluated (elsewhere an AUV hears
     with probability 0: factor 0 if it heard, 1 if not), so a step far from every hypothesis
-    costs one distance test."""
+    costs one distance test. Computed in the positions' dtype: float32 positions (the belief
+    sample's) give float32 factors at half the memory traffic."""
     p = target_m.shape[1]
     target_x = np.ascontiguousarray(target_m[..., 0])  # [K, P] planes: unit-stride broadcasts
     target_y = np.ascontiguousarray(target_m[..., 1])
@@ -226,7 +227,7 @@ def likelihood(
     distance2 += dy * dy
     reach = reach_m(env)
     near = np.flatnonzero(distance2 < reach * reach * (1.0 + 1e-9))  # flat [K, N, P], a margin
-    factor = np.ones(dx.shape)  # an AUV that did not hear, beyond reach: 1
+    factor = np.ones(dx.shape, dtype=dx.dtype)  # an AUV that did not hear, beyond reach: 1
     heard_k, heard_n = np.nonzero(heard)  # one that heard gives 0 beyond reach (rare rows)
     if heard_k.size:
         factor[heard_k, heard_n] = 0.0

@@ -412,9 +412,10 @@ class World:
                 self.seed, self.episode_id, t_next, self.pos_m, self.target_m, e
             )  # [B, N] each
             if self.belief is not None:  # the belief sample's posterior (sim.belief)
-                futures_m = self.belief.positions(t_next, self.speed_class)  # [B, K, 2]
+                futures_m = self.belief.positions(t_next, self.speed_class)  # [B, K, 2] f32
+                auv_m = self.pos_m.astype(np.float32)  # the sample's precision (1 mm in D)
                 self.belief.weigh(
-                    pinger.likelihood(self.pos_m, self.heard, self.ping_bearing_rad, futures_m, e)
+                    pinger.likelihood(auv_m, self.heard, self.ping_bearing_rad, futures_m, e)
                 )
         found = detected_by @ self._any_agent  # [B]
         off = (self.target_m < 0.0) | (self.target_m > self.area_m)  # [B, 2]
