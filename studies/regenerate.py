@@ -327,7 +327,47 @@ def _studies() -> dict[str, Study]:
             ),
         ),
     )
+    learned = []
+    for speed in (1, 3):
+        for policy in ("optimized", "replan"):
+            out = f"{info}/pinger-{speed}mps-{policy}"
+            learned.append(
+                Step(
+                    f"matsmi evaluate --scenario pinger --target-speed {speed} --policy {policy} "
+                    f"--episodes 1000 --seed 7 --out {out}",
+                    (out,),
+                )
+            )
+    pinger_flags = (
+        "--set reward=belief --set observe_step_fraction=true --set observe_belief=true "
+        "--train-set hidden=128 --train-set init_action_std=0.2 "
+        "--train-set eval_every=10000 --train-set checkpoint_every=2000"
+    )
+    for teacher, speeds in (("replan", (1, 3)), ("optimized", (1,))):
+        tag = "replan" if teacher == "replan" else "opt"
+        for speed in speeds:
+            for s in (0, 1, 2):
+                run, out = (
+                    f"runs/mappo-pinger-{tag}-{speed}-s{s}",
+                    f"{info}/mappo-pinger-{tag}-{speed}mps-s{s}",
+                )
+                learned.append(
+                    Step(
+                        f"matsmi train --algo mappo --scenario pinger --target-speed {speed} "
+                        f"--num-envs 1024 --episodes 50000 --seed {s} --run-dir {run} {pinger_flags} "
+                        f"--train-set warm_start={teacher} && matsmi evaluate --policy {run} "
+                        f"--scenario pinger --target-speed {speed} --episodes 1000 --seed 7 --out {out}",
+                        (out,),
+                        TRAINING,
+                    )
+                )
     return {
+        "information-learned": Study(
+            "docs/results/information.md",
+            "MAPPO in the pinger world warm-started from replan (and from the plan), observing "
+            "the belief weighed by the pings: 3 seeds, 1 000 paired episodes of seed 7",
+            tuple(learned),
+        ),
         "information-pinger": information["pinger"],
         "information-currents": information["measured-currents"],
         "information-cases": information_cases,
