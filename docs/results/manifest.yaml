@@ -144,6 +144,340 @@ studies:
           sha256: 76ca7650f8a5fb9893e38df13e94faf617043114580fc8b461c79ac2823695a8
           bytes: 3183
           in_git: true
+  information-learned:
+    page: docs/results/information.md
+    about: 'MAPPO in the pinger world warm-started from replan (and from the plan), observing the belief weighed by the pings: 3 seeds, 1 000 paired episodes of seed 7'
+    regenerated_at:
+      commit: 35d5973
+      date: '2026-12-21'
+      command: python -m studies.regenerate information-learned --update
+    steps:
+    - command: matsmi evaluate --scenario pinger --target-speed 1 --policy optimized --episodes 1000 --seed 7 --out docs/results/information/pinger-1mps-optimized
+      regenerated: true
+      files:
+        docs/results/information/pinger-1mps-optimized/detection_curves.json:
+          sha256: ede6def29a3585645aef7364d76c23a8dcfff61d22590ae0957fd702585c7606
+          bytes: 11226
+          in_git: false
+        docs/results/information/pinger-1mps-optimized/detection_curves.png:
+          sha256: f21eb18180ae8084cfaaa937bbb7244eb8865dfa24b0f1b66ca8f257285cc7ba
+          bytes: 50202
+          in_git: false
+        docs/results/information/pinger-1mps-optimized/episodes.csv:
+          sha256: 0813f1e1e662616a4068608a1ddc5f4e051514167fa07af16afb8ee25fb8b69d
+          bytes: 41888
+          in_git: false
+        docs/results/information/pinger-1mps-optimized/results.json:
+          sha256: c7af9e7901340087cb4e48566f7fcce9aba64f13360e3d5f02725d0eb1c9db1e
+          bytes: 8657
+          in_git: false
+        docs/results/information/pinger-1mps-optimized/table.md:
+          sha256: cb985a443b891dc4b25062af777956191c4962e822671473c5aafd9a94eb4f33
+          bytes: 276
+          in_git: false
+    - command: matsmi evaluate --scenario pinger --target-speed 1 --policy replan --episodes 1000 --seed 7 --out docs/results/information/pinger-1mps-replan
+      regenerated: true
+      files:
+        docs/results/information/pinger-1mps-replan/detection_curves.json:
+          sha256: 3615153e0db1d96351673aa54f354d81e21a5ffc84a1efaf27caa66c8eddd8d5
+          bytes: 11237
+          in_git: false
+        docs/results/information/pinger-1mps-replan/detection_curves.png:
+          sha256: 0882a5892fcb7016db230e1133c67e3df78ad3818d7bbd321a3fbc1af1484724
+          bytes: 50611
+          in_git: false
+        docs/results/information/pinger-1mps-replan/episodes.csv:
+          sha256: 3080789c0698065f4784c2c5fc62957bda46f8198bf1b8dbaded3ee8dce002e0
+          bytes: 37305
+          in_git: false
+        docs/results/information/pinger-1mps-replan/results.json:
+          sha256: 1fb346df771186485d12617e75a255420f1182bf1f91679bc8237dfdcd3727e5
+          bytes: 8665
+          in_git: false
+        docs/results/information/pinger-1mps-replan/table.md:
+          sha256: c0657725cbc9814ed4d932e8ea6b75ef8350c2e28b7013e3070f602157c9b15f
+          bytes: 270
+          in_git: false
+    - command: matsmi evaluate --scenario pinger --target-speed 3 --policy optimized --episodes 1000 --seed 7 --out docs/results/information/pinger-3mps-optimized
+      regenerated: true
+      files:
+        docs/results/information/pinger-3mps-optimized/detection_curves.json:
+          sha256: 16e383ac57aca007abca7665394f2372f393a60c5f423069f4ee4960c3b7d89a
+          bytes: 11248
+          in_git: false
+        docs/results/information/pinger-3mps-optimized/detection_curves.png:
+          sha256: c6e0255973c623dce7993455b2a64286a5712674c395a2db9b8cd3531fc6cf7d
+          bytes: 49213
+          in_git: false
+        docs/results/information/pinger-3mps-optimized/episodes.csv:
+          sha256: b79d4deda0df035e40cb7333738cfd14560c82f7fb857fe04c8d166214e1b735
+          bytes: 43380
+          in_git: false
+        docs/results/information/pinger-3mps-optimized/results.json:
+          sha256: 1404299c1f9229a1c2839dcf715f19c9f3f67888fa1b3a8e737c84818e88d86d
+          bytes: 8681
+          in_git: false
+        docs/results/information/pinger-3mps-optimized/table.md:
+          sha256: 2b28bac676d9bde90391fc546dd2065439c0ee391ee67b4932b099e139e09c78
+          bytes: 276
+          in_git: false
+    - command: matsmi evaluate --scenario pinger --target-speed 3 --policy replan --episodes 1000 --seed 7 --out docs/results/information/pinger-3mps-replan
+      regenerated: true
+      files:
+        docs/results/information/pinger-3mps-replan/detection_curves.json:
+          sha256: c2b962b64e738d519dd19e49ef478e6a390b47941992919f1d0c035294598fc2
+          bytes: 11219
+          in_git: false
+        docs/results/information/pinger-3mps-replan/detection_curves.png:
+          sha256: a4df0d72e3bb37f1cbddccc2c1cf097c13cd5deb509cc1426125b5f340b6a5d7
+          bytes: 49560
+          in_git: false
+        docs/results/information/pinger-3mps-replan/episodes.csv:
+          sha256: 1d2a835b1412feb66bc1ed1735b2de177ebd131e5c9853a422b4ba4d72065da8
+          bytes: 38680
+          in_git: false
+        docs/results/information/pinger-3mps-replan/results.json:
+          sha256: 1818fe8500cbe809101fe030e758507b3e8d5da854e211a6bbddbed1db42ef59
+          bytes: 8644
+          in_git: false
+        docs/results/information/pinger-3mps-replan/table.md:
+          sha256: 708e767d739fdedcb2cc61cd377b0212818d0dd84dd9c682bda7c10b6ffcf0d0
+          bytes: 273
+          in_git: false
+    - command: matsmi train --algo mappo --scenario pinger --target-speed 1 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-pinger-replan-1-s0 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=replan && matsmi evaluate --policy
+        runs/mappo-pinger-replan-1-s0 --scenario pinger --target-speed 1 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-replan-1mps-s0
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/information/mappo-pinger-replan-1mps-s0/detection_curves.json:
+          sha256: 45e439ae87af3934c328a367ad4daf81b843416e66974a745509ce5d8b8d5a2e
+          bytes: 11270
+          in_git: false
+        docs/results/information/mappo-pinger-replan-1mps-s0/detection_curves.png:
+          sha256: ce3dd68387bee6ec745f6c1c4aa0a999b51205742f57f443f61b3bb550d3d4e0
+          bytes: 52635
+          in_git: false
+        docs/results/information/mappo-pinger-replan-1mps-s0/episodes.csv:
+          sha256: 7ec2c4b5f0b0bee36c4af8952d772772731c6ddf453e8f70584877d3208fa126
+          bytes: 63410
+          in_git: false
+        docs/results/information/mappo-pinger-replan-1mps-s0/results.json:
+          sha256: e6191d186e2368070c829075195ae459603a493a2cb86652667a2065079196d9
+          bytes: 8832
+          in_git: false
+        docs/results/information/mappo-pinger-replan-1mps-s0/table.md:
+          sha256: e0e8654966f25598353b6bcf774ed8243be69fe6622336fb22dad4fad6cec95c
+          bytes: 296
+          in_git: false
+    - command: matsmi train --algo mappo --scenario pinger --target-speed 1 --num-envs 1024 --episodes 50000 --seed 1 --run-dir runs/mappo-pinger-replan-1-s1 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=replan && matsmi evaluate --policy
+        runs/mappo-pinger-replan-1-s1 --scenario pinger --target-speed 1 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-replan-1mps-s1
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/information/mappo-pinger-replan-1mps-s1/detection_curves.json:
+          sha256: eaee2007ef37c6bd69f62f7ed738363e80dfd634c239b9d07ca6d52414ae73cc
+          bytes: 11273
+          in_git: false
+        docs/results/information/mappo-pinger-replan-1mps-s1/detection_curves.png:
+          sha256: e1b95b863e76908ea5ec9ee7cd2344cca6aaf046a40e961fcab36198be2433e8
+          bytes: 52207
+          in_git: false
+        docs/results/information/mappo-pinger-replan-1mps-s1/episodes.csv:
+          sha256: 396de602688320a57d1215ac7667df5215c77134fe695a03dc998862feb1574c
+          bytes: 63346
+          in_git: false
+        docs/results/information/mappo-pinger-replan-1mps-s1/results.json:
+          sha256: c4415c52769ee4f5556fc3690829e2e3ac2474b14fb6e269c060086c062f677c
+          bytes: 8838
+          in_git: false
+        docs/results/information/mappo-pinger-replan-1mps-s1/table.md:
+          sha256: a9b29d63cc7f0a67f2f187287bc38585e5657bbb38d2fd2e3c705a5d8814759a
+          bytes: 296
+          in_git: false
+    - command: matsmi train --algo mappo --scenario pinger --target-speed 1 --num-envs 1024 --episodes 50000 --seed 2 --run-dir runs/mappo-pinger-replan-1-s2 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=replan && matsmi evaluate --policy
+        runs/mappo-pinger-replan-1-s2 --scenario pinger --target-speed 1 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-replan-1mps-s2
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/information/mappo-pinger-replan-1mps-s2/detection_curves.json:
+          sha256: eb084ae9eaf907243bbc2509ead02e6b5d390e77e44ece93e385a1a07685ed03
+          bytes: 11266
+          in_git: false
+        docs/results/information/mappo-pinger-replan-1mps-s2/detection_curves.png:
+          sha256: 1d7c139cd50926e85b59030e3ad7b2b775c33b3d6181558307d1c1102b59cd50
+          bytes: 52697
+          in_git: false
+        docs/results/information/mappo-pinger-replan-1mps-s2/episodes.csv:
+          sha256: ecf81c8c73732bc91f3e551b1ab4e71ed7afa79233ea37260bb3e9ac3417c117
+          bytes: 63306
+          in_git: false
+        docs/results/information/mappo-pinger-replan-1mps-s2/results.json:
+          sha256: 58a23b8df855cd75f2e41e8e8997acb2f8c90fa5b65497dfafd1719873fa83cc
+          bytes: 8832
+          in_git: false
+        docs/results/information/mappo-pinger-replan-1mps-s2/table.md:
+          sha256: 77fccf84205203b48be3cc99c5ac239224c084ecf55124d9c2cdabacaf6b2b5e
+          bytes: 296
+          in_git: false
+    - command: matsmi train --algo mappo --scenario pinger --target-speed 3 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-pinger-replan-3-s0 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=replan && matsmi evaluate --policy
+        runs/mappo-pinger-replan-3-s0 --scenario pinger --target-speed 3 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-replan-3mps-s0
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/information/mappo-pinger-replan-3mps-s0/detection_curves.json:
+          sha256: e93a248d5c18cef2fbda7f5f8252aedf704a1dfb19331493026785bd05c32cef
+          bytes: 11275
+          in_git: false
+        docs/results/information/mappo-pinger-replan-3mps-s0/detection_curves.png:
+          sha256: 4ae10d4e827b9c63320bbd248a5acab559a7dad5177f5f51d8c2414353e07407
+          bytes: 51242
+          in_git: false
+        docs/results/information/mappo-pinger-replan-3mps-s0/episodes.csv:
+          sha256: 6114f4b7d8f68356ba787e50e5b4c53ecd41549a0555f47b65d2b368e84ced7b
+          bytes: 64907
+          in_git: false
+        docs/results/information/mappo-pinger-replan-3mps-s0/results.json:
+          sha256: 71773bb59bfd5a453ca00b71cf3255522e18855068a5d333d1fb377776a555d1
+          bytes: 8834
+          in_git: false
+        docs/results/information/mappo-pinger-replan-3mps-s0/table.md:
+          sha256: 18fffddf09fd509549b7999944794ad42a6438f73b538ff37c1f7f2ec3d3f4d2
+          bytes: 299
+          in_git: false
+    - command: matsmi train --algo mappo --scenario pinger --target-speed 3 --num-envs 1024 --episodes 50000 --seed 1 --run-dir runs/mappo-pinger-replan-3-s1 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=replan && matsmi evaluate --policy
+        runs/mappo-pinger-replan-3-s1 --scenario pinger --target-speed 3 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-replan-3mps-s1
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/information/mappo-pinger-replan-3mps-s1/detection_curves.json:
+          sha256: f7557e7c1682c61fadc615fd694e5ca6f86ff70f855bf7ffc6ba9701b25d8551
+          bytes: 11270
+          in_git: false
+        docs/results/information/mappo-pinger-replan-3mps-s1/detection_curves.png:
+          sha256: 0bf31eb6c055a56afb3702fcb1f92fe3ef31d81d7bf9f96b8eddaee9cd7d93a2
+          bytes: 51197
+          in_git: false
+        docs/results/information/mappo-pinger-replan-3mps-s1/episodes.csv:
+          sha256: 776e3b76db53230779bff5783287028dee9f704ce5ac6e01945cdd5261a3da50
+          bytes: 64913
+          in_git: false
+        docs/results/information/mappo-pinger-replan-3mps-s1/results.json:
+          sha256: fc6b2807e3f3a343ed966fb21ae4747e37c0d98f5c555e6f326bbd737581980f
+          bytes: 8863
+          in_git: false
+        docs/results/information/mappo-pinger-replan-3mps-s1/table.md:
+          sha256: b85367d663913201da45a4fc995f8ca23919f4f089939fb6ea2b753beace7c0a
+          bytes: 299
+          in_git: false
+    - command: matsmi train --algo mappo --scenario pinger --target-speed 3 --num-envs 1024 --episodes 50000 --seed 2 --run-dir runs/mappo-pinger-replan-3-s2 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=replan && matsmi evaluate --policy
+        runs/mappo-pinger-replan-3-s2 --scenario pinger --target-speed 3 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-replan-3mps-s2
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/information/mappo-pinger-replan-3mps-s2/detection_curves.json:
+          sha256: 22897b288338d5d8f3c41a02b064643288e0af1b5a2a633f49af11cabeb08e2c
+          bytes: 11275
+          in_git: false
+        docs/results/information/mappo-pinger-replan-3mps-s2/detection_curves.png:
+          sha256: 8f4c6bb1d55620d04edd340889960afa0b5c1d3eb0eb03bbcf8187277756acfa
+          bytes: 51337
+          in_git: false
+        docs/results/information/mappo-pinger-replan-3mps-s2/episodes.csv:
+          sha256: a4de46d196405a4d6e1872e97055cd83bd0ebe255ac0f5db1f6f4cf5e0fd2e3f
+          bytes: 64922
+          in_git: false
+        docs/results/information/mappo-pinger-replan-3mps-s2/results.json:
+          sha256: 8ef67415d21ac42c0be70f802f3b23846fa58e1ae9d7d8b5dfe10dc6ae1af4a8
+          bytes: 8835
+          in_git: false
+        docs/results/information/mappo-pinger-replan-3mps-s2/table.md:
+          sha256: 1fd2b559f8e5e04c893453d7560ef702f3d8805030af76aebcc5ef48975b26f7
+          bytes: 299
+          in_git: false
+    - command: matsmi train --algo mappo --scenario pinger --target-speed 1 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-pinger-opt-1-s0 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=optimized && matsmi evaluate
+        --policy runs/mappo-pinger-opt-1-s0 --scenario pinger --target-speed 1 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-opt-1mps-s0
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/information/mappo-pinger-opt-1mps-s0/detection_curves.json:
+          sha256: 2801b765199cdf6105d810c62e462cacdc0b017118140305ca437cfd57ed1656
+          bytes: 11256
+          in_git: false
+        docs/results/information/mappo-pinger-opt-1mps-s0/detection_curves.png:
+          sha256: cc42ea9ea2c2ab30c72fe7dcd60700fe1c005fe3c311b38378710fd47bada313
+          bytes: 51764
+          in_git: false
+        docs/results/information/mappo-pinger-opt-1mps-s0/episodes.csv:
+          sha256: e3309cf18e92d41ab9433f4dccfad09145bc750500b4acad6f1233e5280877f9
+          bytes: 61889
+          in_git: false
+        docs/results/information/mappo-pinger-opt-1mps-s0/results.json:
+          sha256: 23929f61da0520cfe9572d39a5f1f3b40838e9ef1fe4ed492d9ec5cfe4dd21b5
+          bytes: 8819
+          in_git: false
+        docs/results/information/mappo-pinger-opt-1mps-s0/table.md:
+          sha256: a5b61927255b299915b7dbf913ace8ea16ffbc32904d444a81c4005973d9344e
+          bytes: 296
+          in_git: false
+    - command: matsmi train --algo mappo --scenario pinger --target-speed 1 --num-envs 1024 --episodes 50000 --seed 1 --run-dir runs/mappo-pinger-opt-1-s1 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=optimized && matsmi evaluate
+        --policy runs/mappo-pinger-opt-1-s1 --scenario pinger --target-speed 1 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-opt-1mps-s1
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/information/mappo-pinger-opt-1mps-s1/detection_curves.json:
+          sha256: 3c050caeb9ef1b5f1b628ad2a021500d897e03fac29e973509bfb96bfd8764af
+          bytes: 11267
+          in_git: false
+        docs/results/information/mappo-pinger-opt-1mps-s1/detection_curves.png:
+          sha256: 4480d858d1c05238561c7a08cb940cfc0beb48e44dca6d13b08ee37ba486ee32
+          bytes: 51600
+          in_git: false
+        docs/results/information/mappo-pinger-opt-1mps-s1/episodes.csv:
+          sha256: e8ea1c2e788e0fe920c6ceebcc59f60db86fa8cf7edb4f54da3ab790577c0d90
+          bytes: 61889
+          in_git: false
+        docs/results/information/mappo-pinger-opt-1mps-s1/results.json:
+          sha256: 02883c89935982834cd67694e1fd3cfb018a029725d32ee93046de4c7bab2bb2
+          bytes: 8834
+          in_git: false
+        docs/results/information/mappo-pinger-opt-1mps-s1/table.md:
+          sha256: b159a5de17dffa612db7181195111407459a1565533184ded56ace099f780091
+          bytes: 296
+          in_git: false
+    - command: matsmi train --algo mappo --scenario pinger --target-speed 1 --num-envs 1024 --episodes 50000 --seed 2 --run-dir runs/mappo-pinger-opt-1-s2 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=optimized && matsmi evaluate
+        --policy runs/mappo-pinger-opt-1-s2 --scenario pinger --target-speed 1 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-opt-1mps-s2
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/information/mappo-pinger-opt-1mps-s2/detection_curves.json:
+          sha256: 3df5e6118a6dc5130380b487a1e2b989c31dc11678658ffd87c81fefaffec802
+          bytes: 11261
+          in_git: false
+        docs/results/information/mappo-pinger-opt-1mps-s2/detection_curves.png:
+          sha256: eb309fe2c9e70e96a0aea0c58063ea9b65028bf15869dc524c589cacca8f0893
+          bytes: 51922
+          in_git: false
+        docs/results/information/mappo-pinger-opt-1mps-s2/episodes.csv:
+          sha256: 82b1f9683a1481d3924ad79d0cc438012a53ae7d2d3df63b3a3b7a6ae876ecd8
+          bytes: 61734
+          in_git: false
+        docs/results/information/mappo-pinger-opt-1mps-s2/results.json:
+          sha256: 166a81e49fbf48353d16a7a07791b0141f79367a4d6e11dcc4ca4cf02054b26f
+          bytes: 8824
+          in_git: false
+        docs/results/information/mappo-pinger-opt-1mps-s2/table.md:
+          sha256: ad0f854c0544338a6658e44f8e13243b2ff576706486923144d77e7ae4efc68b
+          bytes: 296
+          in_git: false
   information-pinger:
     page: docs/results/information.md
     about: 'the pinger world: the open-loop plan, the closed-loop searcher and the bounds, 1 000 paired episodes of seed 7 at 1, 2, 3 m/s, ablations'
