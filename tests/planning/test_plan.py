@@ -6,6 +6,7 @@ episode ids with the plan flown open-loop."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from pathlib import Path
 
@@ -313,6 +314,11 @@ def test_a_plan_for_another_scenario_or_agent_count_is_refused(tiny_plan):
     assert check_plan(made, load_scenario("tiny", drift="synthetic")) == [
         "drift: 'library' -> 'synthetic'"
     ]
+    # an edited scenario section that is not a mapping is bad input, refused in one line
+    for name, value, kind in (("drift", None, "NoneType"), ("env", [1], "list")):
+        edited = dataclasses.replace(made, scenario={**made.scenario, name: value})
+        with pytest.raises(DataError, match=rf"its scenario's '{name}' is {kind}, not a mapping"):
+            check_plan(edited, load_scenario("tiny"))
     assert check_plan(made, load_scenario("tiny", position_noise_m=0.0)) == []
 
 

@@ -208,7 +208,7 @@ def check_plan(plan_file: PlanFile, config: ScenarioConfig) -> list[str]:
     """Refuse a plan the scenario cannot fly (DataError); return the drift fields that differ
     (``name: planned -> here``), empty when it was planned for this drift."""
     where = f"plan file {plan_file.source!r}" if plan_file.source else "the plan"
-    planned_env = plan_file.scenario.get("env", {})
+    planned_env = _scenario_section(plan_file, "env", where)
     here = config.to_dict()
     if planned_env.get("num_agents") != config.env.num_agents:
         raise DataError(
@@ -227,12 +227,23 @@ def check_plan(plan_file: PlanFile, config: ScenarioConfig) -> list[str]:
         plan_file.plan.check(config)
     except DataError as exc:
         raise DataError(f"{where}: {exc}") from None
-    planned_drift = plan_file.scenario.get("drift", {})
+    planned_drift = _scenario_section(plan_file, "drift", where)
     return [
         f"{key}: {planned_drift.get(key)!r} -> {value!r}"
         for key, value in here["drift"].items()
         if planned_drift.get(key) != value
     ]
+
+
+def _scenario_section(plan_file: PlanFile, name: str, where: str) -> dict:
+    """The plan's recorded scenario section ``name`` (empty when absent), refused (DataError)
+    when it is not a mapping: an edited file's ``"drift": null`` is bad input, not a crash."""
+    section = plan_file.scenario.get(name, {})
+    if not isinstance(section, dict):
+        raise DataError(
+            f"{where}: its scenario's {name!r} is {type(section).__name__}, not a mapping"
+        )
+    return section
 
 
 def load_plan(path: Path, config: ScenarioConfig) -> tuple[PlanFile, list[str]]:
