@@ -406,9 +406,7 @@ def _forget_pool_thread(pool: ProcessPoolExecutor) -> None:
     """Keep CPython's exit hook from waking a stopped pool's thread: the hook writes to every
     pool's wake-up pipe, which stopping the workers can leave closed, and then prints an
     "Exception ignored ... Bad file descriptor" traceback after matsmi's last line. The thread
-    needs no wake-up: its workers are gone, which wakes it, and the interpreter's exit still
-    joins it as any other thread. It is forgotten even when it outlives the grace time (a
-    loaded machine), where the hook's wake-up would fail on the closed pipe all the same."""
+    needs no wake-up (its workers are gone), and the exit still joins it."""
     import concurrent.futures.process as futures_process
 
     thread = getattr(pool, "_executor_manager_thread", None)
