@@ -7,6 +7,7 @@ from collections.abc import Callable
 from matsmi.config import ScenarioConfig
 from matsmi.errors import ConfigError
 from matsmi.policies.base import Policy
+from matsmi.sim.current_error import measures_currents
 
 
 def _random(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
@@ -62,11 +63,6 @@ def _replan(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
     from matsmi.policies.plans import current_replan_policy
 
     return current_replan_policy(config, num_envs, seed)
-
-
-def measures_currents(config: ScenarioConfig) -> bool:
-    """The measured-currents world: the forecast errs and the AUVs measure the truth."""
-    return config.env.measure_currents and config.drift.current_error
 
 
 def _optimized(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:

@@ -19,7 +19,8 @@ from pathlib import Path
 
 from matsmi.config import ScenarioConfig, speed_text
 from matsmi.errors import ConfigError
-from matsmi.policies.registry import measures_currents, planner_names
+from matsmi.policies.registry import planner_names
+from matsmi.sim.current_error import measures_currents
 
 ORACLE = "oracle"
 INFORMED = "informed"

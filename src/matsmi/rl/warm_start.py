@@ -172,8 +172,9 @@ def check_warm_start(train: TrainConfig, scenario: ScenarioConfig) -> None:
             f"warm_start={train.warm_start} needs --set observe_step_fraction=true: a route is a "
             "function of time, and the actor must see the step to follow it"
         )
-    e = scenario.env
-    if train.warm_start == "replan" and e.pinger_range_m is None and not e.measure_currents:
+    from matsmi.policies.registry import planner_names
+
+    if train.warm_start == "replan" and "replan" not in planner_names(scenario):
         raise ConfigError(
             "warm_start=replan needs information before detection to replan on: a beacon "
             "(--scenario pinger) or measured currents (--scenario measured-currents)"

@@ -125,9 +125,9 @@ class BeliefMass:
         outside = (fx < 0.0) | (fx > self.area_m) | (fy < 0.0) | (fy > self.area_m)  # [B, K]
         self.alive &= ~(detected | outside)
         # the weighted fraction; with weights 1 the count over K exactly
-        total = self.weight.sum(axis=1)  # [B]
-        found = np.einsum("bk,bk->b", detected.astype(np.float64), self.weight)
-        return np.divide(found, total, out=np.zeros_like(total), where=total > 0)
+        found = np.sum(self.weight, axis=1, where=detected)  # [B]
+        total = self.weight.sum(axis=1)  # [B], >= 1 once rescaled unless every weight is 0
+        return found / np.where(total > 0.0, total, 1.0)
 
     def features(
         self,

@@ -340,6 +340,12 @@ class CurrentErrorFilter:
         return self.mean[:, None] + np.moveaxis(drawn, 2, -1)
 
 
+def measures_currents(config) -> bool:
+    """The measured-currents world: the forecast errs (``current_error``) and the AUVs measure
+    the truth (``measure_currents``)."""
+    return bool(config.env.measure_currents and config.drift.current_error)
+
+
 class KnownCurrents:
     """What a planner may know of a measured-currents scenario, as the world scales it: the
     forecast, the error model, the leeway and the measurement noise; never an episode's error

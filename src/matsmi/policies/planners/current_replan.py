@@ -50,6 +50,7 @@ from matsmi.config import ScenarioConfig, check_int
 from matsmi.errors import ConfigError
 from matsmi.policies.planners.replan import RecedingHorizon, _toward
 from matsmi.sim import rng, sonar
+from matsmi.sim.current_error import measures_currents
 from matsmi.sim.observations import ObservationBuilder
 
 DEAD_WEIGHT = 1e-12
@@ -58,7 +59,7 @@ DEAD_WEIGHT = 1e-12
 
 def needs_measured_currents(config: ScenarioConfig, name: str) -> None:
     """Refuse a scenario whose AUVs measure no current, or whose forecast is the truth."""
-    if not config.env.measure_currents or not config.drift.current_error:
+    if not measures_currents(config):
         raise ConfigError(
             f"{name} in the measured-currents world needs measure_currents=true and "
             "current_error=true (--scenario measured-currents)"
@@ -190,47 +191,31 @@ class CurrentReplan(RecedingHorizon):
         ``start_m`` [P, 2]: the particles' starts, samples of
         the prior's target starts (P a multiple of ``currents.num_fields``); ``currents``:
         what moves the particles."""
-        for name, value in (
-            ("plan_particles", plan_particles),
-            ("horizon_steps", horizon_steps),
-            ("headings", headings),
-            ("replan_steps", replan_steps),
-        ):
-            check_int(name, value, 1)
         start_m = np.asarray(start_m, dtype=np.float64)
         if len(start_m) % currents.num_fields:
             raise ConfigError(
                 f"num_particles={len(start_m)} must be a multiple of num_fields="
                 f"{currents.num_fields}"
             )
-        e = config.env
+        self._set_up(
+            config,
+            actions,
+            plan_m,
+            num_envs,
+            plan_particles=plan_particles,
+            horizon_steps=horizon_steps,
+            headings=headings,
+            replan_steps=replan_steps,
+        )
         self.currents = currents
-        self.num_envs, self.num_agents = num_envs, e.num_agents
-        self.area_m = e.area_m
-        self.step_s = e.step_s
-        self.move_m = e.max_speed_mps * e.step_s
-        self.range_m = e.sonar_range_m
-        self.noise_m = e.position_noise_m
-        self.horizon = horizon_steps
-        self.replan_steps = replan_steps
-        self.plan_particles = plan_particles
+        self.step_s = config.env.step_s
         self.exit_weight = float(exit_weight)
-        self.actions = np.asarray(actions, dtype=np.float64)  # [T + 1, N, 2]
-        self.plan_m = np.asarray(plan_m, dtype=np.float64)  # [S + 1, N, 2]
-        if len(self.plan_m) < e.max_steps + horizon_steps + 2:
-            raise ValueError(
-                f"plan_m holds {len(self.plan_m)} steps; replan needs "
-                f"{e.max_steps + horizon_steps + 2}"
-            )
         self.start_m = start_m  # [P, 2]
         self.num_particles = p = len(start_m)
-        angle = 2 * np.pi * np.arange(headings) / headings
-        self.unit = np.stack([np.cos(angle), np.sin(angle)], axis=1)  # [H, 2]
         b = num_envs
         self.particle_m = np.zeros((b, p, 2))  # [B, P, 2] particle positions now
         self.velocity_mps = np.zeros((b, p, 2))  # [B, P, 2] their velocity over the last step
         self.weight = np.zeros((b, p))  # [B, P]
-        self._start_following(b, self.num_agents)
 
     def reset(self, mask: np.ndarray) -> None:
         """Environments ``mask`` [B] begin an episode: their belief restarts at the next act."""

@@ -78,16 +78,53 @@ class RecedingHorizon:
     """The receding-horizon step the closed-loop searchers share (this module's :class:`Replan`
     and :class:`matsmi.policies.planners.current_replan.CurrentReplan`): the candidate tracks
     and the choice among them on the searcher's own ``sample(env)`` [K, Q, h, 2]. The searcher
-    holds ``horizon``, ``move_m``, ``unit`` [H, 2], ``area_m``, ``range_m``, ``plan_m``,
-    ``steps``, ``replan_steps`` and the per-environment ``heading``, ``follow_plan``,
-    ``deviated`` and ``until_replan``."""
+    sets up what they share with :meth:`_set_up` (the figures, the plan, the headings, the
+    per-environment ``heading``, ``follow_plan``, ``deviated``, ``until_replan`` and
+    ``steps``)."""
 
-    def _start_following(self, num_envs: int, num_agents: int) -> None:
-        """The plan-following state of ``num_envs`` environments, every one on its plan."""
+    def _set_up(
+        self,
+        config: ScenarioConfig,
+        actions: np.ndarray,
+        plan_m: np.ndarray,
+        num_envs: int,
+        *,
+        plan_particles: int,
+        horizon_steps: int,
+        headings: int,
+        replan_steps: int,
+    ) -> None:
+        """What every closed-loop searcher holds: the scenario's figures, the open-loop start
+        (its commands ``actions`` [T + 1, N, 2] and positions ``plan_m`` [S + 1, N, 2], S >= T +
+        ``horizon_steps`` + 1), the ``headings`` unit headings, and the plan-following state of
+        ``num_envs`` environments, every one on its plan."""
+        for name, value in (
+            ("plan_particles", plan_particles),
+            ("horizon_steps", horizon_steps),
+            ("headings", headings),
+            ("replan_steps", replan_steps),
+        ):
+            check_int(name, value, 1)
+        e = config.env
+        self.num_envs, self.num_agents = num_envs, e.num_agents
+        self.area_m = e.area_m
+        self.move_m = e.max_speed_mps * e.step_s
+        self.range_m = e.sonar_range_m
+        self.noise_m = e.position_noise_m
+        self.horizon = horizon_steps
+        self.replan_steps = replan_steps
+        self.plan_particles = plan_particles
+        self.actions = np.asarray(actions, dtype=np.float64)  # [T + 1, N, 2]
+        self.plan_m = np.asarray(plan_m, dtype=np.float64)  # [S + 1, N, 2]
+        needed = e.max_steps + horizon_steps + 2
+        if len(self.plan_m) < needed:
+            raise ValueError(f"plan_m holds {len(self.plan_m)} steps; replan needs {needed}")
+        angle = 2 * np.pi * np.arange(headings) / headings
+        self.unit = np.stack([np.cos(angle), np.sin(angle)], axis=1)  # [H, 2]
         b = num_envs
         self.deviated = np.zeros(b, dtype=bool)  # [B] left the plan's commands this episode
         self.follow_plan = np.ones(b, dtype=bool)  # [B] the last choice kept the plan
-        self.heading = np.zeros((b, num_agents, 2))  # [B, N, 2] chosen unit headings
+        self.heading = np.zeros((b, e.num_agents, 2))  # [B, N, 2] chosen unit headings
         self.until_replan = np.zeros(b, dtype=np.int64)  # [B]
         self.steps = np.zeros(b, dtype=np.int64)  # [B] steps taken this episode
 
@@ -157,39 +194,27 @@ class Replan(RecedingHorizon):
         >= T + ``horizon_steps``), both of the scenario's ``optimized`` plan
         (:func:`matsmi.policies.plans.replan_policy`); ``track_m`` [K, T+1, 2]: futures of the
         scenario's prior (the planning sample), whose shapes the particles take."""
-        for name, value in (
-            ("num_particles", num_particles),
-            ("plan_particles", plan_particles),
-            ("horizon_steps", horizon_steps),
-            ("headings", headings),
-            ("replan_steps", replan_steps),
-        ):
-            check_int(name, value, 1)
-        e = config.env
+        check_int("num_particles", num_particles, 1)
         self.evidence = PingEvidence(config)
-        self.num_envs, self.num_agents = num_envs, e.num_agents
-        self.area_m = e.area_m
-        self.move_m = e.max_speed_mps * e.step_s
-        self.range_m = e.sonar_range_m
-        self.noise_m = e.position_noise_m
-        self.horizon = horizon_steps
-        self.replan_steps = replan_steps
+        self._set_up(
+            config,
+            actions,
+            plan_m,
+            num_envs,
+            plan_particles=plan_particles,
+            horizon_steps=horizon_steps,
+            headings=headings,
+            replan_steps=replan_steps,
+        )
         self.rejuvenate_below = float(rejuvenate_below)
         self.jitter_m = float(jitter_m)
-        self.plan_particles = plan_particles
-        steps = e.max_steps + horizon_steps + 1
-        self.actions = np.asarray(actions, dtype=np.float64)  # [T + 1, N, 2]
-        self.plan_m = np.asarray(plan_m, dtype=np.float64)  # [S + 1, N, 2]
-        if len(self.plan_m) < steps + 1:
-            raise ValueError(f"plan_m holds {len(self.plan_m)} steps; replan needs {steps + 1}")
+        steps = config.env.max_steps + horizon_steps + 1
         track_m = np.asarray(track_m, dtype=np.float64)
         pick = np.arange(min(num_particles, len(track_m)))
         shape = track_m[pick] - track_m[pick, :1]  # [P, T+1, 2] displacement from the start
         pad = np.repeat(shape[:, -1:], max(0, steps + 1 - shape.shape[1]), axis=1)
         self.disp_m = np.concatenate([shape, pad], axis=1).astype(np.float32)  # [P, S+1, 2]
         self.num_particles = len(pick)
-        angle = 2 * np.pi * np.arange(headings) / headings
-        self.unit = np.stack([np.cos(angle), np.sin(angle)], axis=1)  # [H, 2]
         # Seeds on the unit disk, evenly spread (Vogel's sunflower: radius sqrt((j + 1/2) / P),
         # golden-angle turns): no random draw, so an episode's belief never depends on the batch.
         j = np.arange(self.num_particles) + 0.5
@@ -203,7 +228,6 @@ class Replan(RecedingHorizon):
         self.weight = np.zeros((b, p))  # [B, P]
         self.seeded_weight = np.ones(b)  # [B] total weight at seeding
         self.closed = np.zeros(b, dtype=bool)  # [B] a belief is held
-        self._start_following(b, self.num_agents)
 
     def reset(self, mask: np.ndarray) -> None:
         mask = np.asarray(mask, dtype=bool)
