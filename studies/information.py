@@ -240,8 +240,7 @@ def main() -> None:
             )
             for name in args.cases
         }
-        args.worlds = []
-    for world in args.worlds:
+    for world in [] if args.cases else args.worlds:
         per_world: dict = {}
         variants = ablations(world) if args.ablations else [("preset", {})]
         for speed in args.speeds:
