@@ -27,6 +27,7 @@ import numpy as np
 from matsmi.cases.case_file import load_case
 from matsmi.cases.plan import hour_steps
 from matsmi.cases.scenario import case_world, cell_counts
+from matsmi.evaluation.figures import write_palette_png
 from matsmi.evaluation.outputs import read_episodes_csv, read_results_json
 from matsmi.evaluation.stats import bootstrap_ci, paired_difference
 from matsmi.files import atomic_write_text
@@ -171,7 +172,7 @@ def case_figure(case_name: str, folder: Path, summary: dict, out: Path) -> None:
         ax.set_ylabel("latitude (°N)")
         ax.set_aspect(1.0 / math.cos(math.radians(world.center_lonlat[1])))
     axes[0].legend(loc="best", fontsize=8)
-    fig.savefig(out, dpi=90)
+    write_palette_png(fig, out, dpi=90)
     plt.close(fig)
 
 

@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
+from matsmi.evaluation.figures import write_palette_png
 from matsmi.evaluation.outputs import read_episodes_csv, read_results_json
 from matsmi.evaluation.stats import paired_difference
 
@@ -97,7 +98,7 @@ def figures(plans: list[Path], evals: list[Path], out: Path) -> None:
     axes[0][0].legend(loc="center", fontsize=8)
     fig.tight_layout()
     out.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out / "plan_routes.png", dpi=90)
+    write_palette_png(fig, out / "plan_routes.png", dpi=90)
     fig, axes = plt.subplots(1, len(docs), figsize=(5 * len(docs), 4), squeeze=False)
     for ax, doc, directory in zip(axes[0], docs, evals, strict=True):
         curves = curves_by_policy(directory)
@@ -117,7 +118,7 @@ def figures(plans: list[Path], evals: list[Path], out: Path) -> None:
         ax.grid(alpha=0.3)
     axes[0][0].legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(out / "plan_pod_curves.png", dpi=90)
+    write_palette_png(fig, out / "plan_pod_curves.png", dpi=90)
     print(f"wrote {out / 'plan_routes.png'} and {out / 'plan_pod_curves.png'}")
 
 

@@ -105,6 +105,8 @@ def test_an_interrupted_write_leaves_the_old_file_whole(tmp_path, monkeypatch):
     with pytest.raises(KeyboardInterrupt):
         figures.write_png(FigureCanvasAgg(Figure()), png)
     with pytest.raises(KeyboardInterrupt):
+        figures.write_palette_png(Figure(), png, dpi=20)
+    with pytest.raises(KeyboardInterrupt):
         render.save_png(np.zeros((4, 4, 3), dtype=np.uint8), png)
     assert text.read_text() == "old" and png.read_bytes() == b"old figure"
     monkeypatch.undo()
@@ -113,3 +115,19 @@ def test_an_interrupted_write_leaves_the_old_file_whole(tmp_path, monkeypatch):
     nested = tmp_path / "figures" / "paths" / "episode.gif"  # folders made on the way
     render.save_gif([np.zeros((4, 4, 3), dtype=np.uint8)] * 2, nested)
     assert nested.read_bytes().startswith(b"GIF")
+
+
+def test_a_palette_figure_keeps_its_size_and_colours(tmp_path):
+    """The docs' figures are 256-colour PNGs of the rendered figure: the same pixel size, and a
+    colour drawn on it comes back within the palette's rounding."""
+    from matplotlib.figure import Figure
+    from PIL import Image
+
+    from matsmi.evaluation.figures import write_palette_png
+
+    fig = Figure(figsize=(2.0, 1.0))
+    fig.patch.set_facecolor((1.0, 0.0, 0.0))
+    path = write_palette_png(fig, tmp_path / "docs" / "red.png", dpi=50)
+    image = Image.open(path)
+    assert image.mode == "P" and image.size == (100, 50)
+    assert image.convert("RGB").getpixel((50, 25)) == (255, 0, 0)

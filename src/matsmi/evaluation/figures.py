@@ -31,6 +31,25 @@ def write_png(canvas: FigureCanvasAgg, path: Path) -> None:
     atomic_write_bytes(path, data.getvalue())
 
 
+def write_palette_png(fig: Figure, path: Path, dpi: int) -> Path:
+    """``fig`` at ``dpi`` as a 256-colour palette PNG at ``path``, whole or not at all.
+
+    For the figures the docs embed and git keeps: line plots and density maps read the same in
+    256 colours (Pillow's median cut, deterministic) and take about 40 % of the bytes of the
+    full-colour PNG, which keeps the tracked tree inside its size budget.
+    """
+    from PIL import Image
+
+    rendered = io.BytesIO()
+    fig.savefig(rendered, format="png", dpi=dpi)
+    rendered.seek(0)
+    palette = Image.open(rendered).convert("RGB").quantize(256)
+    data = io.BytesIO()
+    palette.save(data, format="PNG", optimize=True)
+    atomic_write_bytes(path, data.getvalue())
+    return path
+
+
 def plot_detection_curves(
     curves: dict[str, np.ndarray], references: dict[str, np.ndarray], path: Path, title: str
 ) -> Path:
