@@ -34,85 +34,85 @@ studies:
     page: docs/results/cases.md
     about: 'the shipped search cases: IAMSAR patterns, optimized, the oracle and the coverage bound on 1 000 held-out particles'
     regenerated_at:
-      commit: 60461cf
-      date: '2026-12-20'
+      commit: c3706ab
+      date: '2026-12-21'
       command: python -m studies.regenerate cases --update
     steps:
     - command: matsmi evaluate --policy all --case piw-new-jersey --episodes 1000 --seed 0 --out docs/results/cases/piw-new-jersey
       regenerated: true
       files:
         docs/results/cases/piw-new-jersey/detection_curves.json:
-          sha256: 37a3814d72090eeebe32771aa61df4720fa2e5048b9a31bd05a4136342bd5124
-          bytes: 7343
+          sha256: e6baf22e62e3d47abac8c7b34a60b6c215cc016b19a88128daf3be74c9262229
+          bytes: 7349
           in_git: false
         docs/results/cases/piw-new-jersey/detection_curves.png:
-          sha256: 52b9491c7b34fa97ebd79f3b4ee16e645745b10a1d010b916b87f674a236fb43
-          bytes: 77620
+          sha256: bf19c174be5fad4f0d4393810ed86e20dbe3a3834bce3d2d588df096a17abdab
+          bytes: 77890
           in_git: false
         docs/results/cases/piw-new-jersey/episodes.csv:
-          sha256: da1a4c32bb2737f402e3a59be7e8867a67778ac3a64888511fb5d17d147fd84f
-          bytes: 348211
+          sha256: b8b671065283503a9866c49ce8c95e62b79b5b744e26a6df546103bd76c292c3
+          bytes: 347875
           in_git: false
         docs/results/cases/piw-new-jersey/results.json:
-          sha256: 86e7a1e8055da504ff8fbf459c9ae9152bbb89b478ac018deca152b628683582
-          bytes: 19709
+          sha256: 590121d8c00fc6998941fc3a2a6f0c9ff3752c2fa7d679c39902b5e5f273fbd2
+          bytes: 19728
           in_git: false
         docs/results/cases/piw-new-jersey/table.md:
-          sha256: 154a36e2e4a4780c38ea637b652d23f21a75a662baa321f9a81eaab9bf7668c0
+          sha256: 86cb82bb0d014d68b0c448597799111848ed0a1db3774a091bf2e8cd6197aaf6
           bytes: 893
           in_git: true
     - command: python -m studies.case_results piw-new-jersey docs/results/cases/piw-new-jersey
       regenerated: true
       files:
         docs/results/cases/piw-new-jersey-summary.json:
-          sha256: 09279a82e8eda94b617d612a59c737d819dbf89e5a4bd4a32765be32fff00da8
-          bytes: 2384
+          sha256: db58ff305f8c20247cac8a1244c78543602dcb977a776399ed15156fa94abb63
+          bytes: 2398
           in_git: true
         docs/results/cases/piw-new-jersey-summary.md:
-          sha256: 25be9613c950e1a7b20b7c63bfd6dbb288a1a78b5ced63aaa0368b70f89d1b67
+          sha256: b623ba9c10af30fcff8ecbef3e4abf4c704206f3383f93329c9b67cb33fb2496
           bytes: 1177
           in_git: true
         docs/results/cases/piw-new-jersey.png:
-          sha256: 83af5c658c0cfb27cf0a2fd1c34043047489aa3453fcbb2233e35f5eba62d11a
-          bytes: 171826
+          sha256: d55495501c3e230fa156cc203acad24b0ed5f058ea9aacebf10294650a07abac
+          bytes: 74658
           in_git: true
     - command: matsmi evaluate --policy all --case liferaft-norway --episodes 1000 --seed 0 --out docs/results/cases/liferaft-norway
       regenerated: true
       files:
         docs/results/cases/liferaft-norway/detection_curves.json:
-          sha256: 3edc4d5cc3795a4a97d5ea014441962a0b48487ce703ce7cb484faaa806576cd
+          sha256: cf292e93db7e9730a03b8865fbc784c1822ccd27925fdd25ecd540fd25c49137
           bytes: 7320
           in_git: false
         docs/results/cases/liferaft-norway/detection_curves.png:
-          sha256: 69e34e54d0194ed0ecee21f884948b48124b885c48700632646c041e3aba7b1d
-          bytes: 84093
+          sha256: fa24d7b0f9639c2d7de577389f99add631dc4599206624c943d3445824e8da07
+          bytes: 84361
           in_git: false
         docs/results/cases/liferaft-norway/episodes.csv:
-          sha256: ef81cf64faa1515dffb898ab1161839260d05a4ddecce2df829da4ebbdbe234a
-          bytes: 345416
+          sha256: 2718394d0bf8155968f8e7d828fed3a0d68720e8fc7d9d5d0a2ade3134f48691
+          bytes: 345049
           in_git: false
         docs/results/cases/liferaft-norway/results.json:
-          sha256: c9b4ede67d8cb0e828939c29a6082ed74427e442acbddf46226a3223740b715d
-          bytes: 19634
+          sha256: e96eaf6e6dd29db351bd7eb54e45f2e46ac7d5774d193219e1901a056d806c02
+          bytes: 19645
           in_git: false
         docs/results/cases/liferaft-norway/table.md:
-          sha256: 104239086a2ef57a174edb50d246a22dd179a4fc921f1a97c92894fcb7afa42d
+          sha256: c4fc6f63a96c4b8814e8e872c86b96e0a796f9a627d2d538b09cc9d8c5dc889b
           bytes: 892
           in_git: true
     - command: python -m studies.case_results liferaft-norway docs/results/cases/liferaft-norway
       regenerated: true
       files:
         docs/results/cases/liferaft-norway-summary.json:
-          sha256: 34c9e72254ac57563a07a8853baf89532f4d58c9d324c6e6cb8bbdf23e1046b6
-          bytes: 2331
+          sha256: 050e1871d0fca7887332a8edfd25e6171a127c10af6cea2ecfa65b207862317f
+          bytes: 2330
           in_git: true
         docs/results/cases/liferaft-norway-summary.md:
-          sha256: 9b64753f52f5fe12577b88529ecdc139c833dd3b8dc21e4c3344abfc6473b280
+          sha256: d966720762f7212cd92d599ed8bf988ecc1f34a3471ece941c446d169c00551b
           bytes: 1179
           in_git: true
         docs/results/cases/liferaft-norway.png:
-          sha256: afcc60cccd1a44bdba0a98678297c1568c856a4842fb399f053a31ed9e416322
-          bytes: 174960
+          sha256: bdb3b75c6072ddab1df12e9409bb55a29528007817affcd61cc319f11e56c1ed
+          bytes: 70875
           in_git: true
   information-cases:
     page: docs/results/information.md

@@ -18,7 +18,7 @@ from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
-import scipy.stats as sps
+from scipy.special import stdtrit  # scipy.stats' t.ppf, without its 1 s import
 
 from matsmi.policies.rollout import EpisodeRecords
 
@@ -61,7 +61,7 @@ def mean_interval(
     mean = float(x.mean())
     if x.size < 2:
         return mean, mean, mean
-    half = float(sps.t.ppf(0.975, x.size - 1) * x.std(ddof=1) / np.sqrt(x.size))
+    half = float(stdtrit(x.size - 1, 0.975) * x.std(ddof=1) / np.sqrt(x.size))
     return mean, max(mean - half, low), min(mean + half, high)
 
 
