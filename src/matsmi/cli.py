@@ -270,7 +270,8 @@ def evaluate_cmd(
             "(.json), 'oracle' (privileged intercept bound), 'informed' (privileged: the "
             "measured-currents replan moved by the true current), a trained run directory, "
             "'matsmi-pretrained', 'maddpg-pretrained' or 'mappo-pretrained' (shipped policies "
-            "for 1, 2, 3 m/s), or "
+            "for 1, 2, 3 m/s; in --scenario pinger, mappo-pretrained at 1 and 3 m/s is the one "
+            "trained there), or "
             "'all' (the pretrained policies for this speed, every planner and the oracle)."
         ),
     ],

@@ -275,6 +275,35 @@ def test_shipped_pretrained_policies_evaluate_at_each_speed(tmp_path):
         assert f"| {name} |" in proc.stdout
 
 
+def test_a_preset_with_its_own_shipped_policy_flies_it(tmp_path):
+    """In the pinger world ``mappo-pretrained`` is the MAPPO trained there (1 and 3 m/s,
+    docs/results/information.md), which observes the beacon and the belief; at 2 m/s, and in
+    worlds with no file of their own, it is the paper world's. The pinger file hears: on the
+    same 32 episodes it finds more than the paper world's file flown in the pinger world."""
+    import shutil
+
+    from matsmi.config import load_scenario
+    from matsmi.rl.policy import policy_file, policy_scenario
+
+    pinger = load_scenario("pinger", target_speed=1.0)
+    assert policy_file("mappo-pretrained", pinger).name == "mappo-pinger-1mps.pt"
+    assert policy_scenario("mappo-pretrained", pinger).env.observe_belief
+    assert policy_file("mappo-pretrained", pinger.replace(target_speed=2.0)).name == "mappo-2mps.pt"
+    assert policy_file("matsmi-pretrained", pinger).name == "matsmi-1mps.pt"
+    paper_file = tmp_path / "paper-mappo"
+    paper_file.mkdir()
+    shutil.copy(
+        policy_file("mappo-pretrained", load_scenario(target_speed=1.0)), paper_file / "policy.pt"
+    )
+    found = {}
+    for policy in ("mappo-pretrained", str(paper_file)):
+        js = tmp_path / f"{len(found)}.json"
+        args = ["--scenario", "pinger", "--target-speed", "1", "--episodes", "32", "--seed", "7"]
+        run("evaluate", "--policy", policy, *args, "--json", str(js))
+        found[policy] = json.loads(js.read_text())["assr"]
+    assert found["mappo-pretrained"] > found[str(paper_file)] + 0.1, found
+
+
 def test_pretrained_policy_for_an_unshipped_speed_is_refused():
     proc = run(
         "evaluate",

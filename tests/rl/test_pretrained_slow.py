@@ -19,6 +19,7 @@ import torch
 from cli_helpers import run
 from sim.test_world_regression import AVX512_PROBE, NO_AVX512_PROBE, _probe, simd_path
 
+from matsmi.config import load_scenario
 from matsmi.rl.policy import pretrained_path
 
 TRAINED_ON = {"maddpg": AVX512_PROBE, "matsmi": AVX512_PROBE, "mappo": NO_AVX512_PROBE}
@@ -53,7 +54,9 @@ def test_shipped_3mps_policies_are_reproduced_by_training(tmp_path, algo):
         str(run_dir),
     )
     trained = torch.load(run_dir / "policy.pt", weights_only=True)["actors"]
-    shipped = torch.load(pretrained_path(f"{algo}-pretrained", 3.0), weights_only=True)["actors"]
+    shipped = torch.load(
+        pretrained_path(f"{algo}-pretrained", load_scenario(target_speed=3.0)), weights_only=True
+    )["actors"]
     assert trained.keys() == shipped.keys()
     for key in trained:
         assert torch.equal(trained[key], shipped[key]), key
@@ -82,7 +85,9 @@ def test_shipped_3mps_mappo_is_reproduced_by_training(tmp_path, monkeypatch):
         fresh=True,
     )
     trained = torch.load(run_dir / "policy.pt", weights_only=True)["actors"]
-    shipped = torch.load(pretrained_path("mappo-pretrained", 3.0), weights_only=True)["actors"]
+    shipped = torch.load(
+        pretrained_path("mappo-pretrained", load_scenario(target_speed=3.0)), weights_only=True
+    )["actors"]
     assert trained.keys() == shipped.keys()
     for key in trained:
         assert torch.equal(trained[key], shipped[key]), key

@@ -31,7 +31,8 @@ reads the episode's drift): the registry's builders get only the scenario, so no
 planner can reach the world."""
 ALL = "all"
 PRETRAINED = ("matsmi-pretrained", "maddpg-pretrained", "mappo-pretrained")
-"""The shipped policies: ``matsmi/pretrained/{algo}-{speed}mps.pt`` (:func:`pretrained_path`)."""
+"""The shipped policies: ``matsmi/pretrained/{algo}-{speed}mps.pt``, trained in the paper's world,
+and ``{algo}-{scenario}-{speed}mps.pt``, trained in another preset's (:func:`pretrained_path`)."""
 
 KINDS = ("planner", "oracle", "informed", "pretrained", "all", "run", "plan")
 LEARNED = ("pretrained", "run")
@@ -108,30 +109,36 @@ def expand_policies(text: str | PolicySpec, config: ScenarioConfig) -> list[Poli
     spec = policy_spec(text)
     if spec.kind != "all":
         return [spec]
-    names = [*shipped_for(config.drift.target_speed), *planner_names(config), ORACLE]
+    names = [*shipped_for(config), *planner_names(config), ORACLE]
     if measures_currents(config):
         names.append(INFORMED)
     return [policy_spec(name) for name in names]
 
 
-def _shipped_file(name: str, target_speed: float | None) -> Path:
+def _shipped_file(name: str, config: ScenarioConfig) -> Path:
+    """The file of the policy ``name`` for ``config``'s target speed: the one trained in
+    ``config``'s world (its preset name) where one is shipped, since such a policy observes
+    what its world offers (a beacon's bearings, the belief weighed by the pings); the paper
+    world's otherwise (its observation is every world's, :func:`matsmi.rl.policy.policy_scenario`)."""
     folder = Path(str(resources.files("matsmi") / "pretrained"))
-    return folder / f"{name.removesuffix('-pretrained')}-{speed_text(target_speed)}mps.pt"
+    algo, speed = name.removesuffix("-pretrained"), speed_text(config.drift.target_speed)
+    own = folder / f"{algo}-{config.name}-{speed}mps.pt"
+    return own if own.is_file() else folder / f"{algo}-{speed}mps.pt"
 
 
-def shipped_for(target_speed: float | None) -> list[str]:
-    """The pretrained policy names shipped for this target speed."""
-    return [name for name in PRETRAINED if _shipped_file(name, target_speed).is_file()]
+def shipped_for(config: ScenarioConfig) -> list[str]:
+    """The pretrained policy names shipped for ``config``'s target speed."""
+    return [name for name in PRETRAINED if _shipped_file(name, config).is_file()]
 
 
-def pretrained_path(name: str, target_speed: float | None) -> Path:
-    """The shipped policy file for ``name`` at this target speed."""
+def pretrained_path(name: str, config: ScenarioConfig) -> Path:
+    """The shipped policy file for ``name`` in ``config``'s world at its target speed."""
     algo = name.removesuffix("-pretrained")
-    path = _shipped_file(name, target_speed)
-    available = sorted(p.stem for p in path.parent.glob(f"{algo}-*mps.pt"))
+    path = _shipped_file(name, config)
     if not path.is_file():
+        available = sorted(p.stem for p in path.parent.glob(f"{algo}-*mps.pt"))
         raise ConfigError(
-            f"no pretrained {algo} policy for target speed {speed_text(target_speed)} m/s; shipped: "
-            f"{', '.join(available) or 'none'}"
+            f"no pretrained {algo} policy for target speed "
+            f"{speed_text(config.drift.target_speed)} m/s; shipped: {', '.join(available) or 'none'}"
         )
     return path

@@ -37,10 +37,11 @@ from matsmi.policies.spec import PRETRAINED, pretrained_path
 from matsmi.rl.networks import Actors
 
 
-def policy_file(spec: str, target_speed: float | None) -> Path:
-    """``policy.pt`` of a run directory, or a shipped pretrained file."""
+def policy_file(spec: str, config: ScenarioConfig) -> Path:
+    """``policy.pt`` of a run directory, or the pretrained file shipped for ``config``'s world
+    and target speed."""
     if spec in PRETRAINED:
-        return pretrained_path(spec, target_speed)
+        return pretrained_path(spec, config)
     path = Path(spec) / "policy.pt"
     if not path.is_file():
         raise DataError(f"{spec!r} is not a trained run: it has no policy.pt")
@@ -74,7 +75,7 @@ def _load(path: Path) -> dict:
 
 def policy_scenario(spec: str, config: ScenarioConfig) -> ScenarioConfig:
     """``config`` with the observation and map settings the trained actors expect."""
-    saved = _load(policy_file(spec, config.drift.target_speed))["config"]["scenario"]
+    saved = _load(policy_file(spec, config))["config"]["scenario"]
     try:
         env, cmap = saved["env"], saved["map"]
         _ = env["num_agents"], env["observation"], env["observe_step_fraction"]
@@ -119,7 +120,7 @@ def load_policy(spec: str, config: ScenarioConfig) -> ActorPolicy | MLPPolicy:
     """Load the actors of a run directory or a pretrained name."""
     from matsmi.rl.run_dir import run_configs_from_dict
 
-    path = policy_file(spec, config.drift.target_speed)
+    path = policy_file(spec, config)
     state = _load(path)
     if is_mlp_state(state):
         source = state["config"].get("source", {})

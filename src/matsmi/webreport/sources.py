@@ -168,12 +168,8 @@ def _pretrained_twin(spec: dict[str, Any]) -> str | None:
     from matsmi.rl.train import run_configs_from_dict, training_scenario
 
     name = f"{spec['policy']}-pretrained"
-    if name not in PRETRAINED or name not in shipped_for(spec["target_speed"]):
+    if name not in PRETRAINED:
         return None
-    path = policy_file(name, spec["target_speed"])
-    saved_train, saved_scenario = run_configs_from_dict(
-        tensorfile.load(path, "policy file")["config"], str(path)
-    )
     try:
         train = make_train_config(**spec["train"])
         config = scenario_at(spec["scenario"], spec["train_scenario_set"], spec["target_speed"])
@@ -182,6 +178,12 @@ def _pretrained_twin(spec: dict[str, Any]) -> str | None:
             f"{GRID_FILE}: trial {spec['id']}'s training settings are refused ({exc}): fix "
             "train_set, algo_set or scenario_set and run `matsmi reproduce` again"
         ) from None
+    if name not in shipped_for(config):
+        return None
+    path = policy_file(name, config)
+    saved_train, saved_scenario = run_configs_from_dict(
+        tensorfile.load(path, "policy file")["config"], str(path)
+    )
     same = saved_train == train and (
         saved_scenario.to_dict() == training_scenario(train, config).to_dict()
     )
