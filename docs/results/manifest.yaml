@@ -1123,8 +1123,8 @@ studies:
     page: docs/results/plans.md
     about: optimised open-loop search plans against the spiral, on 1 000 and 20 000 paired episodes
     regenerated_at:
-      commit: ff725c9
-      date: '2026-12-20'
+      commit: c3706ab
+      date: '2026-12-21'
       command: python -m studies.regenerate plans --update
     steps:
     - command: matsmi plan --target-speed 1 --out docs/results/plans/plan-1mps.json
@@ -1312,12 +1312,12 @@ studies:
       regenerated: true
       files:
         docs/results/plans/plan_pod_curves.png:
-          sha256: 05de027f6759ad8c9d8f9a510cae0d760fc9b383468e54e6a442705ec2b5fcf0
-          bytes: 64358
+          sha256: 0cb61ecf23d05f3ecede6b8489976a5c4157e7f71e49fca586523aa60fae50a4
+          bytes: 23309
           in_git: true
         docs/results/plans/plan_routes.png:
-          sha256: 42bbad719a33155f978d1f69c980385d49ddf8a63f34f6ba76ea62ea8c50e4de
-          bytes: 80914
+          sha256: 3258a6c7a8e2d703695623d3caafc8c7ce3baafc9a6de2d373d5cef7c8289709
+          bytes: 35077
           in_git: true
   transfer:
     page: docs/results/plans.md
