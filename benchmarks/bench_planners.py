@@ -1,4 +1,5 @@
-"""Wall-clock time to evaluate 1 000 episodes of every planner (default: the paper scenario).
+"""Wall-clock time to evaluate 1 000 episodes of every planner (default: the paper scenario;
+``--scenario pinger`` or ``measured-currents`` times the closed-loop ``replan`` too).
 
     python benchmarks/bench_planners.py [--scenario paper] [--episodes 1000] [--target-speed 1]
         [--markdown PATH]
@@ -42,7 +43,7 @@ def timed(config, policy_name: str | None, episodes: int) -> tuple[float, float,
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--scenario", default="paper")
     parser.add_argument("--episodes", type=int, default=1000)
     parser.add_argument("--target-speed", type=float, default=1.0)
@@ -66,16 +67,22 @@ def main() -> None:
             table.append(
                 f"| {name} | {seconds:.2f} | {1000 * per_step:.2f} | {per_step / reference:.2f} | {shown} |"
             )
+        world = (
+            ""
+            if config.name == "paper"
+            else f", the {config.name} world at {args.target_speed:g} m/s"
+        )
         write_markdown_section(
             args.markdown,
-            "Planner evaluation time",
+            f"Planner evaluation time{world}",
             f"python benchmarks/bench_planners.py --scenario {args.scenario} --episodes "
             f"{args.episodes} --target-speed {args.target_speed:g} --markdown {args.markdown}",
             f"Machine: {machine()}. {args.episodes} episodes of the {config.name} scenario "
             f"({config.env.max_steps} steps) "
             f"at {args.target_speed:g} m/s, seed 0, stepped as one batch. Goals: spiral under "
             "10 s; bayes at most 20x the world alone per step; optimized (flying a plan, planned "
-            "before the clock starts) no slower per step than spiral.",
+            "before the clock starts) no slower per step than spiral"
+            + ("; replan (closed loop) 1 000 episodes in a few minutes." if world else "."),
             table,
             [],
         )

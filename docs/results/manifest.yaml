@@ -1424,8 +1424,8 @@ studies:
     page: docs/results/varying.md
     about: 'a world whose speed class and AUV starts vary per episode: one plan, a plan per class, MAPPO'
     regenerated_at:
-      commit: b39044b
-      date: '2026-12-20'
+      commit: c3706ab
+      date: '2026-12-21'
       command: python -m studies.regenerate varying --update
     steps:
     - command: matsmi plan --scenario varying --out docs/results/varying/plan-mixture.json
@@ -1439,23 +1439,23 @@ studies:
       regenerated: true
       files:
         docs/results/varying/all-1000/detection_curves.json:
-          sha256: 73886b6ac44e1f4ac740af908f9a6711d3154465eca3bf317e5d2f803e52f2d8
-          bytes: 36066
+          sha256: b9511248e4e2b300add432d03c63123cdaa8213d7862c7e9148411d180a8d69a
+          bytes: 36073
           in_git: false
         docs/results/varying/all-1000/detection_curves.png:
-          sha256: 551a65b72fb794d44d95c0bc242a940315d4f191c1c5a8139cf85b1cb850f9ef
-          bytes: 78015
+          sha256: 3148c0a9a1b1bd4d434f3151fee9d1f637943ce8c56eec7b51f6f98d51ad0575
+          bytes: 78344
           in_git: false
         docs/results/varying/all-1000/episodes.csv:
-          sha256: 81e028c1c96a5a4ca17043f9422ab1488666d9f3b7604874b687744a2cef2590
-          bytes: 427637
+          sha256: e9567e5bdc62d25515c079db1614538c38e6437262e1de0d5100d207f32b394d
+          bytes: 427532
           in_git: false
         docs/results/varying/all-1000/results.json:
-          sha256: e9fa3cc00c06fb05c218f3e955719613dbde4af35520af2ee63358f63a16393f
-          bytes: 69781
+          sha256: ddcf0b4e6bb04ec7b99e5fbdcc79f04eb04fa3e1bc95bb9d1ab02e4f00265cac
+          bytes: 69780
           in_git: false
         docs/results/varying/all-1000/table.md:
-          sha256: 8eb2b88313bc758c33bd7aefa8e9cbb0087218432e7ef76b9d331a00c6f17944
+          sha256: c50a6c3062e204a416e3cb8062e14ab182634c8dccfbd6fce9d997445b703d3b
           bytes: 1102
           in_git: true
     - command: matsmi evaluate --policy spiral --scenario varying --episodes 10000 --seed 0 --out docs/results/varying/e10k-spiral
