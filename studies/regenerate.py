@@ -22,7 +22,8 @@ names one, so a check does not read a plan an older version of the code left in 
 ``--check`` prints one row per file (match, MISMATCH, missing, new) and exits 1 unless every
 file of every command it ran matches. Steps that need a training run (``needs`` in the
 manifest) are listed and skipped: their files keep the hash they were made with, marked
-``regenerated: false`` with the reason.
+``regenerated: false`` with the reason; ``--train`` reruns them too (in the scratch folder's
+``runs/``: hours, see ``--list``).
 """
 
 from __future__ import annotations
@@ -46,6 +47,8 @@ ROOT = Path(__file__).resolve().parents[1]
 RESULTS = "docs/results/"
 MANIFEST = ROOT / "docs" / "results" / "manifest.yaml"
 FORMAT = "matsmi-results-manifest/1"
+PAPER_GRID_FILES = ("table1.md", "results.csv", "grid.yaml", "timings.csv", "figures")
+"""What docs/results/paper/ keeps of the paper grid's output folder (its trials stay in runs/)."""
 WORK = Path("/tmp/matsmi-regenerate")  # fixed: matsmi writes the absolute paths of its inputs
 SKIPPED = {"matsmi-output.json"}  # an output folder's marker: it carries the time it was made
 
@@ -282,8 +285,9 @@ def _studies() -> dict[str, Study]:
     )
     paper = [
         Step(
-            "matsmi reproduce --preset paper --out runs/paper --workers 2 && cp -r runs/paper/{table1.md,"
-            f"results.csv,grid.yaml,timings.csv,figures}} {RESULTS}paper/",
+            "matsmi reproduce --preset paper --out runs/paper --workers 2 && cp -r "
+            + " ".join(f"runs/paper/{f}" for f in PAPER_GRID_FILES)
+            + f" {RESULTS}paper/",
             (f"{RESULTS}paper",),
             "18 training runs of 10 000 episodes (32 min with 2 workers here); timings.csv is wall-clock",
         )
@@ -471,9 +475,10 @@ def _inputs(command: str) -> list[str]:
 
 
 def run_study(
-    name: str, scratch: Path, cache_dir: Path | None, log=print
+    name: str, scratch: Path, cache_dir: Path | None, log=print, train: bool = False
 ) -> dict[int, dict[str, Path]]:
-    """Run the study's steps (those that need no training) in ``scratch`` as they are written,
+    """Run the study's steps (those that need no training, unless ``train``) in ``scratch`` as
+    they are written,
     from ``scratch`` (which holds ``docs/results/`` and links to the repository's ``src/`` (the
     shipped current fields), ``tests/`` and ``studies/``); step index -> the files each wrote."""
     study = STUDIES[name]
@@ -488,7 +493,7 @@ def run_study(
     made: set[str] = set()
     produced: dict[int, dict[str, Path]] = {}
     for i, step in enumerate(study.steps):
-        if step.needs:
+        if step.needs and not train:
             continue
         for arg in _inputs(step.command):
             if arg in made or arg in step.outputs or any(arg.startswith(o + "/") for o in made):
@@ -564,7 +569,7 @@ def check(name: str, produced: dict[int, dict[str, Path]], manifest: dict, log=p
     log("| --- | --- | --- | --- |")
     for state, path, want, got in rows:
         log(f"| {path} | {want} | {got} | {state} |")
-    skipped = [s for s in STUDIES[name].steps if s.needs]
+    skipped = [s for i, s in enumerate(STUDIES[name].steps) if s.needs and i not in produced]
     matched = sum(r[0] == "match" for r in rows)
     log(
         f"{matched} of {len(rows)} files match; {len(skipped)} steps not rerun (they need {skipped[0].needs})"
@@ -668,6 +673,12 @@ def main(argv: list[str] | None = None) -> int:
         help="rerun nothing: record the files now in docs/results as not regenerated, for REASON",
     )
     parser.add_argument(
+        "--train",
+        action="store_true",
+        help="rerun the steps that need training runs too (hours: see --list); their runs are "
+        "made in the scratch folder's runs/",
+    )
+    parser.add_argument(
         "--scratch",
         type=Path,
         help="folder to regenerate in (default /tmp/matsmi-regenerate/STUDY: files that name their input files carry its path)",
@@ -690,7 +701,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"recorded {args.study} as it is in {MANIFEST.relative_to(ROOT)}")
         return 0
     scratch = args.scratch or WORK / args.study
-    produced = run_study(args.study, scratch, args.cache_dir)
+    produced = run_study(args.study, scratch, args.cache_dir, train=args.train)
     if args.update:
         update(args.study, produced, manifest)
         print(f"recorded {args.study} in {MANIFEST.relative_to(ROOT)}")

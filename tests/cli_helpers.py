@@ -58,8 +58,10 @@ def _metrics_rows(path: Path) -> list[dict]:
 
 
 def kill_and_resume(cmd: list[str], run_dir: Path, episodes: int, rows_before_kill: int) -> None:
-    """Start a training command, SIGKILL it once it has a checkpoint and ``rows_before_kill``
-    episodes in metrics.csv, then rerun it with ``--resume`` to the end."""
+    """Start a training command (``python -m matsmi train ...``) in a process of its own,
+    SIGKILL it once it has a checkpoint and ``rows_before_kill`` episodes in metrics.csv, then
+    rerun it with ``--resume`` to the end, in this process (the kill needs a process; the
+    resume is the same code either way)."""
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.time() + 120
     while time.time() < deadline:  # wait for a checkpoint and some episodes past it
@@ -71,5 +73,5 @@ def kill_and_resume(cmd: list[str], run_dir: Path, episodes: int, rows_before_ki
     proc.wait()
     killed_at = len(_metrics_rows(run_dir / "metrics.csv"))
     assert killed_at < episodes, "the run finished before it could be killed"
-    done = subprocess.run([*cmd, "--resume"], capture_output=True, text=True, timeout=300)
-    assert done.returncode == 0, done.stderr
+    assert cmd[1:3] == ["-m", "matsmi"], cmd
+    run(*cmd[3:], "--resume")

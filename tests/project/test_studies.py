@@ -162,8 +162,11 @@ def test_regenerate_records_checks_and_refuses(tmp_path, monkeypatch, capsys):
                 "--out docs/results/tiny-spiral",
                 ("docs/results/tiny-spiral",),
             ),
-            regenerate.Step(
-                "matsmi train ... (a training run)", ("docs/results/trained",), "a training run"
+            regenerate.Step(  # stands for a training run: cheap, but rerun only with --train
+                "matsmi evaluate --policy random --scenario tiny --episodes 4 --seed 0 "
+                "--out docs/results/trained",
+                ("docs/results/trained",),
+                "a training run",
             ),
         ),
     )
@@ -191,6 +194,11 @@ def test_regenerate_records_checks_and_refuses(tmp_path, monkeypatch, capsys):
     assert not regenerate.check("tiny", again, manifest, log=lines.append)
     assert any("tiny-spiral/table.md" in line and "MISMATCH" in line for line in lines)
     assert regenerate.main(["--list"]) == 0
+    trained = regenerate.run_study(
+        "tiny", tmp_path / "scratch", tmp_path / "cache", log=lambda _: None, train=True
+    )
+    assert set(trained) == {0, 1}  # --train: the training step too
+    assert "docs/results/trained/table.md" in trained[1]
 
 
 def _anchor(heading: str) -> str:
