@@ -76,6 +76,8 @@ def test_a_ping_rules_out_the_far_half_and_a_bearing_the_wrong_side():
 
 
 def test_seeded_beliefs_lie_within_reach_of_the_auv_that_heard():
+    """Seeded within the beacon's reach of the AUV that heard; a bearing thins the belief at
+    once, and its resample-move spreads each survivor's copies by at most ``jitter_m``."""
     config = tiny_pinger()
     policy = replan_for(config, 2)
     own = np.array([[[1000.0, 1000.0], [5000.0, 1000.0], [1000.0, 5000.0], [5000.0, 5000.0]]] * 2)
@@ -88,7 +90,7 @@ def test_seeded_beliefs_lie_within_reach_of_the_auv_that_heard():
     alive = policy.weight > 0
     for env, hearer in ((0, own[0, 0]), (1, own[1, 3])):
         dist = np.hypot(*(now[env, alive[env]] - hearer).T)
-        assert alive[env].any() and dist.max() <= reach + 1e-6
+        assert alive[env].any() and dist.max() <= reach + policy.jitter_m + 1e-6
     assert policy.closed.all()
 
 

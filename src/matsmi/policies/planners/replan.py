@@ -172,6 +172,12 @@ class Replan(RecedingHorizon):
     """Particles per belief (and futures of the planning sample whose shapes they take)."""
     HORIZON_STEPS = 10
     """Steps the receding-horizon choice looks ahead."""
+    JITTER_M = 500.0
+    """Radius of the resample-move pattern. Chosen on seeds 0-2 (1 000 episodes each, the study's
+    seed 7 held out): at 3 m/s the mean ASSR over the three seeds is 57.6 % with 200 m, 59.0,
+    58.8 and 59.1 % with 400, 500 and 600 m (a plateau); at 1 and 2 m/s (seed 0) 500 m gives
+    +0.1 and +0.3 points. A survivor's copies must cover where a fast target can have gone: a
+    3 m/s target moves 360 m a step."""
 
     def __init__(
         self,
@@ -187,7 +193,7 @@ class Replan(RecedingHorizon):
         headings: int = 12,
         replan_steps: int = 1,
         rejuvenate_below: float = 0.1,
-        jitter_m: float = 200.0,
+        jitter_m: float = JITTER_M,
     ) -> None:
         """The open-loop start: its commands ``actions`` [T + 1, N, 2] (the last row zeros, held
         past the plan's end) and the positions they fly the AUVs to, ``plan_m`` [S + 1, N, 2] (S
