@@ -50,7 +50,9 @@ FORMAT = "matsmi-results-manifest/1"
 PAPER_GRID_FILES = ("table1.md", "results.csv", "grid.yaml", "timings.csv", "figures")
 """What docs/results/paper/ keeps of the paper grid's output folder (its trials stay in runs/)."""
 WORK = Path("/tmp/matsmi-regenerate")  # fixed: matsmi writes the absolute paths of its inputs
-SKIPPED = {"matsmi-output.json"}  # an output folder's marker: it carries the time it was made
+SKIPPED = {"matsmi-output.json", ".drawn-from"}
+"""Output folders' markers, not data: ``evaluate``'s carries the time it was made, the grid's
+figure stamp (:data:`matsmi.reproduce.report.FIGURES_STAMP`) what they were drawn from."""
 
 
 @dataclass(frozen=True)
@@ -647,7 +649,8 @@ def update(
             "commit": commit,
             "date": datetime.now(UTC).strftime("%Y-%m-%d"),
             "command": f"python -m studies.regenerate {name} "
-            + ("--update" if produced else "--record-as-is ... (nothing rerun)"),
+            + ("--update" if produced else "--record-as-is ... (nothing rerun)")
+            + (" --train" if any(study.steps[i].needs for i in produced) else ""),
         },
         "steps": steps,
     }

@@ -118,8 +118,8 @@ studies:
     page: docs/results/information.md
     about: the pinger's rows in the shipped search cases, 1 000 paired episodes of seed 7
     regenerated_at:
-      commit: da519a3
-      date: '2026-12-20'
+      commit: 74bfe4d
+      date: '2026-12-21'
       command: python -m studies.regenerate information-cases --update
     steps:
     - command: python -m studies.information --cases liferaft-norway piw-new-jersey --episodes 1000 --seed 7 --out docs/results/information/cases-pinger.json
@@ -148,7 +148,7 @@ studies:
     page: docs/results/information.md
     about: 'MAPPO in the pinger world warm-started from replan (and from the plan), observing the belief weighed by the pings: 3 seeds, 1 000 paired episodes of seed 7'
     regenerated_at:
-      commit: 35d5973
+      commit: 74bfe4d
       date: '2026-12-21'
       command: python -m studies.regenerate information-learned --update
     steps:
@@ -179,23 +179,23 @@ studies:
       regenerated: true
       files:
         docs/results/information/pinger-1mps-replan/detection_curves.json:
-          sha256: 3615153e0db1d96351673aa54f354d81e21a5ffc84a1efaf27caa66c8eddd8d5
-          bytes: 11237
+          sha256: 270ce1dba4584ada5ae6a7c5aa09956618c61aadb4ac00b2e726b574be933439
+          bytes: 11244
           in_git: false
         docs/results/information/pinger-1mps-replan/detection_curves.png:
-          sha256: 0882a5892fcb7016db230e1133c67e3df78ad3818d7bbd321a3fbc1af1484724
-          bytes: 50611
+          sha256: 551d3ebcb1a0998e5d3f230461ee064761965750d53283a84cb6c41c0706e2e5
+          bytes: 50651
           in_git: false
         docs/results/information/pinger-1mps-replan/episodes.csv:
-          sha256: 3080789c0698065f4784c2c5fc62957bda46f8198bf1b8dbaded3ee8dce002e0
-          bytes: 37305
+          sha256: c0f92f7b66c156eb23d81b0075a6edea490781e6cc994606d3190b9038d2bbb5
+          bytes: 37300
           in_git: false
         docs/results/information/pinger-1mps-replan/results.json:
-          sha256: 1fb346df771186485d12617e75a255420f1182bf1f91679bc8237dfdcd3727e5
-          bytes: 8665
+          sha256: 8e75f4129c1ca69b722e3114c6da6e09ed5cc1993990a7d425cc028d03647926
+          bytes: 8689
           in_git: false
         docs/results/information/pinger-1mps-replan/table.md:
-          sha256: c0657725cbc9814ed4d932e8ea6b75ef8350c2e28b7013e3070f602157c9b15f
+          sha256: 3bba825473e9c411b20f54767dd03ef1c14a9845672a13bbc24fe0b9c0251da8
           bytes: 270
           in_git: false
     - command: matsmi evaluate --scenario pinger --target-speed 3 --policy optimized --episodes 1000 --seed 7 --out docs/results/information/pinger-3mps-optimized
@@ -225,23 +225,23 @@ studies:
       regenerated: true
       files:
         docs/results/information/pinger-3mps-replan/detection_curves.json:
-          sha256: c2b962b64e738d519dd19e49ef478e6a390b47941992919f1d0c035294598fc2
-          bytes: 11219
+          sha256: 64d03d8b41a00be8dd2e272a1d5170c94766a4d5d6963a26f30b2f741d2f87eb
+          bytes: 11246
           in_git: false
         docs/results/information/pinger-3mps-replan/detection_curves.png:
-          sha256: a4df0d72e3bb37f1cbddccc2c1cf097c13cd5deb509cc1426125b5f340b6a5d7
-          bytes: 49560
+          sha256: 915ff12496ff70ea7bc31b10ed6a08db0d355f7e22d6bf52ea45ff7f71ba3198
+          bytes: 49562
           in_git: false
         docs/results/information/pinger-3mps-replan/episodes.csv:
-          sha256: 1d2a835b1412feb66bc1ed1735b2de177ebd131e5c9853a422b4ba4d72065da8
-          bytes: 38680
+          sha256: c7d1a0eb270dda57e6ce25101bd616fc068a6c3f752beea0edea78437cd521c3
+          bytes: 38638
           in_git: false
         docs/results/information/pinger-3mps-replan/results.json:
-          sha256: 1818fe8500cbe809101fe030e758507b3e8d5da854e211a6bbddbed1db42ef59
-          bytes: 8644
+          sha256: 9adc2b432da6228e18bd41e54f264eca36a9b21c4ab673c179d0329a2c494a6b
+          bytes: 8690
           in_git: false
         docs/results/information/pinger-3mps-replan/table.md:
-          sha256: 708e767d739fdedcb2cc61cd377b0212818d0dd84dd9c682bda7c10b6ffcf0d0
+          sha256: 502da3b97507ddd04b259af0083452d035fd57c2790fa11e9f8d15ae527268d0
           bytes: 273
           in_git: false
     - command: matsmi train --algo mappo --scenario pinger --target-speed 1 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-pinger-replan-1-s0 --set reward=belief --set observe_step_fraction=true
@@ -482,16 +482,16 @@ studies:
     page: docs/results/information.md
     about: 'the pinger world: the open-loop plan, the closed-loop searcher and the bounds, 1 000 paired episodes of seed 7 at 1, 2, 3 m/s, ablations'
     regenerated_at:
-      commit: c01e458
-      date: '2026-12-20'
+      commit: 74bfe4d
+      date: '2026-12-21'
       command: python -m studies.regenerate information-pinger --update
     steps:
     - command: python -m studies.information --worlds pinger --episodes 1000 --seed 7 --ablations --out docs/results/information/pinger.json
       regenerated: true
       files:
         docs/results/information/pinger.json:
-          sha256: 630a2615be17a1c5bf7203de51ee19917dfce47a5a9c24471b07b91afb57760a
-          bytes: 7925
+          sha256: 605174f86dbee199c5a547d7790e5b4d01f5d073171527186326051388c0cb1b
+          bytes: 7951
           in_git: true
   mappo:
     page: docs/results/mappo.md
@@ -909,63 +909,66 @@ studies:
   paper-table1:
     page: docs/results/paper-table1.md
     about: 'the paper''s Table 1 in our world: MATSMI and MADDPG over 3 training seeds, and the planners'
-    recorded_at:
-      commit: '7234622'
-      date: '2026-12-20'
-      command: python -m studies.regenerate paper-table1 --record-as-is 'needs training' (nothing rerun)
+    regenerated_at:
+      commit: abac8e9
+      date: '2026-12-21'
+      command: python -m studies.regenerate paper-table1 --update --train
     steps:
-    - command: matsmi reproduce --preset paper --out runs/paper --workers 2 && cp -r runs/paper/{table1.md,results.csv,grid.yaml,timings.csv,figures} docs/results/paper/
-      regenerated: false
-      why_not: needs 18 training runs of 10 000 episodes (32 min with 2 workers here); timings.csv is wall-clock; the hashes are those of the files as committed
+    - command: matsmi reproduce --preset paper --out runs/paper --workers 2 && cp -r runs/paper/table1.md runs/paper/results.csv runs/paper/grid.yaml runs/paper/timings.csv runs/paper/figures docs/results/paper/
+      regenerated: true
       files:
         docs/results/paper/figures/detection-1mps.png:
-          sha256: 25477a5db89dd58e0f1ccdb70efcda64cfecaf65c8bcadbde37c9d4be08dda4d
-          bytes: 71998
+          sha256: 40bca75a14b6bf293a60ce28a98ad02f70356900788c536fe679cd5ff9fc8a01
+          bytes: 76397
           in_git: false
         docs/results/paper/figures/detection-2mps.png:
-          sha256: 7e926efb63dba1e58609119ea159a1ca8aa46c4ee9eccf25450b8f313a91a79b
-          bytes: 65267
+          sha256: 3cb1a09094a6738ad4c3ba2943102e2384a6da582ecd120b8624812ea310d944
+          bytes: 67005
           in_git: false
         docs/results/paper/figures/detection-3mps.png:
-          sha256: 0d8e7855f16e8e90a2534f976f376fd7ae4e08c1ea4abe1a91ca9befb5b485e7
-          bytes: 60963
+          sha256: 5e821023f792096974cbd9121808b78a701b442a0a27b56de6e3cfc0bce248f3
+          bytes: 64278
           in_git: false
         docs/results/paper/figures/learning-1mps/fig3_learning_curves.png:
-          sha256: 2012415642d844ca6d7d5de0c092f3e196e30d5ee3c09be40bca2820c3175700
-          bytes: 176808
+          sha256: 2d5720e1544bcac3f5dde41c730b6409fc2ebba2248c834157a5224b7f2dc2e6
+          bytes: 177004
           in_git: false
         docs/results/paper/figures/learning-1mps/fig4_matsmi_vs_maddpg.png:
-          sha256: 457846011ccf8dc5ea2ef9c142beeef02898275099fc6646314fdf2f24cf1a23
-          bytes: 128890
+          sha256: fb9e7f8156433392a0feb62535d6aa74c2d760d17d31cb7e0236a20dc29f8bce
+          bytes: 126088
           in_git: true
         docs/results/paper/figures/learning-2mps/fig3_learning_curves.png:
-          sha256: 7d960efd20af20b29f9a5ef910303570cb37bcb588239dbbb2b5f9bf5d73558d
-          bytes: 191094
+          sha256: 2e866650953e6fac8755b24a77c050f4b00dc53ec0f2776fec741d98fc509a71
+          bytes: 188675
           in_git: false
         docs/results/paper/figures/learning-2mps/fig4_matsmi_vs_maddpg.png:
-          sha256: a43812d8dfce0c2515cbb81819110ac2b5afd8158b2076b561a3ab405fa31346
-          bytes: 133532
+          sha256: 91cf09f46371572bc163bb7392419f04fbdfc165757016ada65bcc0a5908bbcb
+          bytes: 134334
           in_git: false
         docs/results/paper/figures/learning-3mps/fig3_learning_curves.png:
-          sha256: f3029b421e9fcfb2e86bf419a001779ed4a0e39171aa1a00bda883c2c6759e27
-          bytes: 178941
+          sha256: 859cffd211d16fa3d2fc053e0adb2cecccb0651cd68a031eb53b1ee48ebc3f2f
+          bytes: 181059
           in_git: false
         docs/results/paper/figures/learning-3mps/fig4_matsmi_vs_maddpg.png:
-          sha256: 4665c0fd1680065eb9d813480ce544d1de1354df5622cd1f7e2d7d8afe019ab9
-          bytes: 128801
+          sha256: a5ee1c74b36e68581c860ae69b1607a7161507fc2f16e36bd592b880dbc4ca97
+          bytes: 131496
           in_git: false
         docs/results/paper/figures/paths-1mps-bayes.png:
-          sha256: 494b77a37ec289a3eca69f5372c8e7f408ef95733e97cb04ea06e3e24518952f
-          bytes: 49704
+          sha256: c801cf371e3e2a7c40800a309880e24ea0f3cc518bea29344b516e2e00c15c17
+          bytes: 38404
           in_git: false
         docs/results/paper/figures/paths-1mps-maddpg.png:
-          sha256: 8e360a5110d1194ddb9c79dadc5c2a1b81d5d56d2f5c18299672a622e1892b6e
-          bytes: 90729
+          sha256: 8cd5dbac4aef65614479ff37f9a16f793b29e69107777b1f98383996bba86309
+          bytes: 79752
           in_git: false
         docs/results/paper/figures/paths-1mps-matsmi.png:
-          sha256: a5e4dc8b8e5e59d65db586185cf6751b421ca4eb6ba9665f1daa27f0421060be
-          bytes: 47794
+          sha256: 559c4122addae5a6e472bcdb6155fe22e8584b004276735fbdc0cba2ece8c633
+          bytes: 90333
           in_git: true
+        docs/results/paper/figures/paths-1mps-optimized.png:
+          sha256: d8feb6f2c668cf35a6270a9686c79e10128384a5104936141b3eaf3fe9501b68
+          bytes: 34183
+          in_git: false
         docs/results/paper/figures/paths-1mps-random.png:
           sha256: 46473990cbbbf272d09e936195b7d8d3beddb1ca6d9fa071dce5a486e5e82c52
           bytes: 186259
@@ -979,16 +982,20 @@ studies:
           bytes: 39926
           in_git: false
         docs/results/paper/figures/paths-2mps-bayes.png:
-          sha256: f20a95bc72292351dcf4ba3957d2d65f1a52ecabda56464444059edcede932c1
-          bytes: 51258
+          sha256: ee36b85aab29f2ec9ec4f8123775275c6fee46847e68dec38b49896e5e02c1a8
+          bytes: 51722
           in_git: false
         docs/results/paper/figures/paths-2mps-maddpg.png:
-          sha256: 8cd67907f419d7f3786f6777c509e3e7be90f5df8a9ff59677ae65c5d2375402
-          bytes: 43412
+          sha256: 4089f31d600299fc15ba88fee92d0b4af0bf9e544e8c7e2a7fa20400b96af908
+          bytes: 45137
           in_git: false
         docs/results/paper/figures/paths-2mps-matsmi.png:
-          sha256: 765be5b173d912500457e26c3d12ff16e85ce767e9430febc41bcd0cb000925a
-          bytes: 45512
+          sha256: 472489edb492931d428c2613f31fbea0523fff69013910f86aa363b34d35dff0
+          bytes: 44368
+          in_git: false
+        docs/results/paper/figures/paths-2mps-optimized.png:
+          sha256: 2f10ac11fb5b5bd9cda1ac2b9372f221f3d9f267ef54bed1bf78f1bd3b87b2c5
+          bytes: 37100
           in_git: false
         docs/results/paper/figures/paths-2mps-random.png:
           sha256: afcbbbed59fceb0aaf493151685ba1cab5ce4ff8bfabcd1865311a450a89682e
@@ -1003,16 +1010,20 @@ studies:
           bytes: 37414
           in_git: false
         docs/results/paper/figures/paths-3mps-bayes.png:
-          sha256: aa9434049a01d0b3cc41eac5a1b881141037ad29071c022232bfb271b4004b7b
-          bytes: 39814
+          sha256: aca8a3401a03e663fe55eb33378d3e91c5315b858c49daaf39aac854c522d94a
+          bytes: 42458
           in_git: false
         docs/results/paper/figures/paths-3mps-maddpg.png:
-          sha256: 1909d11d3293316eff54a4ca9e8ea2b3fd9df39f72688571f5f9e615757c40a1
-          bytes: 56420
+          sha256: 4571abac0e8dbc10db05c563bae627175b960114be6ab5270e502ad0168ac92d
+          bytes: 59802
           in_git: false
         docs/results/paper/figures/paths-3mps-matsmi.png:
-          sha256: b3e23f3efeddc8469d03d4bf417c3454cfd8959c8063eced2bf0dcd83e7986a7
-          bytes: 56785
+          sha256: 79a20c299340885ae6f2ecd8fa9fa602a9c589c5183e568ce5015cd6f2d7bb2e
+          bytes: 46469
+          in_git: false
+        docs/results/paper/figures/paths-3mps-optimized.png:
+          sha256: ec8ea2816ebe2efc903b58ee5551247a94b1811ce995da328629186629e05ac4
+          bytes: 35094
           in_git: false
         docs/results/paper/figures/paths-3mps-random.png:
           sha256: 985d175366e6d01859376d7ad47b5705b7c9279c251094fc48ec31e7dd2d2ed0
@@ -1027,20 +1038,20 @@ studies:
           bytes: 33056
           in_git: false
         docs/results/paper/grid.yaml:
-          sha256: d8b6e3dce51ba7d672e54251a6735d12ccd4347ec3beee8dd4b60def18f1ea88
-          bytes: 329
+          sha256: e8130abdf93cb3f14112e3260034187f667b6e2c20f82fc990207274f1fe34d6
+          bytes: 358
           in_git: true
         docs/results/paper/results.csv:
-          sha256: b8014ece317668e3aa99078cc91fc6b955207738e4ce25fe70cbcfa90cde9b30
-          bytes: 14075
+          sha256: 2965c822928f8efebb6777928b39dd0c2f0d64cc6005f82a1b1d8fa7b451f1cf
+          bytes: 15393
           in_git: true
         docs/results/paper/table1.md:
-          sha256: dcd6a659ed72f2f3a9ada212dc4452bc6caeafa2cc759a937a1eabf4055337ac
-          bytes: 4329
+          sha256: 346cad1676682db7b26ba84c685d86d33bc3523c8885ba114a13dbdf1d73a9dc
+          bytes: 6660
           in_git: true
         docs/results/paper/timings.csv:
-          sha256: 79f90baff88ecdc3ec172041b1059d187b4917498674bd480679bd78b455ab64
-          bytes: 756
+          sha256: 06baeb0038b197613dc84d54d2a57db827de570b2e383065cbe2eb843515aeae
+          bytes: 829
           in_git: true
   planners:
     page: docs/results/planners.md

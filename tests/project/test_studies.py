@@ -199,6 +199,10 @@ def test_regenerate_records_checks_and_refuses(tmp_path, monkeypatch, capsys):
     )
     assert set(trained) == {0, 1}  # --train: the training step too
     assert "docs/results/trained/table.md" in trained[1]
+    regenerate.update("tiny", trained, manifest, manifest_path, results)
+    made = regenerate.read_manifest(manifest_path)["studies"]["tiny"]
+    assert made["regenerated_at"]["command"] == "python -m studies.regenerate tiny --update --train"
+    assert all(step["regenerated"] for step in made["steps"])
 
 
 def _anchor(heading: str) -> str:

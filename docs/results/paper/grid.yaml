@@ -6,6 +6,7 @@ grid:
   algos:
   - matsmi
   - maddpg
+  algo_set: {}
   target_speeds:
   - 1.0
   - 2.0
@@ -20,6 +21,7 @@ grid:
   - sweep
   - random
   - bayes
+  - optimized
   eval_episodes: 1000
   eval_seed: 0
   render_episode: 0
