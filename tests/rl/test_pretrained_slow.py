@@ -14,6 +14,9 @@ skipped, not failed, and the skip names this machine's path.
 
 from __future__ import annotations
 
+import platform
+from pathlib import Path
+
 import pytest
 import torch
 from cli_helpers import run
@@ -22,16 +25,36 @@ from sim.test_world_regression import AVX512_PROBE, NO_AVX512_PROBE, _probe, sim
 from matsmi.config import load_scenario
 from matsmi.rl.policy import pretrained_path
 
-TRAINED_ON = {"maddpg": AVX512_PROBE, "matsmi": AVX512_PROBE, "mappo": NO_AVX512_PROBE}
-"""The path (probe digest) each shipped 3 m/s file was trained on: numpy's AVX-512 loops for the
-paper's learners, numpy without AVX-512 for MAPPO (``tests/sim/test_world_regression.py``)."""
+TRAINED_ON = {
+    "maddpg": (AVX512_PROBE, "GenuineIntel"),
+    "matsmi": (AVX512_PROBE, "GenuineIntel"),
+    "mappo": (NO_AVX512_PROBE, "GenuineIntel"),
+}
+"""The platform each shipped 3 m/s file was trained on: numpy's path (the probe digest of
+``tests/sim/test_world_regression.py``: its AVX-512 loops for the paper's learners, none for
+MAPPO) and the CPU's vendor (an Intel Xeon, 2026-12-15 and 16). The numpy path alone does not
+pin the bits: on an AMD EPYC whose numpy takes the same AVX-512 path, the code that made the
+3 m/s MADDPG file (commit 4b15c26) and today's train identical weights, which differ from the
+file's (2026-12-21), so torch's CPU kernels round by vendor too."""
+
+
+def _cpu_vendor() -> str:
+    try:
+        text = Path("/proc/cpuinfo").read_text()
+    except OSError:
+        return platform.processor() or "unknown"
+    return next(
+        (ln.split(":")[1].strip() for ln in text.splitlines() if "vendor_id" in ln), "unknown"
+    )
 
 
 def _same_simd_path(algo: str) -> None:
-    if _probe() != TRAINED_ON[algo]:
+    probe, vendor = TRAINED_ON[algo]
+    if _probe() != probe or _cpu_vendor() != vendor:
         pytest.skip(
-            f"the shipped {algo} file was trained on a numpy SIMD path that rounds differently "
-            f"from this machine's ({simd_path()})"
+            f"the shipped {algo} file was trained on another platform ({vendor}, numpy path "
+            f"{'with' if probe == AVX512_PROBE else 'without'} AVX-512) that rounds differently "
+            f"from this machine's ({_cpu_vendor()}, {simd_path()})"
         )
 
 
