@@ -233,6 +233,25 @@ def test_a_second_grid_on_one_folder_is_refused_before_any_work(tmp_path):
     assert set(p.name for p in out.iterdir()) - set(before) <= {"matsmi-output.json"}
 
 
+def test_a_stopped_pool_is_not_woken_at_exit():
+    """CPython's exit hook writes to the wake-up pipe of every pool thread it knows; a pool the
+    grid stopped has had its pipes torn down, so its thread must be forgotten, or a SIGTERMed
+    grid ends on an "Exception ignored ... Bad file descriptor" traceback (seen in CI)."""
+    import concurrent.futures.process as futures_process
+    from concurrent.futures import ProcessPoolExecutor
+    from multiprocessing import get_context
+
+    from matsmi.reproduce.runner import _stop_pool
+
+    pool = ProcessPoolExecutor(max_workers=1, mp_context=get_context("spawn"))
+    pool.submit(time.sleep, 60)
+    thread = pool._executor_manager_thread
+    assert thread in futures_process._threads_wakeups
+    _stop_pool(pool)
+    assert thread not in futures_process._threads_wakeups
+    assert not thread.is_alive()
+
+
 def test_grid_interrupted_exits_as_the_shell_reports_the_signal():
     assert GridInterrupted(signal.SIGTERM).code == 143
     assert GridInterrupted(signal.SIGINT).code == 130

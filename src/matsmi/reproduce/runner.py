@@ -387,6 +387,7 @@ def _stop_pool(pool: ProcessPoolExecutor) -> None:
     """Cancel the queued trials and end the running ones' processes now: SIGTERM, then
     SIGKILL for a worker still alive after :data:`STOP_GRACE_S`."""
     processes = list((getattr(pool, "_processes", None) or {}).values())
+    thread = getattr(pool, "_executor_manager_thread", None)  # shutdown() drops it from the pool
     with contextlib.suppress(OSError):  # the pool's pipes may already be gone: it is torn down
         pool.shutdown(wait=False, cancel_futures=True)
     for process in processes:
@@ -399,17 +400,18 @@ def _stop_pool(pool: ProcessPoolExecutor) -> None:
             process.join()
     with contextlib.suppress(OSError):  # a wake-up of the pool's thread on a closed pipe
         pool.shutdown(wait=True)  # its thread sees the workers gone, and frees its queues
-    _forget_pool_thread(pool)
+    _forget_pool_thread(thread)
 
 
-def _forget_pool_thread(pool: ProcessPoolExecutor) -> None:
-    """Keep CPython's exit hook from waking a stopped pool's thread: the hook writes to every
-    pool's wake-up pipe, which stopping the workers can leave closed, and then prints an
-    "Exception ignored ... Bad file descriptor" traceback after matsmi's last line. The thread
-    needs no wake-up (its workers are gone), and the exit still joins it."""
+def _forget_pool_thread(thread: threading.Thread | None) -> None:
+    """Keep CPython's exit hook from waking a stopped pool's manager ``thread``: the hook writes
+    to every pool's wake-up pipe, which stopping the workers can leave closed, and then prints
+    an "Exception ignored ... Bad file descriptor" traceback after matsmi's last line. The
+    thread needs no wake-up (its workers are gone). The caller takes ``thread`` from the pool
+    before the first ``shutdown()``, which sets the pool's reference to None (CPython 3.11):
+    read after it, there was nothing to forget and the race stayed open."""
     import concurrent.futures.process as futures_process
 
-    thread = getattr(pool, "_executor_manager_thread", None)
     wakeups = getattr(futures_process, "_threads_wakeups", None)
     if thread is None or wakeups is None:
         return
