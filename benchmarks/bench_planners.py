@@ -82,7 +82,11 @@ def main() -> None:
             f"at {args.target_speed:g} m/s, seed 0, stepped as one batch. Goals: spiral under "
             "10 s; bayes at most 20x the world alone per step; optimized (flying a plan, planned "
             "before the clock starts) no slower per step than spiral"
-            + ("; replan (closed loop) 1 000 episodes in a few minutes." if world else "."),
+            + (
+                "; replan (closed loop) 1 000 episodes in a few minutes."
+                if "replan" in planner_names(config)
+                else "."
+            ),
             table,
             [],
         )

@@ -48,7 +48,7 @@ def _cpu_vendor() -> str:
     )
 
 
-def _same_simd_path(algo: str) -> None:
+def _same_platform(algo: str) -> None:
     probe, vendor = TRAINED_ON[algo]
     if _probe() != probe or _cpu_vendor() != vendor:
         pytest.skip(
@@ -61,7 +61,7 @@ def _same_simd_path(algo: str) -> None:
 @pytest.mark.slow
 @pytest.mark.parametrize("algo", ["maddpg", "matsmi"])
 def test_shipped_3mps_policies_are_reproduced_by_training(tmp_path, algo):
-    _same_simd_path(algo)
+    _same_platform(algo)
     run_dir = tmp_path / f"{algo}-3"
     run(
         "train",
@@ -89,7 +89,7 @@ def test_shipped_3mps_policies_are_reproduced_by_training(tmp_path, algo):
 def test_shipped_3mps_mappo_is_reproduced_by_training(tmp_path, monkeypatch):
     """The recipe of docs/results/mappo.md (plans the
     3 m/s scenario into a fresh cache first)."""
-    _same_simd_path("mappo")
+    _same_platform("mappo")
     monkeypatch.setenv("MATSMI_CACHE_DIR", str(tmp_path / "cache"))
     run_dir = tmp_path / "mappo-3"
     train_sets = {
