@@ -10,8 +10,6 @@ import os
 import signal
 import subprocess
 import sys
-import threading
-import time
 from pathlib import Path
 
 import pytest
@@ -162,20 +160,16 @@ def test_an_interrupted_evaluation_leaves_the_old_result_whole(tmp_path, signum,
         stdout=subprocess.DEVNULL,
         stderr=subprocess.PIPE,
     )
+    # One thread reads the progress bar until the run is under way, signals it, then reads on
+    # to the end (a reader thread beside a polling loop once let a loaded machine's run finish
+    # before the signal was sent).
     seen = bytearray()
-
-    def read_stderr() -> None:
-        while chunk := proc.stderr.read1(256):
-            seen.extend(chunk)
-
-    reader = threading.Thread(target=read_stderr)
-    reader.start()
-    deadline = time.monotonic() + 60
-    while b"episodes:" not in seen and time.monotonic() < deadline:  # its progress bar: running
-        time.sleep(0.05)
+    while b"episodes:" not in seen and (chunk := proc.stderr.read1(256)):
+        seen.extend(chunk)
+    assert proc.poll() is None, "the evaluation ended before the signal: " + seen.decode()[-300:]
     proc.send_signal(signum)
+    seen.extend(proc.stderr.read())
     proc.wait(timeout=60)
-    reader.join(timeout=60)
     stderr = seen.decode()
     assert proc.returncode == status, stderr
     assert stderr.strip().splitlines()[-1].startswith(line)

@@ -9,6 +9,7 @@ import dataclasses
 import json
 import re
 import shutil
+import signal
 from pathlib import Path
 
 import numpy as np
@@ -105,11 +106,13 @@ def test_ray_gives_the_same_numbers_as_local_workers(smoke_local, tmp_path):
     part = load_grid(
         grid_file(tmp_path, algos=["maddpg"], target_speeds=[2.0], seeds=[1], planners=["spiral"])
     )
+    sigterm = signal.getsignal(signal.SIGTERM)
     ray.init(num_cpus=1, include_dashboard=False, log_to_driver=False)  # one worker: one import
     try:
         report = run_grid(part, tmp_path / "ray", ray_address="local")
     finally:
         ray.shutdown()
+        signal.signal(signal.SIGTERM, sigterm)  # ray.init's own handler would outlive this test
     assert report.ok and len(report.finished) == 2
     from matsmi.reproduce.report import write_outputs
 
