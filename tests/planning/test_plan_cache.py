@@ -5,12 +5,15 @@ succeed."""
 from __future__ import annotations
 
 import contextlib
+import copy
 import dataclasses
 import json
 import multiprocessing
 import os
+import re
 from pathlib import Path
 
+import numpy as np
 import pytest
 from cli_helpers import run
 from hypothesis import given, settings
@@ -239,6 +242,25 @@ def test_a_plan_file_with_any_edit_is_flown_or_refused_in_one_line(
         assert "\n" not in str(exc)
         return
     assert 0.0 <= result.summary["assr"] <= 1.0
+
+
+@pytest.mark.parametrize("starts", [[], [[0.0, 0.0]], [[0.0, 0.0, 0.0]] * 4])
+def test_starts_of_another_shape_are_refused_naming_the_shape(planned, plan_doc, tmp_path, starts):
+    """Found by the test above: ``starts_m: []`` (re-signed) reached numpy's broadcasting."""
+    doc = copy.deepcopy(plan_doc)
+    doc["starts_m"] = starts
+    doc["checksum"] = _checksum(doc)
+    path = tmp_path / "plan.json"
+    path.write_text(json.dumps(doc))
+    shape = np.asarray(starts, dtype=float).shape
+    with pytest.raises(
+        DataError,
+        match=re.escape(
+            f"starts_m must hold one (x_m, y_m) pair per route (4 routes), not an array of "
+            f"shape {shape}"
+        ),
+    ):
+        load_plan(path, planned[0])
 
 
 @settings(max_examples=25, deadline=None)

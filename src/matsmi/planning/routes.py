@@ -200,4 +200,10 @@ def plan_from_json(
         if w.ndim != 2 or w.shape[1] != 3:
             raise DataError(f"route {i}: waypoints must be [step, x_m, y_m] rows")
         arrays.append(w)
-    return SearchPlan(np.asarray(starts_m, dtype=np.float64), tuple(arrays), max_move_m, area_m)
+    starts = np.asarray(starts_m, dtype=np.float64)
+    if starts.shape != (len(arrays), 2):
+        raise DataError(
+            f"starts_m must hold one (x_m, y_m) pair per route ({len(arrays)} routes), not an "
+            f"array of shape {starts.shape}"
+        )
+    return SearchPlan(starts, tuple(arrays), max_move_m, area_m)
