@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -160,11 +161,13 @@ def test_an_interrupted_evaluation_leaves_the_old_result_whole(tmp_path, signum,
         stdout=subprocess.DEVNULL,
         stderr=subprocess.PIPE,
     )
-    # One thread reads the progress bar until the run is under way, signals it, then reads on
-    # to the end (a reader thread beside a polling loop once let a loaded machine's run finish
-    # before the signal was sent).
+    # Signalled once the progress bar has counted an episode: inside the episode loop, not in
+    # the bar's first print (tqdm's constructor, before the with block that closes it: the
+    # error line was then glued to the bar) or the imports around it (an exception handler of
+    # some library there once swallowed the Ctrl-C, and the run finished with status 0).
     seen = bytearray()
-    while b"episodes:" not in seen and (chunk := proc.stderr.read1(256)):
+    counted = re.compile(rb"episodes:\s+\d+%\|[^|]*\|\s*[1-9]")
+    while not counted.search(seen) and (chunk := proc.stderr.read1(256)):
         seen.extend(chunk)
     assert proc.poll() is None, "the evaluation ended before the signal: " + seen.decode()[-300:]
     proc.send_signal(signum)
