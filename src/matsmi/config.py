@@ -296,6 +296,7 @@ OBSERVATION_FIELDS = (
     "observe_target_speed",
     "observe_start",
     "observe_belief",
+    "observe_belief_sectors",
     "measure_currents",
     "pinger_range_m",
     "pinger_bearing_noise_deg",
@@ -352,6 +353,11 @@ class EnvConfig:
     observe_belief: bool = False
     """Append 6 features of the undetected mass of a sample of ``belief_samples`` target
     futures (its centroid's offset, alive fraction, share about to leave D, spread; ours)."""
+    observe_belief_sectors: bool = False
+    """With ``observe_belief``: append 16 more, where that mass lies around the agent: its
+    share in each of the 8 sectors of the map features, then the same shares with each future
+    discounted by its distance (:meth:`matsmi.sim.belief.BeliefMass.sectors`; ours). A
+    centroid is one point; a posterior shaped by what the AUVs heard is often a ring."""
     measure_currents: bool = False
     """Every AUV measures the true current where it is, at the start and after every step (its
     Doppler profiler), and every agent observes the team's measurements (2N values, see
@@ -394,10 +400,17 @@ class EnvConfig:
             "auv_in_current",
             "observe_target_speed",
             "observe_belief",
+            "observe_belief_sectors",
             "observe_start",
             "measure_currents",
         ):
             check_bool(name, getattr(self, name))
+        require(
+            self.observe_belief or not self.observe_belief_sectors,
+            "observe_belief_sectors",
+            self.observe_belief_sectors,
+            "the sectors are of the belief features' sample: set observe_belief=true too",
+        )
         check_length("start_spread_m", self.start_spread_m, 0.0)
         check_range("current_noise_mps", self.current_noise_mps, 0.0, MAX_SPEED_MPS, "m/s")
         require(
@@ -510,10 +523,12 @@ RECORDED_WHEN_SET = (
     "current_error_waves",
     "pinger_range_m",
     "pinger_bearing_noise_deg",
+    "observe_belief_sectors",
 )
 """Fields a scenario's dict holds only when they differ from their defaults (a search case's
-drift ensemble, the measured-currents world, the pinger): at their defaults they change
-nothing, and leaving them out keeps the records written before they existed byte-identical."""
+drift ensemble, the measured-currents world, the pinger, the belief's sectors): at their
+defaults they change nothing, and leaving them out keeps the records written before they
+existed byte-identical."""
 
 
 @dataclass(frozen=True)

@@ -76,15 +76,16 @@ def check_fits(parts: dict[str, tuple[float, str]], what: str) -> float:
 
 def obs_dim(config: Any) -> int:
     """Values of one agent's observation (matsmi.sim.observations.ObservationBuilder: its own
-    and the others' coordinates, then 8 map features, 6 belief features, its start, the 2N
-    measured currents, the 3N pinger values, the step fraction and the speed class, each when
-    observed). Written out here, as this module sits below the simulator;
+    and the others' coordinates, then 8 map features, 6 belief features and 16 of their
+    sectors, its start, the 2N measured currents, the 3N pinger values, the step fraction and
+    the speed class, each when observed). Written out here, as this module sits below the simulator;
     tests/config/test_memory.py checks it against the builder."""
     e = config.env
     return (
         2 * e.num_agents
         + 8 * (e.observation == "matsmi")
         + 6 * e.observe_belief
+        + 16 * e.observe_belief_sectors
         + 2 * e.observe_start
         + 2 * e.num_agents * e.measure_currents
         + 3 * e.num_agents * (e.pinger_range_m is not None)

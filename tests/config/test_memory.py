@@ -158,6 +158,7 @@ def test_a_netcdf_declaring_huge_dimensions_is_refused_before_reading(tmp_path):
     [
         {},
         {"observation": "matsmi", "observe_belief": True, "observe_start": True},
+        {"observe_belief": True, "observe_belief_sectors": True, "pinger_range_m": 3000.0},
         {"observe_step_fraction": True, "observe_target_speed": True, "num_agents": 2},
         {"cell_m": 333.0, "sonar_range_m": 1234.0},
         {"pinger_range_m": 3000.0, "observe_start": True, "num_agents": 3},

@@ -73,6 +73,7 @@ def test_the_observation_layout_is_the_builders(source):
         "paper",
         observation="matsmi",
         observe_belief=True,
+        observe_belief_sectors=True,
         observe_start=True,
         observe_step_fraction=True,
         observe_target_speed=True,

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from matsmi.config import load_scenario
-from matsmi.errors import DataError
+from matsmi.errors import ConfigError, DataError
 from matsmi.sim import pinger
 from matsmi.sim.belief import LEAVE_STEPS, BeliefMass
 from matsmi.sim.world import World
@@ -64,6 +64,62 @@ def test_the_world_observes_belief_features_and_keeps_the_paper_reward():
         np.testing.assert_array_equal(ra, rb)  # the features do not change the reward
         np.testing.assert_array_equal(oa, ob[..., :8])
         assert (ob[..., 10] <= 1.0).all() and (ob[..., 10] >= 0.0).all()
+
+
+def test_sectors_by_hand():
+    # the alive futures of test_features_by_hand, the one at (300, 100) weighed 1/2; agent 0
+    # at the origin sees them at 78.7°, 18.4°, 31.0° (sectors 2, 0, 1), agent 1 at (600, 0)
+    # at 135°, 161.6°, 108.4° (sectors 3, 4, 2)
+    track = _still_track([[100.0, 500.0], [300.0, 100.0], [500.0, 300.0], [900.0, 900.0]])
+    belief = BeliefMass(track, num_envs=1, area_m=1000.0, sonar_range_m=50.0)
+    belief.step(np.array([1]), np.array([[[900.0, 900.0]]]))
+    belief.weigh(np.array([[1.0, 0.5, 1.0, 1.0]]))
+    got = belief.sectors(slice(None), np.array([1]), np.array([[[0.0, 0.0], [600.0, 0.0]]]))
+    assert got.shape == (1, 2, 16)
+    diagonal_m = math.sqrt(2.0) * 1000.0
+    want = np.zeros((2, 16))
+    for agent, sectors, offsets in (
+        (0, (2, 0, 1), ((100.0, 500.0), (300.0, 100.0), (500.0, 300.0))),
+        (1, (3, 4, 2), ((-500.0, 500.0), (-300.0, 100.0), (-100.0, 300.0))),
+    ):
+        for d, (dx, dy), w in zip(sectors, offsets, (1.0, 0.5, 1.0), strict=True):
+            want[agent, d] = w / 2.5
+            want[agent, 8 + d] = w / 2.5 * (1.0 - math.hypot(dx, dy) / diagonal_m)
+    np.testing.assert_allclose(got[0], want, atol=1e-6)
+    belief.step(np.array([2]), np.array([[[100.0, 500.0], [300.0, 100.0], [500.0, 300.0]]]))
+    gone = belief.sectors(slice(None), np.array([2]), np.zeros((1, 1, 2)))
+    np.testing.assert_array_equal(gone, 0.0)  # no alive future: no share anywhere
+
+
+def test_the_pinger_world_observes_sectors_that_share_out_its_belief():
+    config = PINGER.replace(observe_belief=True, observe_belief_sectors=True, belief_samples=64)
+    world = World(config, num_envs=6, seed=3)
+    plain = World(config.replace(observe_belief_sectors=False), num_envs=6, seed=3)
+    names = world.observations.names()
+    share = names.index("sector_share_0deg")
+    assert names[share : share + 16] == [f"sector_share_{45 * d}deg" for d in range(8)] + [
+        f"sector_near_{45 * d}deg" for d in range(8)
+    ]
+    assert world.obs_dim == plain.obs_dim + 16
+    obs, other = world.reset(3), plain.reset(3)
+    rng = np.random.default_rng(2)
+    for _ in range(60):
+        np.testing.assert_array_equal(np.delete(obs, np.s_[share : share + 16], axis=2), other)
+        shares, near = obs[..., share : share + 8], obs[..., share + 8 : share + 16]
+        alive = obs[..., names.index("belief_alive")] > 0
+        np.testing.assert_allclose(shares.sum(axis=2), np.where(alive, 1.0, 0.0), atol=1e-5)
+        assert (near >= 0.0).all() and (near <= shares + 1e-7).all()
+        act = rng.uniform(-1, 1, (6, 4, 2))
+        obs, other = world.step(act)[0], plain.step(act)[0]
+
+
+def test_sectors_need_the_belief_features():
+    with pytest.raises(
+        ConfigError,
+        match=r"observe_belief_sectors=True is not allowed: the sectors are of the belief "
+        r"features' sample: set observe_belief=true too",
+    ):
+        load_scenario("pinger", observe_belief_sectors=True)
 
 
 @pytest.mark.parametrize("choices", [None, [1, 3]])

@@ -23,11 +23,14 @@ import numpy as np
 
 from matsmi.errors import DataError
 from matsmi.sim import sonar
+from matsmi.sim.exploration import NUM_DIRECTIONS
 
 LEAVE_STEPS = 20
 """Look-ahead of the belief features' "about to leave D" fraction, steps (40 min at 2 min)."""
 NUM_BELIEF_FEATURES = 6
 """Features per agent of :meth:`BeliefMass.features`."""
+NUM_SECTOR_FEATURES = 2 * NUM_DIRECTIONS
+"""Features per agent of :meth:`BeliefMass.sectors`: 8 shares, then 8 distance-discounted shares."""
 
 
 class BeliefMass:
@@ -171,6 +174,62 @@ class BeliefMass:
         team = np.stack([count * k, leave * k, sx * unit, sy * unit], axis=1)  # [E, 4]
         team = np.broadcast_to(team[:, None, :], (*offset.shape[:2], 4))
         return np.concatenate([offset, team], axis=2)
+
+    def sectors(
+        self,
+        env: np.ndarray | slice,
+        t: np.ndarray,
+        auv_m: np.ndarray,
+        speed_class: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """[E, N, 16] where the undetected mass lies around each agent, for the environments
+        ``env`` at step ``t`` [E], AUVs at ``auv_m`` [E, N, 2] (``observe_belief_sectors``;
+        docs/design.md, "Belief features"). For the 8 sectors of the map features
+        (:func:`matsmi.sim.exploration.sector_of`, sector d centred on 45° d from east): the
+        share of the alive futures' weight in it, then the same share with each future
+        discounted by its distance r from the agent, ``1 - r / (sqrt(2) area_m)`` (1 on the
+        agent, 0 a diagonal of D away). The first 8 sum to 1 while any future is alive (all 0
+        after), and each discounted share is at most its share.
+
+        Why: :meth:`features` gives the mass's centroid, one point. After the AUVs heard a
+        beacon (or heard nothing where they listened) the posterior is a ring or an arc about
+        where they were, whose centroid can lie where no mass is; eight directions tell the
+        agent which way the mass is, as the map features tell it which way the unexplored
+        cells are (paper §3.2.1). The work is O(E N K): one [E, N, K] pass, no Python loop."""
+        fx, fy = self._at(np.asarray(t), speed_class)  # [E, K]
+        alive = (self.alive[env] * self.weight[env]).astype(np.float32)  # [E, K]
+        e, k = alive.shape
+        n = auv_m.shape[1]
+        auv = auv_m.astype(np.float32)
+        dx = fx[:, None, :] - auv[..., 0, None]  # [E, N, K]
+        dy = fy[:, None, :] - auv[..., 1, None]
+        # sector_of's floor(angle / 45° + 1/2) mod 8 in float32, shifted by 8 so that the cast
+        # floors (4x faster; the two can differ only on a sector edge, met with probability 0)
+        turn = np.arctan2(dy, dx)
+        turn *= np.float32(NUM_DIRECTIONS / (2.0 * np.pi))
+        turn += np.float32(NUM_DIRECTIONS + 0.5)
+        slot = turn.astype(np.intp)
+        slot &= NUM_DIRECTIONS - 1
+        slot += np.arange(e * n).reshape(e, n, 1) * NUM_DIRECTIONS
+        near = np.square(dx, out=dx)
+        near += np.square(dy, out=dy)
+        np.sqrt(near, out=near)  # the distance r
+        near *= np.float32(-1.0 / (np.sqrt(2.0) * self.area_m))
+        near += np.float32(1.0)
+        np.maximum(near, 0.0, out=near)  # a future outside D may lie farther than the diagonal
+        weight = np.broadcast_to(alive[:, None, :], (e, n, k))  # [E, N, K]
+        bins = e * n * NUM_DIRECTIONS
+        slot = slot.ravel()
+        share = np.bincount(slot, weight.ravel(), minlength=bins)
+        close = np.bincount(slot, (weight * near).ravel(), minlength=bins)
+        total = alive.sum(axis=1, dtype=np.float64)  # [E]
+        scale = (1.0 / np.where(total > 0.0, total, 1.0))[:, None, None]
+        return (
+            np.concatenate(
+                [share.reshape(e, n, NUM_DIRECTIONS), close.reshape(e, n, NUM_DIRECTIONS)], axis=2
+            )
+            * scale
+        )
 
     def state_dict(self) -> dict[str, Any]:
         return {"alive": self.alive.copy(), "weight": self.weight.copy()}

@@ -8,6 +8,7 @@ Layout of agent i's observation vector (float32):
 | 2 .. 2N-1 | the other agents' observed x, y, in agent order (i skipped) | metres / area_m, clipped to [0, 1] |
 | 2N .. 2N+7 | (``observation=matsmi``) the 8 map features at 0°, 45°, ..., 315° | in [0, 1] (see exploration) |
 | next 6 | (``observe_belief``) offset to the undetected mass's centroid (x, y), its alive fraction, the fraction about to leave D, its spread (x, y) | metres / area_m, fractions; weighed by what the AUVs heard where a beacon pings (see :meth:`matsmi.sim.belief.BeliefMass.features`) |
+| next 16 | (``observe_belief_sectors``) that mass's share in each of the 8 sectors about the agent at 0°, 45°, ..., 315°, then the 8 shares discounted by distance | fractions in [0, 1] (see :meth:`matsmi.sim.belief.BeliefMass.sectors`) |
 | next 2 | (``observe_start``) the agent's own start position this episode (x, y) | metres / area_m |
 | next 2N | (``measure_currents``) the current each AUV measured where it is, (east, north): agent i's own first, then the others in agent order | m/s / max_speed_mps, clipped to [-1, 1] |
 | next 3N | (``pinger_range_m``) whether each agent heard the beacon this step, agent i first, then the others in agent order (N flags), then the bearing each heard as (sin, cos) pairs in the same order (2N) | flags 0 / 1; sin, cos in [-1, 1] of the bearing from the agent to the target, counter-clockwise from east; (0, 0) where not heard or without bearings (``pinger_bearing_noise_deg`` unset) |
@@ -29,7 +30,7 @@ from __future__ import annotations
 import numpy as np
 
 from matsmi.config import ScenarioConfig
-from matsmi.sim.belief import NUM_BELIEF_FEATURES
+from matsmi.sim.belief import NUM_BELIEF_FEATURES, NUM_SECTOR_FEATURES
 
 NUM_FEATURES = 8
 
@@ -49,6 +50,7 @@ class ObservationBuilder:
         self.with_time = extras and e.observe_step_fraction
         self.with_speed = extras and e.observe_target_speed
         self.with_belief = extras and e.observe_belief
+        self.with_belief_sectors = self.with_belief and e.observe_belief_sectors
         self.with_start = extras and e.observe_start
         self.with_currents = extras and e.measure_currents
         self.with_ping = extras and e.pinger_range_m is not None
@@ -62,6 +64,7 @@ class ObservationBuilder:
             self.coord_dim
             + NUM_FEATURES * self.with_features
             + NUM_BELIEF_FEATURES * self.with_belief
+            + NUM_SECTOR_FEATURES * self.with_belief_sectors
             + 2 * self.with_start
             + self.coord_dim * self.with_currents
             + 3 * n * self.with_ping
@@ -82,7 +85,8 @@ class ObservationBuilder:
         bearing_rad: np.ndarray | None = None,
     ) -> np.ndarray:
         """observed_m [B, N, 2], t [B], features [B, N, 8] or None, speed_mps [B] (with
-        ``observe_target_speed``), belief [B, N, 6] (with ``observe_belief``), start_m [B, N,
+        ``observe_target_speed``), belief [B, N, 6] (with ``observe_belief``; [B, N, 22] with
+        ``observe_belief_sectors``), start_m [B, N,
         2] (with ``observe_start``), currents_mps [B, N, 2] (with ``measure_currents``: each
         AUV's measured current, east and north, m/s), heard [B, N] bool and bearing_rad [B, N]
         (NaN where none; with ``pinger_range_m``) -> [B, N, obs_dim] float32."""
@@ -139,7 +143,8 @@ class ObservationBuilder:
         if self.with_belief:
             low[k : k + 2] = -1.0
             high[k + 4 : k + 6] = 0.5
-        k += NUM_BELIEF_FEATURES * self.with_belief + 2 * self.with_start
+        k += NUM_BELIEF_FEATURES * self.with_belief + NUM_SECTOR_FEATURES * self.with_belief_sectors
+        k += 2 * self.with_start
         if self.with_currents:
             low[k : k + self.coord_dim] = -1.0
         if self.with_ping:
@@ -167,6 +172,9 @@ class ObservationBuilder:
                 "belief_spread_x",
                 "belief_spread_y",
             ]
+        if self.with_belief_sectors:
+            names += [f"sector_share_{45 * d}deg" for d in range(NUM_FEATURES)]
+            names += [f"sector_near_{45 * d}deg" for d in range(NUM_FEATURES)]
         if self.with_start:
             names += ["start_x", "start_y"]
         if self.with_currents:

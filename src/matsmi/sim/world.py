@@ -372,11 +372,16 @@ class World:
         )
 
     def _belief_features(self, env: np.ndarray | slice) -> np.ndarray | None:
-        """[K, N, 6] belief features of environments ``env`` (``observe_belief``), else None.
-        They are of the true AUV positions, as the mask is: the AUVs know where they searched."""
+        """[K, N, 6] belief features of environments ``env`` (``observe_belief``), then 16 of
+        its sectors (``observe_belief_sectors``: [K, N, 22]), else None. They are of the true
+        AUV positions, as the mask is: the AUVs know where they searched."""
         if not self.observations.with_belief:
             return None
-        return self.belief.features(env, self.t[env], self.pos_m[env], self.speed_class[env])
+        args = (env, self.t[env], self.pos_m[env], self.speed_class[env])
+        features = self.belief.features(*args)
+        if not self.observations.with_belief_sectors:
+            return features
+        return np.concatenate([features, self.belief.sectors(*args)], axis=2)
 
     # ------------------------------------------------------------------- step
     def step(self, actions: np.ndarray):
