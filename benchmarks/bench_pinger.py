@@ -1,5 +1,6 @@
 """Step cost of the pinger world: the paper's world with and without the beacon (docs/worlds.md),
-and of the belief features (``observe_belief``) that the beacon's evidence weighs.
+and of the belief features (``observe_belief``, and their sectors: ``observe_belief_sectors``)
+that the beacon's evidence weighs.
 
 Prints env-steps per second of ``World.step`` under random actions, best of interleaved rounds
 (every variant timed once per round, so a shared machine's slow spells hit all of them), and
@@ -26,6 +27,12 @@ VARIANTS = {
     "belief features, no beacon": {"observe_belief": True},
     "belief features weighed by the beacon": {
         "observe_belief": True,
+        "pinger_range_m": 3000.0,
+        "pinger_bearing_noise_deg": 10.0,
+    },
+    "belief features and sectors weighed by the beacon": {
+        "observe_belief": True,
+        "observe_belief_sectors": True,
         "pinger_range_m": 3000.0,
         "pinger_bearing_noise_deg": 10.0,
     },
@@ -64,7 +71,7 @@ def main() -> None:
         base = best["no beacon (paper)"]
         for name, (wall, cpu) in best.items():
             print(
-                f"num_envs={b:>5} {name:<40} {wall:>10,.0f} / {cpu:>10,.0f}"
+                f"num_envs={b:>5} {name:<50} {wall:>10,.0f} / {cpu:>10,.0f}"
                 f"   ({wall / base[0]:.3f} / {cpu / base[1]:.3f})"
             )
 

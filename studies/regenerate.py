@@ -349,8 +349,11 @@ def _studies() -> dict[str, Study]:
         "--train-set hidden=128 --train-set init_action_std=0.2 "
         "--train-set eval_every=10000 --train-set checkpoint_every=2000"
     )
-    for teacher, speeds in (("replan", (1, 3)), ("optimized", (1,))):
-        tag = "replan" if teacher == "replan" else "opt"
+    for tag, teacher, flags, speeds in (
+        ("replan", "replan", pinger_flags, (1, 3)),
+        ("opt", "optimized", pinger_flags, (1,)),
+        ("sectors", "replan", f"{pinger_flags} --set observe_belief_sectors=true", (3,)),
+    ):
         for speed in speeds:
             for s in (0, 1, 2):
                 run, out = (
@@ -360,7 +363,7 @@ def _studies() -> dict[str, Study]:
                 learned.append(
                     Step(
                         f"matsmi train --algo mappo --scenario pinger --target-speed {speed} "
-                        f"--num-envs 1024 --episodes 50000 --seed {s} --run-dir {run} {pinger_flags} "
+                        f"--num-envs 1024 --episodes 50000 --seed {s} --run-dir {run} {flags} "
                         f"--train-set warm_start={teacher} && matsmi evaluate --policy {run} "
                         f"--scenario pinger --target-speed {speed} --episodes 1000 --seed 7 --out {out}",
                         (out,),
@@ -371,7 +374,8 @@ def _studies() -> dict[str, Study]:
         "information-learned": Study(
             "docs/results/information.md",
             "MAPPO in the pinger world warm-started from replan (and from the plan), observing "
-            "the belief weighed by the pings: 3 seeds, 1 000 paired episodes of seed 7",
+            "the belief weighed by the pings (and its sectors): 3 seeds, 1 000 paired episodes "
+            "of seed 7",
             tuple(learned),
         ),
         "information-pinger": information["pinger"],
