@@ -528,9 +528,11 @@ def train_cmd(
         )
         raise ConfigError(f"{exc}; {kept}") from exc
     assr, ast = trainer.rolling()
+    # The updates, not the episodes, say how much was learnt: where episodes are short (a
+    # warm-started searcher that finds fast), many episodes fill few rollouts.
     typer.echo(
-        f"trained {train_cfg.algo} for {trainer.episode} episodes: last-100 ASSR {assr:.1%}, "
-        f"AST {ast:.1f}; run in {run_dir}"
+        f"trained {train_cfg.algo} for {trainer.episode} episodes ({trainer.updates} learner "
+        f"updates): last-100 ASSR {assr:.1%}, AST {ast:.1f}; run in {run_dir}"
     )
 
 

@@ -97,8 +97,10 @@ def test_tiny_mappo_and_ippo_train_and_evaluate_through_the_cli(tmp_path):
             ["train", "--algo", algo, "--scenario", "tiny", "--run-dir", str(run), *sets],
         )
         assert result.exit_code == 0, result.output
-        assert f"trained {algo} for 48 episodes" in result.output
         rows = _rows(run / "metrics.csv")
+        # one update per full rollout of num_envs x rollout_steps environment steps
+        updates = int(rows[-1]["env_steps"]) // (TINY_PPO["num_envs"] * TINY_PPO["rollout_steps"])
+        assert f"trained {algo} for 48 episodes ({updates} learner updates)" in result.output
         assert [int(r["episode"]) for r in rows] == list(range(1, 49))
         assert float(rows[0]["noise_std"]) == pytest.approx(0.5)  # the initial action std
         for name in ("config.yaml", "checkpoint.pt", "policy.pt", "evals.csv"):
