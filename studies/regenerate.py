@@ -370,6 +370,24 @@ def _studies() -> dict[str, Study]:
                         TRAINING,
                     )
                 )
+    long_run, long_out = (
+        "runs/mappo-pinger-sectors-long-3-s0",
+        f"{info}/mappo-pinger-sectors-long-3mps-s0",
+    )
+    long_flags = pinger_flags.replace("eval_every=10000", "eval_every=50000").replace(
+        "checkpoint_every=2000", "checkpoint_every=10000"
+    )
+    learned.append(  # the sectors run of seed 0 eight times as long: does more PPO help?
+        Step(
+            "matsmi train --algo mappo --scenario pinger --target-speed 3 --num-envs 1024 "
+            f"--episodes 400000 --seed 0 --run-dir {long_run} {long_flags} "
+            "--set observe_belief_sectors=true --train-set warm_start=replan && matsmi evaluate "
+            f"--policy {long_run} --scenario pinger --target-speed 3 --episodes 1000 --seed 7 "
+            f"--out {long_out}",
+            (long_out,),
+            TRAINING,
+        )
+    )
     return {
         "information-learned": Study(
             "docs/results/information.md",

@@ -146,9 +146,9 @@ studies:
           in_git: true
   information-learned:
     page: docs/results/information.md
-    about: 'MAPPO in the pinger world warm-started from replan (and from the plan), observing the belief weighed by the pings: 3 seeds, 1 000 paired episodes of seed 7'
+    about: 'MAPPO in the pinger world warm-started from replan (and from the plan), observing the belief weighed by the pings (and its sectors): 3 seeds, 1 000 paired episodes of seed 7'
     regenerated_at:
-      commit: 74bfe4d
+      commit: 279d769
       date: '2026-12-21'
       command: python -m studies.regenerate information-learned --update
     steps:
@@ -477,6 +477,110 @@ studies:
         docs/results/information/mappo-pinger-opt-1mps-s2/table.md:
           sha256: ad0f854c0544338a6658e44f8e13243b2ff576706486923144d77e7ae4efc68b
           bytes: 296
+          in_git: false
+    - command: matsmi train --algo mappo --scenario pinger --target-speed 3 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-pinger-sectors-3-s0 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
+        && matsmi evaluate --policy runs/mappo-pinger-sectors-3-s0 --scenario pinger --target-speed 3 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-sectors-3mps-s0
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/information/mappo-pinger-sectors-3mps-s0/detection_curves.json:
+          sha256: 8382aa8e84ab5893e6e029e550b6436d73eeeca2b04ef7d7fa460305fe610a31
+          bytes: 11279
+          in_git: false
+        docs/results/information/mappo-pinger-sectors-3mps-s0/detection_curves.png:
+          sha256: 111d0db49870c54331dfc6a1d808167338a484dff9c7e706c6b801a34cee08f3
+          bytes: 51271
+          in_git: false
+        docs/results/information/mappo-pinger-sectors-3mps-s0/episodes.csv:
+          sha256: dadadd595db014148cd4c1e6564de9c0e52ab68e7e295e197638b402888f60ff
+          bytes: 65797
+          in_git: false
+        docs/results/information/mappo-pinger-sectors-3mps-s0/results.json:
+          sha256: 7008e8c0a0e1450692cdafaf9664a723806a764facf2415a57efc1e3736182c5
+          bytes: 8848
+          in_git: false
+        docs/results/information/mappo-pinger-sectors-3mps-s0/table.md:
+          sha256: cf8a85af4dc22424b139a9aac809c3c8edda7aa8e97985f878c1341e570b7848
+          bytes: 300
+          in_git: false
+    - command: matsmi train --algo mappo --scenario pinger --target-speed 3 --num-envs 1024 --episodes 50000 --seed 1 --run-dir runs/mappo-pinger-sectors-3-s1 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
+        && matsmi evaluate --policy runs/mappo-pinger-sectors-3-s1 --scenario pinger --target-speed 3 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-sectors-3mps-s1
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/information/mappo-pinger-sectors-3mps-s1/detection_curves.json:
+          sha256: c22b050875607493b3542ed7b14f35482b2a135cc0755a46f3aa4b2c294a14eb
+          bytes: 11274
+          in_git: false
+        docs/results/information/mappo-pinger-sectors-3mps-s1/detection_curves.png:
+          sha256: 356e725224fbd57e110d980d156a8b7ff4282c70be805c7223e109aade67c2d7
+          bytes: 50967
+          in_git: false
+        docs/results/information/mappo-pinger-sectors-3mps-s1/episodes.csv:
+          sha256: 8a2454b8a6dca09a9719921fb98ab6d33d05b10e86ec823458902e59a4642afa
+          bytes: 65803
+          in_git: false
+        docs/results/information/mappo-pinger-sectors-3mps-s1/results.json:
+          sha256: e127dbeeeb9c9094c4c91876c339980115f9043e59c0560b8504683d9e6e45c9
+          bytes: 8842
+          in_git: false
+        docs/results/information/mappo-pinger-sectors-3mps-s1/table.md:
+          sha256: b954f0b7bd76fe86b7cc9261ad8a10312b6adc3135f9e2a26226f59c1fc323e4
+          bytes: 300
+          in_git: false
+    - command: matsmi train --algo mappo --scenario pinger --target-speed 3 --num-envs 1024 --episodes 50000 --seed 2 --run-dir runs/mappo-pinger-sectors-3-s2 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
+        && matsmi evaluate --policy runs/mappo-pinger-sectors-3-s2 --scenario pinger --target-speed 3 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-sectors-3mps-s2
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/information/mappo-pinger-sectors-3mps-s2/detection_curves.json:
+          sha256: a876ccd342eaa7ddc320ba026223eec5ade21c9ea33056f90f768c6bd7eaf48d
+          bytes: 10948
+          in_git: false
+        docs/results/information/mappo-pinger-sectors-3mps-s2/detection_curves.png:
+          sha256: 23da01a173c721ab31247e2eb7a7ee90cc06337dacceaff54c2037a228e4d3b5
+          bytes: 51379
+          in_git: false
+        docs/results/information/mappo-pinger-sectors-3mps-s2/episodes.csv:
+          sha256: f8e4c206c4d2aeb12c69cb133aaf4322670c97da887b9951342a36fe7e7c4653
+          bytes: 65794
+          in_git: false
+        docs/results/information/mappo-pinger-sectors-3mps-s2/results.json:
+          sha256: 69ed9361848e8ca7a63a05ea0eb0fb2ea67d0b037ad35bbf8b3af5a9fe60d65a
+          bytes: 8516
+          in_git: false
+        docs/results/information/mappo-pinger-sectors-3mps-s2/table.md:
+          sha256: 86b5adefd60cc8f67c9b753c4a7c36a93a488f072fcd53f55ea08785511831fd
+          bytes: 300
+          in_git: false
+    - command: matsmi train --algo mappo --scenario pinger --target-speed 3 --num-envs 1024 --episodes 400000 --seed 0 --run-dir runs/mappo-pinger-sectors-long-3-s0 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=50000 --train-set checkpoint_every=10000 --set observe_belief_sectors=true --train-set warm_start=replan
+        && matsmi evaluate --policy runs/mappo-pinger-sectors-long-3-s0 --scenario pinger --target-speed 3 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-sectors-long-3mps-s0
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/information/mappo-pinger-sectors-long-3mps-s0/detection_curves.json:
+          sha256: f997c8bd76f1064b902a665c828f3aa74e5fe454499aa028e3f0fbb73f145a1f
+          bytes: 11281
+          in_git: false
+        docs/results/information/mappo-pinger-sectors-long-3mps-s0/detection_curves.png:
+          sha256: 1a0c7cf32711a49f8ff59369a5e3a2f5a05b56d962903ae1367a80a75184ce8f
+          bytes: 51458
+          in_git: false
+        docs/results/information/mappo-pinger-sectors-long-3mps-s0/episodes.csv:
+          sha256: ac53e481b881d77f9140a456a7004bbbb4ea6333164b2c3a34599a40fd6c6162
+          bytes: 70798
+          in_git: false
+        docs/results/information/mappo-pinger-sectors-long-3mps-s0/results.json:
+          sha256: 5e9f2dcb2c55383dcc88b0de448ab7cc400577cecb631f453128ab7ce987a42b
+          bytes: 8861
+          in_git: false
+        docs/results/information/mappo-pinger-sectors-long-3mps-s0/table.md:
+          sha256: 34b15b1fd845d195b74f928dddfca29eb22c984f6553a06a0044017afb0dc7a5
+          bytes: 305
           in_git: false
   information-pinger:
     page: docs/results/information.md
