@@ -194,7 +194,9 @@ def write_markdown_section(
 
     The section replaces the one of the same title (from its heading to the next heading of
     level 3 or above), so the file keeps one current table per figure and earlier runs live in
-    git history; a new title is appended at the end."""
+    git history; a new title is appended at the end. The page's index row of that title, if it
+    has one, follows: its link to the new heading's anchor, its date, and one more run recorded
+    before (a stale anchor was a dead link)."""
     date = datetime.now(UTC).strftime("%Y-%m-%d")
     lines = [f"### {title}, {date}", "", f"Command: `{command}`  ", about, "", *table]
     if after:
@@ -202,7 +204,29 @@ def write_markdown_section(
     section = "\n".join(lines) + "\n"
     text = path.read_text() if path.exists() else ""
     path.parent.mkdir(parents=True, exist_ok=True)
-    atomic_write_text(path, _replace_section(text, title, section))
+    text = _replace_section(text, title, section)
+    atomic_write_text(path, _update_index_row(text, title, date))
+
+
+def heading_anchor(heading: str) -> str:
+    """GitHub's anchor of a Markdown heading: lower case, punctuation dropped, spaces to '-'."""
+    return re.sub(r"[^\w\- ]", "", heading.strip().lower()).replace(" ", "-")
+
+
+def _update_index_row(text: str, title: str, date: str) -> str:
+    """``text`` with the index row ``| [title](#anchor) | date | machine | runs before |``
+    pointing at the section written on ``date``, its count of earlier runs one higher."""
+    row = re.compile(
+        rf"^\| \[{re.escape(title)}\]\(#[^)]*\) \| [^|]* \| (?P<machine>[^|]*) \| (?P<runs>\d+) \|$",
+        re.MULTILINE,
+    )
+    found = row.search(text)
+    if found is None:
+        return text
+    anchor = heading_anchor(f"{title}, {date}")
+    runs = int(found["runs"]) + 1
+    new = f"| [{title}](#{anchor}) | {date} | {found['machine']} | {runs} |"
+    return text[: found.start()] + new + text[found.end() :]
 
 
 _HEADING = re.compile(r"^#{1,3} ", re.MULTILINE)

@@ -58,3 +58,27 @@ def test_a_new_title_is_appended_and_a_missing_file_made(tmp_path):
     _write(path, "Learner updates", ["| c |"])
     text = path.read_text()
     assert "| a |" not in text and text.index("| c |") < text.index("| b |")
+
+
+def test_the_index_row_follows_the_new_section(tmp_path):
+    """The page's index links each figure's dated heading: a new run moves the link to the new
+    anchor and the date, and counts one more run recorded before."""
+    path = tmp_path / "benchmarks.md"
+    index = (
+        "| figure | date | machine | runs recorded before (in git history) |\n"
+        "| --- | --- | --- | ---: |\n"
+        "| [World throughput](#world-throughput-2026-12-17) | 2026-12-17 | AMD EPYC | 5 |\n"
+        "| [Search cases: drift, a pattern's step](#search-cases-drift-a-patterns-step-2026-12-20)"
+        " | 2026-12-20 | AMD EPYC | 1 |\n"
+    )
+    path.write_text(PAGE.replace("Intro.\n", "Intro.\n\n" + index))
+    _write(path, "Search cases: drift, a pattern's step", ["| new |"])
+    text = path.read_text()
+    (date,) = re.findall(r"^### Search cases: drift, a pattern's step, (\S+)$", text, re.MULTILINE)
+    assert (
+        f"| [Search cases: drift, a pattern's step](#search-cases-drift-a-patterns-step-{date}) "
+        f"| {date} | AMD EPYC | 2 |"
+    ) in text
+    assert (
+        "| [World throughput](#world-throughput-2026-12-17) | 2026-12-17 | AMD EPYC | 5 |" in text
+    )
