@@ -86,10 +86,10 @@ class ObservationBuilder:
     ) -> np.ndarray:
         """observed_m [B, N, 2], t [B], features [B, N, 8] or None, speed_mps [B] (with
         ``observe_target_speed``), belief [B, N, 6] (with ``observe_belief``; [B, N, 22] with
-        ``observe_belief_sectors``), start_m [B, N,
-        2] (with ``observe_start``), currents_mps [B, N, 2] (with ``measure_currents``: each
-        AUV's measured current, east and north, m/s), heard [B, N] bool and bearing_rad [B, N]
-        (NaN where none; with ``pinger_range_m``) -> [B, N, obs_dim] float32."""
+        ``observe_belief_sectors``), start_m [B, N, 2] (with ``observe_start``), currents_mps
+        [B, N, 2] (with ``measure_currents``: each AUV's measured current, east and north,
+        m/s), heard [B, N] bool and bearing_rad [B, N] (NaN where none; with
+        ``pinger_range_m``) -> [B, N, obs_dim] float32."""
         b, n, _ = observed_m.shape
         unit = np.minimum(np.maximum(observed_m * (1.0 / self.area_m), 0.0), 1.0)
         coords = unit.take(self.order, axis=1)  # [B, N, N, 2] (faster than unit[:, order])
