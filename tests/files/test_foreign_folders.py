@@ -163,8 +163,8 @@ def test_an_interrupted_evaluation_leaves_the_old_result_whole(tmp_path, signum,
     )
     # Signalled once the progress bar has counted an episode: inside the episode loop, not in
     # the bar's first print (tqdm's constructor, before the with block that closes it: the
-    # error line was then glued to the bar) or the imports around it (an exception handler of
-    # some library there once swallowed the Ctrl-C, and the run finished with status 0).
+    # error line was then glued to the bar) or the work around it (signalled there, the run
+    # twice finished with status 0: the Ctrl-C was lost, where is not known).
     seen = bytearray()
     counted = re.compile(rb"episodes:\s+\d+%\|[^|]*\|\s*[1-9]")
     while not counted.search(seen) and (chunk := proc.stderr.read1(256)):
