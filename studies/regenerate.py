@@ -344,11 +344,11 @@ def _studies() -> dict[str, Study]:
                     (out,),
                 )
             )
-    pinger_flags = (
+    pinger_recipe = (
         "--set reward=belief --set observe_step_fraction=true --set observe_belief=true "
         "--train-set hidden=128 --train-set init_action_std=0.2 "
-        "--train-set eval_every=10000 --train-set checkpoint_every=2000"
     )
+    pinger_flags = f"{pinger_recipe}--train-set eval_every=10000 --train-set checkpoint_every=2000"
     for tag, teacher, flags, speeds in (
         ("replan", "replan", pinger_flags, (1, 3)),
         ("opt", "optimized", pinger_flags, (1,)),
@@ -374,9 +374,7 @@ def _studies() -> dict[str, Study]:
         "runs/mappo-pinger-sectors-long-3-s0",
         f"{info}/mappo-pinger-sectors-long-3mps-s0",
     )
-    long_flags = pinger_flags.replace("eval_every=10000", "eval_every=50000").replace(
-        "checkpoint_every=2000", "checkpoint_every=10000"
-    )
+    long_flags = f"{pinger_recipe}--train-set eval_every=50000 --train-set checkpoint_every=10000"
     learned.append(  # the sectors run of seed 0 eight times as long: does more PPO help?
         Step(
             "matsmi train --algo mappo --scenario pinger --target-speed 3 --num-envs 1024 "

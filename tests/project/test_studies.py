@@ -12,6 +12,7 @@ from pathlib import Path
 
 import pytest
 
+from matsmi.bench import heading_anchor
 from matsmi.config import load_scenario
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -205,12 +206,6 @@ def test_regenerate_records_checks_and_refuses(tmp_path, monkeypatch, capsys):
     assert all(step["regenerated"] for step in made["steps"])
 
 
-def _anchor(heading: str) -> str:
-    """GitHub's anchor of a Markdown heading."""
-    text = re.sub(r"[^\w\- ]", "", heading.strip().lower())
-    return text.replace(" ", "-")
-
-
 def test_results_pages_link_to_what_exists():
     """Every relative link and image of the results pages names a file git keeps (or the
     manifest lists), and every #anchor a heading of that page."""
@@ -232,7 +227,7 @@ def test_results_pages_link_to_what_exists():
                 assert name in manifest or "manifest" in name or file.suffix == ".csv", name
             if anchor:
                 headings = re.findall(r"^#+ (.*)$", file.read_text(), flags=re.M)
-                assert anchor in {_anchor(h) for h in headings}, f"{page.name}: {target}"
+                assert anchor in {heading_anchor(h) for h in headings}, f"{page.name}: {target}"
 
 
 def test_case_results(tmp_path, monkeypatch, capsys):

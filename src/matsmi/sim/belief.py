@@ -23,7 +23,7 @@ import numpy as np
 
 from matsmi.errors import DataError
 from matsmi.sim import sonar
-from matsmi.sim.exploration import NUM_DIRECTIONS
+from matsmi.sim.exploration import NUM_DIRECTIONS, sector_of
 
 LEAVE_STEPS = 20
 """Look-ahead of the belief features' "about to leave D" fraction, steps (40 min at 2 min)."""
@@ -203,13 +203,7 @@ class BeliefMass:
         auv = auv_m.astype(np.float32)
         dx = fx[:, None, :] - auv[..., 0, None]  # [E, N, K]
         dy = fy[:, None, :] - auv[..., 1, None]
-        # sector_of's floor(angle / 45° + 1/2) mod 8 in float32, shifted by 8 so that the cast
-        # floors (4x faster; the two can differ only on a sector edge, met with probability 0)
-        turn = np.arctan2(dy, dx)
-        turn *= np.float32(NUM_DIRECTIONS / (2.0 * np.pi))
-        turn += np.float32(NUM_DIRECTIONS + 0.5)
-        slot = turn.astype(np.intp)
-        slot &= NUM_DIRECTIONS - 1
+        slot = sector_of(dx, dy)  # [E, N, K]
         slot += np.arange(e * n).reshape(e, n, 1) * NUM_DIRECTIONS
         near = np.square(dx, out=dx)
         near += np.square(dy, out=dy)

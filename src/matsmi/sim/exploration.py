@@ -108,9 +108,18 @@ def sonar_reach(sonar_range_m: float, cell_m: float) -> int:
 
 
 def sector_of(dx: np.ndarray, dy: np.ndarray) -> np.ndarray:
-    """Sector d = floor((atan2(dy, dx) + 22.5°) / 45°) mod 8 of cell offsets (dx, dy)."""
-    angle = np.arctan2(dy, dx) + np.pi / NUM_DIRECTIONS
-    return np.floor(angle / (2 * np.pi / NUM_DIRECTIONS)).astype(np.int64) % NUM_DIRECTIONS
+    """Sector d = floor((atan2(dy, dx) + 22.5°) / 45°) mod 8 of offsets (dx, dy), as intp.
+
+    Computed as ``int(angle / 45° + 8.5) & 7``: shifted positive, the cast floors, and the
+    bit mask is the mod (4x faster than floor and %, which the belief's sectors feel at
+    B * N * K offsets a step). In the offsets' own precision (float32 offsets stay float32);
+    the rounding can move only a point on a sector edge, which no integer cell offset is."""
+    turn = np.arctan2(dy, dx)
+    turn *= NUM_DIRECTIONS / (2.0 * np.pi)
+    turn += NUM_DIRECTIONS + 0.5
+    sector = turn.astype(np.intp)
+    sector &= NUM_DIRECTIONS - 1
+    return sector
 
 
 def sector_groups(visual_cells: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
