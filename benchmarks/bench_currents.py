@@ -72,15 +72,20 @@ def truth_against_forecast(episodes: int) -> None:
 
 
 def step_cost(num_envs: int, steps: int) -> None:
-    """env-steps/s of the field world, with the error, with the error and the measurements."""
+    """env-steps/s of the field world, with the error, with the error and the measurements,
+    and with the belief features the measurements move (``observe_belief``,
+    :mod:`matsmi.sim.current_belief`)."""
     field = load_scenario("measured-currents").drift.field_path
     common = {"drift": "field", "field_path": field, "target_speed": 1.0}
+    measured = {"current_error": True, "measure_currents": True, **common}
     base = world_rate(num_envs, steps, 3, **common)
     error = world_rate(num_envs, steps, 3, current_error=True, **common)
-    both = world_rate(num_envs, steps, 3, current_error=True, measure_currents=True, **common)
+    both = world_rate(num_envs, steps, 3, **measured)
+    belief = world_rate(num_envs, steps, 3, observe_belief=True, **measured)
     print(
         f"{num_envs} envs: field {base:,.0f} env-steps/s; + error {error:,.0f} (cost "
-        f"x{base / error:.2f}); + error + measurements {both:,.0f} (x{base / both:.2f})"
+        f"x{base / error:.2f}); + error + measurements {both:,.0f} (x{base / both:.2f}); "
+        f"+ the belief features they move {belief:,.0f} (x{base / belief:.2f})"
     )
 
 

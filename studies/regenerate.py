@@ -386,7 +386,37 @@ def _studies() -> dict[str, Study]:
             TRAINING,
         )
     )
+    currents = []
+    for policy in ("optimized", "replan"):
+        out = f"{info}/currents-2mps-{policy}"
+        currents.append(
+            Step(
+                "matsmi evaluate --scenario measured-currents --target-speed 2 "
+                f"--policy {policy} --episodes 1000 --seed 7 --out {out}",
+                (out,),
+            )
+        )
+    for s in (0, 1, 2):
+        run, out = f"runs/mappo-currents-moving-2-s{s}", f"{info}/mappo-currents-2mps-s{s}"
+        currents.append(
+            Step(
+                "matsmi train --algo mappo --scenario measured-currents --target-speed 2 "
+                f"--num-envs 1024 --episodes 50000 --seed {s} --run-dir {run} {pinger_flags} "
+                "--set observe_belief_sectors=true --train-set warm_start=replan && matsmi "
+                f"evaluate --policy {run} --scenario measured-currents --target-speed 2 "
+                f"--episodes 1000 --seed 7 --out {out}",
+                (out,),
+                TRAINING,
+            )
+        )
     return {
+        "information-currents-learned": Study(
+            "docs/results/information.md",
+            "MAPPO in the measured-currents world warm-started from replan, observing the "
+            "belief the measurements move (and its sectors): 3 seeds, 1 000 paired episodes "
+            "of seed 7 at 2 m/s",
+            tuple(currents),
+        ),
         "information-learned": Study(
             "docs/results/information.md",
             "MAPPO in the pinger world warm-started from replan (and from the plan), observing "

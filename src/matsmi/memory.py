@@ -134,16 +134,25 @@ def map_parts(config: Any, num_envs: int) -> dict[str, tuple[float, str]]:
 
 
 def belief_parts(config: Any, num_envs: int) -> dict[str, tuple[float, str]]:
-    """The belief sample (matsmi.sim.rewards.BeliefMass): ``belief_samples`` futures of
+    """The belief sample (matsmi.sim.belief.BeliefMass): ``belief_samples`` futures of
     ``max_steps + 1`` positions per speed class, drawn as float64 [K, T+1, 2], stacked, then
-    kept as float32 planes; per environment a [K] mask and a [N, B, K] distance scratch."""
+    kept as float32 planes; per environment a [K] mask and a [N, B, K] distance scratch. In the
+    measured-currents world (matsmi.sim.current_belief) the futures are starts moved per
+    environment: float32 positions and velocities, the float64 [B, K, 2] arrays of a step's
+    move, and the filter's [B, M, 2] means and [B, 2, M, M] covariances with the update's
+    copy of them."""
     if not (config.reward.reward == "belief" or config.env.observe_belief):
         return {}
     k = float(config.reward.belief_samples)
     classes = float(len(config.drift.speed_classes() or (None,)))
     steps = float(config.env.max_steps + 1)
     b, n = float(num_envs), float(config.env.num_agents)
-    sample = classes * k * steps * (16 + 16 + 8) + b * k * (1 + 9 * n)
+    mask = b * k * (1 + 9 * n)
+    if config.env.measure_currents and config.drift.current_error:
+        m = 2.0 * config.drift.current_error_waves
+        moving = b * k * (4 * 4 + 6 * 2 * 8) + 2 * b * (m * 2 + 2 * m * m) * 8
+        return {"belief sample": (mask + moving, "belief_samples or num_envs")}
+    sample = classes * k * steps * (16 + 16 + 8) + mask
     return {"belief sample": (sample, "belief_samples, max_steps or num_envs")}
 
 

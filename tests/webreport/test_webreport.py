@@ -236,13 +236,15 @@ def test_play_advances_the_step_and_changes_the_frame(browser, site, report, tmp
     assert replay_state(browser) == (0, 0, 1)
     before_png = shoot(browser, tmp_path / "before.png", panel)
     browser.find_element("id", "replay-play").click()
-    deadline = time.monotonic() + 5
+    # generous deadlines: on a loaded 2-core machine the page's frames and clicks queue for
+    # seconds (a pause click once took more than 5 s to be handled)
+    deadline = time.monotonic() + 20
     while replay_state(browser)[1] < 3:
         assert time.monotonic() < deadline, "play did not advance the step"
         time.sleep(0.05)
     button = browser.find_element("id", "replay-play")
     button.click()  # pause
-    deadline = time.monotonic() + 5
+    deadline = time.monotonic() + 20
     while button.text != "play":  # the click handled (a busy page can queue it behind frames)
         assert time.monotonic() < deadline, "pause did not stop the replay"
         time.sleep(0.05)

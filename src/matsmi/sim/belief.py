@@ -64,14 +64,15 @@ class BeliefMass:
         self.weight = np.ones((num_envs, self.num_tracks))
         self._scratch: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
-    def reset(self, env: np.ndarray) -> None:
-        """A new episode in environments ``env`` [E]: every future is undetected again."""
+    def reset(self, env: np.ndarray, speed_class: np.ndarray | None = None) -> None:
+        """A new episode in environments ``env`` [E] (of speed classes ``speed_class`` [E],
+        which fixed futures need not know): every future is undetected again."""
         self.alive[env] = True
         self.weight[env] = 1.0
 
     def positions(self, t: np.ndarray, speed_class: np.ndarray | None = None) -> np.ndarray:
         """[B, K, 2] float32 the futures' positions at steps ``t`` [B], metres."""
-        fx, fy = self._at(t, speed_class)
+        fx, fy = self._at(slice(None), t, speed_class)
         return np.stack([fx, fy], axis=2)
 
     def weigh(self, likelihood: np.ndarray) -> None:
@@ -85,12 +86,23 @@ class BeliefMass:
         top = self.weight.max(axis=1, keepdims=True)  # [B, 1]
         np.divide(self.weight, top, out=self.weight, where=top > 0)
 
-    def _at(self, t: np.ndarray, speed_class: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
-        """The futures' x and y [E, K] at steps ``t`` [E], each from its episode's set
-        (``speed_class`` [E]; the one set when there is one)."""
+    def _at(
+        self, env: np.ndarray | slice, t: np.ndarray, speed_class: np.ndarray | None
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """The futures' x and y [E, K] in environments ``env`` at their steps ``t`` [E], each
+        from its episode's set (``speed_class`` [E]; the one set when there is one). The
+        futures are the same in every environment, so ``env`` only matters to a belief whose
+        futures move per environment (:class:`matsmi.sim.current_belief.CurrentBelief`)."""
         if speed_class is None or len(self.x_m) == 1:
             return self.x_m[0][t], self.y_m[0][t]
         return self.x_m[speed_class, t], self.y_m[speed_class, t]
+
+    def _ahead(
+        self, env: np.ndarray | slice, t: np.ndarray, speed_class: np.ndarray | None
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """The futures' x and y [E, K] :data:`LEAVE_STEPS` steps after ``t`` [E] (the last row
+        of the sample past its end)."""
+        return self._at(env, np.minimum(t + LEAVE_STEPS, self.x_m.shape[1] - 1), speed_class)
 
     def _buffers(self, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Agent-major [N, B, K] scratch (dx, dy, seen): contiguous slabs per agent make the
@@ -113,7 +125,7 @@ class BeliefMass:
         AUVs at ``auv_m`` [B, N, 2]; those detected or outside D leave the mask. With a sector
         scan, ``beam_start_rad`` [B, N] is each beam's bearing at the step's start;
         ``speed_class`` [B] picks each episode's set of futures (default the first)."""
-        fx, fy = self._at(t, speed_class)  # [B, K]
+        fx, fy = self._at(slice(None), t, speed_class)  # [B, K]
         auv = np.moveaxis(auv_m.astype(np.float32), 1, 0)  # [N, B, 2]
         dx, dy, seen = self._buffers(auv.shape[0])  # [N, B, K] each
         np.subtract(fx, auv[..., 0, None], out=dx)
@@ -146,8 +158,8 @@ class BeliefMass:
         :data:`LEAVE_STEPS` steps later, and the alive futures' spread (std of x and y /
         area_m). Every value is a sum over the K futures: O(E K), no [N, E, K] array."""
         t = np.asarray(t)
-        fx, fy = self._at(t, speed_class)  # [E, K]
-        hx, hy = self._at(np.minimum(t + LEAVE_STEPS, self.x_m.shape[1] - 1), speed_class)
+        fx, fy = self._at(env, t, speed_class)  # [E, K]
+        hx, hy = self._ahead(env, t, speed_class)
         mask = self.alive[env]  # [E, K] bool
         weight = self.weight[env]  # [E, K]
         alive = (mask * weight).astype(np.float32)  # [E, K] each alive future's weight
@@ -196,7 +208,7 @@ class BeliefMass:
         where they were, whose centroid can lie where no mass is; eight directions tell the
         agent which way the mass is, as the map features tell it which way the unexplored
         cells are (paper §3.2.1). The work is O(E N K): one [E, N, K] pass, no Python loop."""
-        fx, fy = self._at(np.asarray(t), speed_class)  # [E, K]
+        fx, fy = self._at(env, np.asarray(t), speed_class)  # [E, K]
         alive = (self.alive[env] * self.weight[env]).astype(np.float32)  # [E, K]
         e, k = alive.shape
         n = auv_m.shape[1]

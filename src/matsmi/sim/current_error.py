@@ -284,17 +284,41 @@ class CurrentErrorFilter:
         m = self.model.num_features
         return self.cov.reshape(*self.cov.shape[:2], m * m)[..., :: m + 1]
 
-    def predict(self) -> None:
-        """One AR(1) step: a(t - 1) -> a(t), in place."""
+    def predict(self, env: np.ndarray | None = None) -> None:
+        """One AR(1) step: a(t - 1) -> a(t), in place, in environments ``env`` [K] (all by
+        default)."""
         rho = self.model.rho
+        if env is not None:
+            self.mean[env] *= rho
+            self.cov[env] = rho**2 * self.cov[env] + (1.0 - rho**2) * self._eye
+            return
         self.mean *= rho
         self.cov *= rho**2
         self._diagonal()[...] += 1.0 - rho**2
 
-    def update(self, pos_m: np.ndarray, measured_mps: np.ndarray, time_s: np.ndarray) -> None:
+    def update(
+        self,
+        pos_m: np.ndarray,
+        measured_mps: np.ndarray,
+        time_s: np.ndarray,
+        env: np.ndarray | None = None,
+    ) -> None:
         """Condition on measurements ``measured_mps`` [B, N, 2] (east, north, m/s) taken at
         positions ``pos_m`` [B, N, 2] at times ``time_s`` [B] (the world's
-        ``current_measured_mps`` at its true ``pos_m``, time ``t * step_s``)."""
+        ``current_measured_mps`` at its true ``pos_m``, time ``t * step_s``); with ``env``
+        [K], the measurements [K, n, 2] are of those environments only (any n >= 1: one
+        measurement at a time is the same update, the noises being independent)."""
+        if env is not None:
+            if not len(env):
+                return
+            mean, cov = self.mean, self.cov
+            self.mean, self.cov = mean[env], cov[env]
+            try:
+                self.update(pos_m, measured_mps, time_s)
+                mean[env], cov[env] = self.mean, self.cov
+            finally:
+                self.mean, self.cov = mean, cov
+            return
         time = np.broadcast_to(np.asarray(time_s, dtype=np.float64)[:, None], pos_m.shape[:2])
         innovation = measured_mps - self.drift.forecast_current(pos_m, time)  # [B, N, 2]
         phi = self.model.features(pos_m)  # [B, N, M]
@@ -310,6 +334,17 @@ class CurrentErrorFilter:
         # P - K H P = P - K (P H^T)^T, in place; symmetric up to rounding (a symmetrising pass
         # costs as much again and the posterior tests hold without it)
         self.cov -= gain @ np.swapaxes(p_ht, -1, -2)
+
+    def current_mean(
+        self, pos_m: np.ndarray, time_s: np.ndarray, env: np.ndarray | slice = slice(None)
+    ) -> np.ndarray:
+        """The posterior mean current (forecast + the error's mean, no leeway) [K, P, 2] m/s
+        at points ``pos_m`` [K, P, 2] of environments ``env`` at times ``time_s`` [K]: one
+        matrix product per environment, no covariance (the world's belief moves by it,
+        :mod:`matsmi.sim.current_belief`)."""
+        time = np.broadcast_to(np.asarray(time_s, dtype=np.float64)[:, None], pos_m.shape[:2])
+        mean = self.model.features(pos_m) @ self.mean[env].astype(np.float32)  # [K, P, 2]
+        return self.drift.forecast_current(pos_m, time) + self.model.std_at(pos_m) * mean
 
     def error_mean_std(self, pos_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The posterior error at points ``pos_m`` [B, P, 2]: mean and std, each [B, P, 2]

@@ -7,7 +7,7 @@ Layout of agent i's observation vector (float32):
 | 0, 1 | agent i's own observed (noisy) x, y | metres / area_m, clipped to [0, 1] |
 | 2 .. 2N-1 | the other agents' observed x, y, in agent order (i skipped) | metres / area_m, clipped to [0, 1] |
 | 2N .. 2N+7 | (``observation=matsmi``) the 8 map features at 0°, 45°, ..., 315° | in [0, 1] (see exploration) |
-| next 6 | (``observe_belief``) offset to the undetected mass's centroid (x, y), its alive fraction, the fraction about to leave D, its spread (x, y) | metres / area_m, fractions; weighed by what the AUVs heard where a beacon pings (see :meth:`matsmi.sim.belief.BeliefMass.features`) |
+| next 6 | (``observe_belief``) offset to the undetected mass's centroid (x, y), its alive fraction, the fraction about to leave D, its spread (x, y) | metres / area_m, fractions; weighed by what the AUVs heard where a beacon pings, moved by the current they measured in the measured-currents world (see :meth:`matsmi.sim.belief.BeliefMass.features`, :mod:`matsmi.sim.current_belief`) |
 | next 16 | (``observe_belief_sectors``) that mass's share in each of the 8 sectors about the agent at 0°, 45°, ..., 315°, then the 8 shares discounted by distance | fractions in [0, 1] (see :meth:`matsmi.sim.belief.BeliefMass.sectors`) |
 | next 2 | (``observe_start``) the agent's own start position this episode (x, y) | metres / area_m |
 | next 2N | (``measure_currents``) the current each AUV measured where it is, (east, north): agent i's own first, then the others in agent order | m/s / max_speed_mps, clipped to [-1, 1] |

@@ -56,6 +56,8 @@ from matsmi.errors import ConfigError, DataError
 from matsmi.memory import check_world_memory
 from matsmi.sim import pinger, rng, sonar
 from matsmi.sim.belief import BeliefMass
+from matsmi.sim.current_belief import CurrentBelief
+from matsmi.sim.current_error import measures_currents
 from matsmi.sim.drift import DRIFT_MEMBERS, DriftModel, make_drift
 from matsmi.sim.exploration import ExplorationMap
 from matsmi.sim.kinematics import Separation, move
@@ -155,13 +157,13 @@ class World:
             block_steps = 64 if b <= 16 else 16
             self._noise = rng.StepNoise(rng.NOISE, 2 * n, b, e.position_noise_m, block_steps)
             self._noise.refill(self.seed, self._envs, self.episode_id, self.t)
-        self._belief_reward = r.reward == "belief"
-        self.belief = self._make_belief() if self._belief_reward or e.observe_belief else None
         self.current_measured_mps = None  # [B, N, 2] with measure_currents
         self.current_noise_mps = None  # the measurement noise std, scaled like the field
         self._current_noise = None  # its draws (rng.StepNoise of stream MEASURE)
         if e.measure_currents:
             self._start_measuring(e)
+        self._belief_reward = r.reward == "belief"
+        self.belief = self._make_belief() if self._belief_reward or e.observe_belief else None
 
     def _start_measuring(self, e: EnvConfig) -> None:
         """``measure_currents``: the drift must know the true current at any point, and the
@@ -265,7 +267,7 @@ class World:
             mask[env] = True
             self.map.reset(mask)
         if self.belief is not None:
-            self.belief.reset(env)
+            self.belief.reset(env, self.speed_class[env])
         self._sense(env)
 
     def _spread_starts(self, ids: np.ndarray) -> np.ndarray:
@@ -298,9 +300,20 @@ class World:
 
         k = self.config.reward.belief_samples
         tracks = []
+        moving = measures_currents(self.config)  # the futures move by the measured current
         for config in speed_class_scenarios(self.config):
             sampler = FutureSampler(config, chunk=min(k, 4096))
-            tracks.append(sampler.planning_sample(self.seed, k).track_m)
+            tracks.append(sampler.planning_sample(self.seed, k, 1 if moving else None).track_m)
+        if moving:
+            return CurrentBelief(
+                np.stack(tracks)[:, :, 0],
+                self.num_envs,
+                self.area_m,
+                self.config.env.sonar_range_m,
+                self.drift,
+                self.current_noise_mps,
+                self.config.env.step_s,
+            )
         return BeliefMass(
             np.stack(tracks), self.num_envs, self.area_m, self.config.env.sonar_range_m
         )
@@ -327,6 +340,8 @@ class World:
             self.seed, self._envs[env], self.episode_id[env], self.t[env]
         )
         self.current_measured_mps[env] = flow + noise.reshape(pos.shape)
+        if isinstance(self.belief, CurrentBelief):
+            self.belief.measure(env, pos, self.current_measured_mps[env], self.t[env])
 
     def _observe_started(self, env: np.ndarray) -> np.ndarray:
         """Observations [K, N, obs_dim] of environments ``env`` [K] just started (t = 0)."""

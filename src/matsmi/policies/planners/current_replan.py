@@ -104,27 +104,14 @@ class FilterCurrents:
         if whole.all():
             f.update(own_m, measured_mps, time_s)  # [B, N, 2] each
         else:
-            self._update_subset(np.flatnonzero(whole), own_m, measured_mps, time_s)
+            env = np.flatnonzero(whole)
+            f.update(own_m[env], measured_mps[env], time_s[env], env)
             for i in range(usable.shape[1]):  # the AUVs in turn, where some measurement clipped
                 env = np.flatnonzero(~whole & usable[:, i])
                 pick = (env, slice(i, i + 1))
-                self._update_subset(env, own_m[pick], measured_mps[pick], time_s, whole=False)
+                f.update(own_m[pick], measured_mps[pick], time_s[env], env)
         normal = np.broadcast_to(self.normal, (len(steps), *self.normal.shape))
         self.coeffs = f.sample_coeffs(normal).astype(np.float32)  # [B, S, M, 2]
-
-    def _update_subset(self, env, pos_m, measured_mps, time_s, whole=True) -> None:
-        """The filter's update in environments ``env`` [K] only, with measurements [K, n, 2]
-        at ``pos_m`` [K, n, 2] (``whole``: of all environments' rows, else already picked)."""
-        if not env.size:
-            return
-        f = self.filter
-        mean, cov = f.mean, f.cov
-        f.mean, f.cov = mean[env], cov[env]
-        if whole:
-            pos_m, measured_mps = pos_m[env], measured_mps[env]
-        f.update(pos_m, measured_mps, time_s[env])
-        mean[env], cov[env] = f.mean, f.cov
-        f.mean, f.cov = mean, cov
 
     def velocity(self, pos_m: np.ndarray, time_s: np.ndarray, env=slice(None)) -> np.ndarray:
         """[K, P, 2] m/s the drift of particles ``pos_m`` [K, P, 2] of environments ``env``
