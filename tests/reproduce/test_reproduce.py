@@ -99,10 +99,13 @@ def test_figures_are_redrawn_when_a_result_changes_or_drawing_was_cut_short(
     assert len(drawings) == 2
 
 
-def test_ray_gives_the_same_numbers_as_local_workers(smoke_local, tmp_path):
+def test_ray_gives_the_same_numbers_as_local_workers(smoke_local, tmp_path, monkeypatch):
     """A part of the smoke grid (one learned trial, one planner trial) on a real local Ray
     instance gives byte-identical result rows to the local workers' run of the same trials."""
     ray = pytest.importorskip("ray")
+    # Ray runs its workers at niceness 15; beside the suite's other pytest worker one then
+    # waited a minute for the CPU to import torch (55 s against 4 s at niceness 0, measured)
+    monkeypatch.setenv("RAY_worker_niceness", "0")
     part = load_grid(
         grid_file(tmp_path, algos=["maddpg"], target_speeds=[2.0], seeds=[1], planners=["spiral"])
     )

@@ -259,8 +259,9 @@ def test_grid_interrupted_exits_as_the_shell_reports_the_signal():
 
 
 @pytest.mark.slow
-def test_sigterm_on_ray_stops_every_task_and_the_ray_instance(tmp_path):
+def test_sigterm_on_ray_stops_every_task_and_the_ray_instance(tmp_path, monkeypatch):
     pytest.importorskip("ray")
+    monkeypatch.setenv("RAY_worker_niceness", "0")  # Ray's 15 starves its workers under load
     grid_path, out = _slow_grid(tmp_path), tmp_path / "out"
     cmd = [sys.executable, "-m", "matsmi", "reproduce", "--preset", str(grid_path)]
     cmd += ["--out", str(out), "--workers", "1", "--ray-address", "local"]
