@@ -524,20 +524,27 @@ def _grid_coord(value: np.ndarray, axis: np.ndarray) -> np.ndarray:
 
 
 def _trilinear(grid: np.ndarray, ft: np.ndarray, fy: np.ndarray, fx: np.ndarray) -> np.ndarray:
-    """Linear interpolation of grid [T, Y, X] at fractional indices (same shapes)."""
-    t0 = np.minimum(ft.astype(np.int64), grid.shape[0] - 1)
+    """Linear interpolation of grid [T, Y, X] at fractional indices (same shapes). A field of
+    one time (T = 1, a snapshot) is interpolated in its one plane, half the work."""
     y0 = np.minimum(fy.astype(np.int64), grid.shape[1] - 1)
     x0 = np.minimum(fx.astype(np.int64), grid.shape[2] - 1)
-    t1 = np.minimum(t0 + 1, grid.shape[0] - 1)
     y1 = np.minimum(y0 + 1, grid.shape[1] - 1)
     x1 = np.minimum(x0 + 1, grid.shape[2] - 1)
-    wt, wy, wx = ft - t0, fy - y0, fx - x0
-    out = 0.0
-    for tt, w_t in ((t0, 1 - wt), (t1, wt)):
-        plane = (1 - wy) * ((1 - wx) * grid[tt, y0, x0] + wx * grid[tt, y0, x1]) + wy * (
+    wy, wx = fy - y0, fx - x0
+
+    def plane(tt):
+        return (1 - wy) * ((1 - wx) * grid[tt, y0, x0] + wx * grid[tt, y0, x1]) + wy * (
             (1 - wx) * grid[tt, y1, x0] + wx * grid[tt, y1, x1]
         )
-        out = out + w_t * plane
+
+    if grid.shape[0] == 1:
+        return 0.0 + plane(0)  # 0.0 + x: the same floats (and signed zeros) as two planes
+    t0 = np.minimum(ft.astype(np.int64), grid.shape[0] - 1)
+    t1 = np.minimum(t0 + 1, grid.shape[0] - 1)
+    wt = ft - t0
+    out = 0.0
+    for tt, w_t in ((t0, 1 - wt), (t1, wt)):
+        out = out + w_t * plane(tt)
     return out
 
 
