@@ -304,3 +304,15 @@ def test_information_in_a_search_case(tmp_path, monkeypatch, capsys):
     config = information.case_with_beacon(str(case_file))
     assert config.drift.drift == "particles" and config.env.pinger_range_m == 3000.0
     assert config.env.pinger_bearing_noise_deg == 10.0
+
+
+def test_clone_diagnostic(tmp_path, monkeypatch, capsys):
+    monkeypatch.setenv("MATSMI_CACHE_DIR", str(tmp_path / "cache"))
+    beacon = ("--set", "pinger_range_m=2000", "--set", "pinger_bearing_noise_deg=10")
+    small = ("--envs", "4", "--steps", "5", "--epochs", "1", "--target-speed", "1")
+    out = study(monkeypatch, capsys, "clone_diagnostic", "--scenario", "tiny", *beacon, *small)
+    lines = out.splitlines()
+    assert lines[0].startswith("tiny at 1 m/s, 4 episodes x 5 steps: replan off the plan on ")
+    fit = r"held-out MSE \d+\.\d{3}; mean \|action\| fitted \d+\.\d{2}, replan's \d+\.\d{2}$"
+    assert re.fullmatch("observation: " + fit, lines[1])
+    assert re.fullmatch("observation \\+ heading values: " + fit, lines[2])

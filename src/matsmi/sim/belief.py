@@ -75,6 +75,12 @@ class BeliefMass:
         fx, fy = self._at(slice(None), t, speed_class)
         return np.stack([fx, fy], axis=2)
 
+    def positions_ahead(self, t: np.ndarray, speed_class: np.ndarray | None = None) -> np.ndarray:
+        """[B, K, 2] float32 where the futures are :data:`LEAVE_STEPS` steps after ``t`` [B]
+        (the "about to leave D" feature's look-ahead), metres."""
+        fx, fy = self._ahead(slice(None), t, speed_class)
+        return np.stack([fx, fy], axis=2)
+
     def weigh(self, likelihood: np.ndarray) -> None:
         """Multiply the weights [B, K] by ``likelihood`` [B, K] (>= 0: the probability of the
         step's evidence were the target on each future), then rescale each environment's so
