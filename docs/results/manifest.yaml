@@ -144,6 +144,138 @@ studies:
           sha256: 76ca7650f8a5fb9893e38df13e94faf617043114580fc8b461c79ac2823695a8
           bytes: 3183
           in_git: true
+  information-currents-learned:
+    page: docs/results/information.md
+    about: 'MAPPO in the measured-currents world warm-started from replan, observing the belief the measurements move (and its sectors): 3 seeds, 1 000 paired episodes of seed 7 at 2 m/s'
+    regenerated_at:
+      commit: 7b181a4
+      date: '2026-12-21'
+      command: python -m studies.regenerate information-currents-learned --update
+    steps:
+    - command: matsmi evaluate --scenario measured-currents --target-speed 2 --policy optimized --episodes 1000 --seed 7 --out docs/results/information/currents-2mps-optimized
+      regenerated: true
+      files:
+        docs/results/information/currents-2mps-optimized/detection_curves.json:
+          sha256: 226101f25a11442230d3c309c0d7ea6ad4d26cd0c4c4b3fa7c8e3fa4397a5451
+          bytes: 11237
+          in_git: false
+        docs/results/information/currents-2mps-optimized/detection_curves.png:
+          sha256: ad7e738070dc609c0ad696c9d1e012bb08712492351a29b94f91e07fdbd0a631
+          bytes: 51583
+          in_git: false
+        docs/results/information/currents-2mps-optimized/episodes.csv:
+          sha256: 4760343315b2580c2917e2f653f1d2bef021e8348104e7a7fb14bec9ffdf36cf
+          bytes: 42541
+          in_git: false
+        docs/results/information/currents-2mps-optimized/results.json:
+          sha256: 0f82fc51198711997840ecf651924d2c829039274ecdb2b15d2d42428461dcce
+          bytes: 8728
+          in_git: false
+        docs/results/information/currents-2mps-optimized/table.md:
+          sha256: 1b7e16119a64272cbd2e1876304a25b929b4ebe26e0d9455ec76822f295deb31
+          bytes: 276
+          in_git: false
+    - command: matsmi evaluate --scenario measured-currents --target-speed 2 --policy replan --episodes 1000 --seed 7 --out docs/results/information/currents-2mps-replan
+      regenerated: true
+      files:
+        docs/results/information/currents-2mps-replan/detection_curves.json:
+          sha256: 3cada5093b72e42cc265d1d94888697517e50cb88c1335564d3592adbb88217f
+          bytes: 11243
+          in_git: false
+        docs/results/information/currents-2mps-replan/detection_curves.png:
+          sha256: e8f97f4c06d7d818ddb109f48cda3c6137372830044875340071b978aa279f27
+          bytes: 50948
+          in_git: false
+        docs/results/information/currents-2mps-replan/episodes.csv:
+          sha256: 9587a5c733944314130a7cbe5826f96b810386505ea557728f75fddbd56b8092
+          bytes: 38864
+          in_git: false
+        docs/results/information/currents-2mps-replan/results.json:
+          sha256: 292056c36d18eb69847a821cf835700100315468dda10ba0274a4ac2f47bfa4a
+          bytes: 8742
+          in_git: false
+        docs/results/information/currents-2mps-replan/table.md:
+          sha256: 197613c4f20e5a16225393d8e1d05cd42b289ed38c5763fbdfa3758debdc0029
+          bytes: 273
+          in_git: false
+    - command: matsmi train --algo mappo --scenario measured-currents --target-speed 2 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-currents-moving-2-s0 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
+        && matsmi evaluate --policy runs/mappo-currents-moving-2-s0 --scenario measured-currents --target-speed 2 --episodes 1000 --seed 7 --out docs/results/information/mappo-currents-2mps-s0
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/information/mappo-currents-2mps-s0/detection_curves.json:
+          sha256: 25083927a226a4fcd57e7dfdd2cca2c81f1c196be6f630c372a5681e6622ad0d
+          bytes: 11262
+          in_git: false
+        docs/results/information/mappo-currents-2mps-s0/detection_curves.png:
+          sha256: a11d23a73cd2d7370bb94fc36b4ef763c33cb46752c09a9481564274a0068078
+          bytes: 53924
+          in_git: false
+        docs/results/information/mappo-currents-2mps-s0/episodes.csv:
+          sha256: c87cf6074f450f6945d6226298640d459ba794f1e7e647e2e5ee6ab8cf36df12
+          bytes: 67616
+          in_git: false
+        docs/results/information/mappo-currents-2mps-s0/results.json:
+          sha256: 53bc71c65ef0d849784338ec61d74b53fb457e424ce568a083208a39cc50f345
+          bytes: 8898
+          in_git: false
+        docs/results/information/mappo-currents-2mps-s0/table.md:
+          sha256: b8f3a029bb57adc5f98ef3fb9ba781b2deb41cd5a644ce9230a33cd37cf5d407
+          bytes: 301
+          in_git: false
+    - command: matsmi train --algo mappo --scenario measured-currents --target-speed 2 --num-envs 1024 --episodes 50000 --seed 1 --run-dir runs/mappo-currents-moving-2-s1 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
+        && matsmi evaluate --policy runs/mappo-currents-moving-2-s1 --scenario measured-currents --target-speed 2 --episodes 1000 --seed 7 --out docs/results/information/mappo-currents-2mps-s1
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/information/mappo-currents-2mps-s1/detection_curves.json:
+          sha256: bc0418b8a80d3d7b3b4ff1854893419065a30617d3ab4676717cf9df5189faa5
+          bytes: 11266
+          in_git: false
+        docs/results/information/mappo-currents-2mps-s1/detection_curves.png:
+          sha256: 83009aabfea1e20d67948cf3531713b505c6de0b71378d7bd98cd17dab1d68b4
+          bytes: 53875
+          in_git: false
+        docs/results/information/mappo-currents-2mps-s1/episodes.csv:
+          sha256: 0bee056c1d298181dd44f6f55f5b5db99b59940745cf04122a2bb583b562ab99
+          bytes: 67563
+          in_git: false
+        docs/results/information/mappo-currents-2mps-s1/results.json:
+          sha256: 2c6524b6b22e080cc2db4fb9a2144a011a476342965fd905bd01390a863f0b5c
+          bytes: 8903
+          in_git: false
+        docs/results/information/mappo-currents-2mps-s1/table.md:
+          sha256: bb74aa5703951e751355b18e646e6436ba1528cf6a6bc1ad1de85127464a42f4
+          bytes: 301
+          in_git: false
+    - command: matsmi train --algo mappo --scenario measured-currents --target-speed 2 --num-envs 1024 --episodes 50000 --seed 2 --run-dir runs/mappo-currents-moving-2-s2 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
+        && matsmi evaluate --policy runs/mappo-currents-moving-2-s2 --scenario measured-currents --target-speed 2 --episodes 1000 --seed 7 --out docs/results/information/mappo-currents-2mps-s2
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/information/mappo-currents-2mps-s2/detection_curves.json:
+          sha256: 919deb0039eda221102bc8c1e2e6b36a06ce8598fb522a191d72a8e656a0a5c1
+          bytes: 11255
+          in_git: false
+        docs/results/information/mappo-currents-2mps-s2/detection_curves.png:
+          sha256: 4008443401f59847af9423363531f88d56678c7093c90a77776bf3b303c151f0
+          bytes: 53836
+          in_git: false
+        docs/results/information/mappo-currents-2mps-s2/episodes.csv:
+          sha256: e3129c29f4bbc9714c8018bf7505ffa69888c88bd155c6164588e53bef22d663
+          bytes: 67566
+          in_git: false
+        docs/results/information/mappo-currents-2mps-s2/results.json:
+          sha256: b2d490a1a2013a6e2bb75a2a94c1e73d950a38e9885e0a3288f3e13518f06673
+          bytes: 8901
+          in_git: false
+        docs/results/information/mappo-currents-2mps-s2/table.md:
+          sha256: 6cac3ae59ca91754fdfccbebe960591b3212613081e92e796a3b609a120ecd11
+          bytes: 301
+          in_git: false
   information-learned:
     page: docs/results/information.md
     about: 'MAPPO in the pinger world warm-started from replan (and from the plan), observing the belief weighed by the pings (and its sectors): 3 seeds, 1 000 paired episodes of seed 7'
