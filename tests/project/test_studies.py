@@ -316,3 +316,14 @@ def test_clone_diagnostic(tmp_path, monkeypatch, capsys):
     fit = r"held-out MSE \d+\.\d{3}; mean \|action\| fitted \d+\.\d{2}, replan's \d+\.\d{2}$"
     assert re.fullmatch("observation: " + fit, lines[1])
     assert re.fullmatch("observation \\+ heading values: " + fit, lines[2])
+
+
+def test_full_speed(monkeypatch, capsys):
+    args = ("maddpg-pretrained", "--scenario", "paper", "--target-speed", "1", "--episodes", "4")
+    out = study(monkeypatch, capsys, "full_speed", *args)
+    number = r"[+-]?\d+\.\d"
+    assert re.fullmatch(
+        rf"maddpg-pretrained: as trained {number} %, at full speed {number} % "
+        rf"\({number} \[{number}, {number}\] points, paired\)\n",
+        out,
+    )
