@@ -1238,6 +1238,11 @@ class PpoConfig(WarmStartConfig, RunConfig):
     """Weight of the value loss in the PPO loss (CleanRL: 0.5)."""
     init_action_std: float = 0.5
     """Initial std of the PPO Gaussian actor (a learned, state-independent log-std; ours)."""
+    heading_actions: bool = False
+    """The actor picks a heading and the AUV flies it at full speed: the world's action is the
+    Gaussian's sample (in evaluation its mean) scaled to length 1, not clipped to [-1, 1]
+    (ours: the closed-loop searchers always fly at full speed, and a clone that averages their
+    headings flies slowly; docs/results/information.md)."""
 
     FOR_ALGOS = PPO_ALGOS
 
@@ -1263,6 +1268,7 @@ class PpoConfig(WarmStartConfig, RunConfig):
             check_positive(name, getattr(self, name))
         for name in ("entropy_coef", "value_coef"):
             check_non_negative(name, getattr(self, name))
+        check_bool("heading_actions", self.heading_actions)
 
 
 TrainConfig = MaddpgConfig | PpoConfig
@@ -1295,6 +1301,7 @@ _NOT_MADDPG = {
     "entropy_coef": "MADDPG explores by noise (noise_start, noise_end)",
     "value_coef": "MADDPG's critics learn with their own rate, critic_lr",
     "init_action_std": "MADDPG explores by noise on its actions, starting at noise_start",
+    "heading_actions": "MADDPG flies its actor's actions as they are, clipped to [-1, 1]",
     **{
         f.name: f"only {' and '.join(PPO_ALGOS)} warm-start; MADDPG learners start from scratch"
         for f in fields(WarmStartConfig)

@@ -127,6 +127,39 @@ def test_a_ppo_policy_acts_with_its_deterministic_mean(tmp_path):
     np.testing.assert_allclose(policy.act(obs), mean.clamp(-1, 1).transpose(0, 1).numpy())
 
 
+def test_heading_actions_fly_the_actor_s_heading_at_full_speed(tmp_path):
+    from matsmi.rl.policy import load_policy
+    from matsmi.rl.ppo import GaussianActor
+
+    actor = GaussianActor(2, 3, 8, 0.5, heading=True)
+    x = torch.tensor([[3.0, -4.0], [0.0, 0.0], [0.1, 0.0]])
+    np.testing.assert_allclose(actor.to_action(x).numpy(), [[0.6, -0.8], [0.0, 0.0], [1.0, 0.0]])
+    plain = GaussianActor(2, 3, 8, 0.5)
+    np.testing.assert_allclose(plain.to_action(x).numpy(), [[1.0, -1.0], [0.0, 0.0], [0.1, 0.0]])
+    # the learner's samples, the trained policy's means: every action of length 1
+    run = tmp_path / "run"
+    trainer = train(
+        tiny_cfg(episodes=16, heading_actions=True), load_scenario("tiny"), run, progress=False
+    )
+    obs = trainer.world.reset(5)
+    trainer.learner.rollout.t = 0  # a fresh rollout slot for one more act
+    sampled = trainer.learner.act(obs)
+    np.testing.assert_allclose(np.linalg.norm(sampled, axis=-1), 1.0, rtol=1e-6)
+    policy = load_policy(str(run), load_scenario("tiny"))
+    acted = policy.act(obs)
+    np.testing.assert_allclose(np.linalg.norm(acted, axis=-1), 1.0, rtol=1e-6)
+    with torch.no_grad():
+        mean = trainer.learner.actor.mean(torch.from_numpy(obs).transpose(0, 1))
+    heading = (mean / mean.norm(dim=-1, keepdim=True)).transpose(0, 1).numpy()
+    np.testing.assert_allclose(acted, heading, rtol=1e-6)
+    assert yaml.safe_load((run / "config.yaml").read_text())["train"]["heading_actions"] is True
+
+
+def test_maddpg_refuses_heading_actions():
+    with pytest.raises(ConfigError, match="MADDPG flies its actor's actions as they are"):
+        make_train_config(algo="maddpg", heading_actions=True)
+
+
 def test_same_seed_same_metrics_twice(tmp_path):
     scen = load_scenario("tiny")
     a = train(tiny_cfg(episodes=24), scen, tmp_path / "a", progress=False)

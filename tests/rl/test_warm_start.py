@@ -86,6 +86,19 @@ def test_dagger_learns_the_route_and_the_clone_beats_the_untrained_actor(tmp_pat
     assert float(evals[0]["assr"]) >= untrained + 0.2, (untrained, evals[0]["assr"])
 
 
+def test_a_heading_clone_fits_the_headings_and_flies_them_at_full_speed(tmp_path):
+    scen = _scenario()
+    cfg = make_train_config(**{**WARM, "heading_actions": True, "warm_epochs": 5})
+    trainer = Trainer(cfg, scen, tmp_path / "clone")
+    rows = trainer.warm_start()
+    # the fit is of the headings the world flies: its error is bounded by 4 (two unit vectors)
+    assert all(0.0 <= r["mse"] <= 4.0 for r in rows)
+    obs = trainer.world.reset(3)
+    with torch.no_grad():
+        action, _ = trainer.learner.actor(torch.from_numpy(obs).transpose(0, 1))
+    np.testing.assert_allclose(action.norm(dim=-1).numpy(), 1.0, rtol=1e-6)
+
+
 def test_the_critic_learns_alone_after_a_warm_start(tmp_path):
     scen = _scenario()
     cfg = make_train_config(**{**WARM, "warm_epochs": 2, "warm_value_updates": 1000})

@@ -132,7 +132,13 @@ def load_policy(spec: str, config: ScenarioConfig) -> ActorPolicy | MLPPolicy:
         from matsmi.rl.ppo import GaussianActor
 
         # the actor's input is the observation and the agent's one-hot
-        actors = GaussianActor(n, max(in_dim - n, 1), train_cfg.hidden, train_cfg.init_action_std)
+        actors = GaussianActor(
+            n,
+            max(in_dim - n, 1),
+            train_cfg.hidden,
+            train_cfg.init_action_std,
+            train_cfg.heading_actions,
+        )
     else:
         actors = Actors(n, in_dim, train_cfg.hidden)
     try:

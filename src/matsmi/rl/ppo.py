@@ -61,11 +61,16 @@ class GaussianActor(nn.Module):
 
     ``forward`` is the deterministic policy in the interface of :class:`matsmi.rl.networks.
     Actors` (obs [N, B, D] -> (action in [-1, 1], mean)), so evaluation uses it unchanged.
+    With ``heading`` (``heading_actions``) an action is the mean or sample scaled to length 1:
+    the heading it points, at full speed.
     """
 
-    def __init__(self, num_agents: int, obs_dim: int, hidden: int, init_std: float) -> None:
+    def __init__(
+        self, num_agents: int, obs_dim: int, hidden: int, init_std: float, heading: bool = False
+    ) -> None:
         super().__init__()
         self.num_agents = num_agents
+        self.heading = heading
         self.net = StackedMLP(1, obs_dim + num_agents, hidden, 2)
         with torch.no_grad():  # a near-zero first mean: the initial policy is the noise alone
             self.net.weights[-1].mul_(0.01)
@@ -78,9 +83,16 @@ class GaussianActor(nn.Module):
         x = one_hot_inputs(obs).reshape(1, n * b, -1)
         return self.net(x).reshape(n, b, 2)
 
+    def to_action(self, x: torch.Tensor) -> torch.Tensor:
+        """The world's action [..., 2] for a mean or sample ``x`` [..., 2]: clipped to
+        [-1, 1], or with ``heading`` scaled to length 1 (a zero vector stays zero)."""
+        if not self.heading:
+            return x.clamp(-1.0, 1.0)
+        return x / x.norm(dim=-1, keepdim=True).clamp_min(1e-12)
+
     def forward(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         mean = self.mean(obs)
-        return mean.clamp(-1.0, 1.0), mean
+        return self.to_action(mean), mean
 
     def sample(self, mean: torch.Tensor, generator: torch.Generator) -> torch.Tensor:
         """A draw of Normal(mean, std) (unclipped), its noise from the CPU ``generator``."""
@@ -252,7 +264,9 @@ class PPO:
         self.cfg = cfg
         self.device = torch.device(cfg.device)
         self.num_agents, self.obs_dim = num_agents, obs_dim
-        self.actor = GaussianActor(num_agents, obs_dim, cfg.hidden, cfg.init_action_std)
+        self.actor = GaussianActor(
+            num_agents, obs_dim, cfg.hidden, cfg.init_action_std, cfg.heading_actions
+        )
         critic = CentralCritic if cfg.algo == "mappo" else IndependentCritic
         self.critic = critic(num_agents, obs_dim, cfg.hidden)
         self.actor.to(self.device)
@@ -279,7 +293,7 @@ class PPO:
         r.samples[r.t] = sample
         r.log_probs[r.t] = self.actor.log_prob(mean, sample)
         r.values[r.t] = self._values(x)
-        return sample.clamp(-1.0, 1.0).cpu().numpy().astype(np.float64)
+        return self.actor.to_action(sample).cpu().numpy().astype(np.float64)
 
     def observe(
         self, rewards: np.ndarray, final_obs: np.ndarray, terminated: np.ndarray, done: np.ndarray

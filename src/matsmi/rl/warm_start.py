@@ -224,7 +224,7 @@ def behaviour_clone(
                 with torch.no_grad():
                     x = torch.from_numpy(obs).to(device).transpose(0, 1)
                     sample = actor.sample(actor.mean(x).transpose(0, 1), generator)
-                action = sample.clamp(-1.0, 1.0).cpu().numpy().astype(np.float64)
+                action = actor.to_action(sample).cpu().numpy().astype(np.float64)
             obs = world.step(action)[0]
         d = obs.shape[-1]
         inputs.append(torch.from_numpy(np.stack(round_obs)).to(device).reshape(-1, d))
@@ -261,6 +261,8 @@ def _fit(
         for lo in range(0, len(x), _MINIBATCH):
             idx = order[lo : lo + _MINIBATCH]
             mean = actor.net(x[idx].unsqueeze(0)).squeeze(0)
+            if actor.heading:  # fit the heading the world will fly, not the raw mean
+                mean = actor.to_action(mean)
             loss = (mean - labels[idx]).pow(2).sum(-1).mean()
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
