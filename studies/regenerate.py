@@ -409,7 +409,29 @@ def _studies() -> dict[str, Study]:
                 TRAINING,
             )
         )
+    heading = []
+    for s in (0, 1, 2):
+        run, out = f"runs/mappo-currents-heading-2-s{s}", f"{info}/mappo-currents-heading-2mps-s{s}"
+        heading.append(
+            Step(
+                "matsmi train --algo mappo --scenario measured-currents --target-speed 2 "
+                f"--num-envs 1024 --episodes 50000 --seed {s} --run-dir {run} {pinger_flags} "
+                "--set observe_belief_sectors=true --train-set warm_start=replan "
+                "--train-set heading_actions=true && matsmi evaluate --policy "
+                f"{run} --scenario measured-currents --target-speed 2 --episodes 1000 --seed 7 "
+                f"--out {out}",
+                (out,),
+                TRAINING,
+            )
+        )
     return {
+        "information-currents-heading": Study(
+            "docs/results/information.md",
+            "the same MAPPO with heading_actions (a heading flown at full speed): 3 seeds, "
+            "1 000 paired episodes of seed 7 at 2 m/s (the plan and replan rows are "
+            "information-currents-learned's)",
+            tuple(heading),
+        ),
         "information-currents-learned": Study(
             "docs/results/information.md",
             "MAPPO in the measured-currents world warm-started from replan, observing the "
