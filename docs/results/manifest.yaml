@@ -144,6 +144,92 @@ studies:
           sha256: 76ca7650f8a5fb9893e38df13e94faf617043114580fc8b461c79ac2823695a8
           bytes: 3183
           in_git: true
+  information-currents-heading:
+    page: docs/results/information.md
+    about: 'the same MAPPO with heading_actions (a heading flown at full speed): 3 seeds, 1 000 paired episodes of seed 7 at 2 m/s (the plan and replan rows are information-currents-learned''s)'
+    recorded_at:
+      commit: fdce396
+      date: '2026-12-21'
+      command: python -m studies.regenerate information-currents-heading --record-as-is ... (nothing rerun)
+    steps:
+    - command: matsmi train --algo mappo --scenario measured-currents --target-speed 2 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-currents-heading-2-s0 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
+        --train-set heading_actions=true && matsmi evaluate --policy runs/mappo-currents-heading-2-s0 --scenario measured-currents --target-speed 2 --episodes 1000 --seed 7 --out docs/results/information/mappo-currents-heading-2mps-s0
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/information/mappo-currents-heading-2mps-s0/detection_curves.json:
+          sha256: dfa9ee1c06457fc11abaf5bd0b6a622b17ea221ce4b6c22bede94e17279fa1d3
+          bytes: 11276
+          in_git: false
+        docs/results/information/mappo-currents-heading-2mps-s0/detection_curves.png:
+          sha256: a3fcebfa05f19a752fcc2c6b1552237fb2c6c3b0383ef158f07b6326f1e356be
+          bytes: 53020
+          in_git: false
+        docs/results/information/mappo-currents-heading-2mps-s0/episodes.csv:
+          sha256: 75ae16db7b0d4901b801783317f271c0ec8580d1b3e74cabf64ee7d186595604
+          bytes: 68179
+          in_git: false
+        docs/results/information/mappo-currents-heading-2mps-s0/results.json:
+          sha256: fe74f44e73b156930fa6b6b6caad6a6193cc1ac2c9af805c5446a61dd8684744
+          bytes: 8914
+          in_git: false
+        docs/results/information/mappo-currents-heading-2mps-s0/table.md:
+          sha256: ff7272361decfd586a7bc7a4cbbae9a7e7d0bf7ef62d68ddb1051c4682f51b1d
+          bytes: 302
+          in_git: false
+    - command: matsmi train --algo mappo --scenario measured-currents --target-speed 2 --num-envs 1024 --episodes 50000 --seed 1 --run-dir runs/mappo-currents-heading-2-s1 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
+        --train-set heading_actions=true && matsmi evaluate --policy runs/mappo-currents-heading-2-s1 --scenario measured-currents --target-speed 2 --episodes 1000 --seed 7 --out docs/results/information/mappo-currents-heading-2mps-s1
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/information/mappo-currents-heading-2mps-s1/detection_curves.json:
+          sha256: c5cf47dd460bdfefc99b265b4a1f0c1bd6a7a785ab04be12055b6466ee91073d
+          bytes: 11273
+          in_git: false
+        docs/results/information/mappo-currents-heading-2mps-s1/detection_curves.png:
+          sha256: 064d0857ba7ac5c99ea3c864cdd19e8002b16678c96bc1d4ae80910adfa26ae9
+          bytes: 52857
+          in_git: false
+        docs/results/information/mappo-currents-heading-2mps-s1/episodes.csv:
+          sha256: d22d6091f9785e6d12e950699bd2ebb3c20633360bf1e11226938433fde99bcb
+          bytes: 68216
+          in_git: false
+        docs/results/information/mappo-currents-heading-2mps-s1/results.json:
+          sha256: 95ce3f0e2279c9df6916eb542108fdebc703f891522aa565afee3ebd4f414eda
+          bytes: 8911
+          in_git: false
+        docs/results/information/mappo-currents-heading-2mps-s1/table.md:
+          sha256: 745f20cf82dead63956fcc0991adc00d84c6b4303c49a47461c433590276e1ca
+          bytes: 302
+          in_git: false
+    - command: matsmi train --algo mappo --scenario measured-currents --target-speed 2 --num-envs 1024 --episodes 50000 --seed 2 --run-dir runs/mappo-currents-heading-2-s2 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
+        --train-set heading_actions=true && matsmi evaluate --policy runs/mappo-currents-heading-2-s2 --scenario measured-currents --target-speed 2 --episodes 1000 --seed 7 --out docs/results/information/mappo-currents-heading-2mps-s2
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/information/mappo-currents-heading-2mps-s2/detection_curves.json:
+          sha256: 594d97f75fcde56d8039c302d0c1413736ec135f17fbbdef9fbc26697cebc08c
+          bytes: 11256
+          in_git: false
+        docs/results/information/mappo-currents-heading-2mps-s2/detection_curves.png:
+          sha256: 363f239f9f1700d7f4bea5f84bd0c8f6166e9be90bbc6cf45c8d7302902e38ef
+          bytes: 52123
+          in_git: false
+        docs/results/information/mappo-currents-heading-2mps-s2/episodes.csv:
+          sha256: 9f7b2360cab232122588cd44f7d1a55921cb997b3253a75d7e4f5972db042629
+          bytes: 68274
+          in_git: false
+        docs/results/information/mappo-currents-heading-2mps-s2/results.json:
+          sha256: 32ee5961d48acf387e2254d01d351a454a5b6de1e8662e883b86c817948a3680
+          bytes: 8903
+          in_git: false
+        docs/results/information/mappo-currents-heading-2mps-s2/table.md:
+          sha256: 79fbfaf132e50b0bd3f8abbf312d0f670af3ac0b8de29eedab12aa069d8e9340
+          bytes: 302
+          in_git: false
   information-currents-learned:
     page: docs/results/information.md
     about: 'MAPPO in the measured-currents world warm-started from replan, observing the belief the measurements move (and its sectors): 3 seeds, 1 000 paired episodes of seed 7 at 2 m/s'
