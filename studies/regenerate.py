@@ -396,34 +396,25 @@ def _studies() -> dict[str, Study]:
                 (out,),
             )
         )
-    for s in (0, 1, 2):
-        run, out = f"runs/mappo-currents-moving-2-s{s}", f"{info}/mappo-currents-2mps-s{s}"
-        currents.append(
-            Step(
-                "matsmi train --algo mappo --scenario measured-currents --target-speed 2 "
-                f"--num-envs 1024 --episodes 50000 --seed {s} --run-dir {run} {pinger_flags} "
-                "--set observe_belief_sectors=true --train-set warm_start=replan && matsmi "
-                f"evaluate --policy {run} --scenario measured-currents --target-speed 2 "
-                f"--episodes 1000 --seed 7 --out {out}",
-                (out,),
-                TRAINING,
-            )
+
+    def currents_run(s: int, tag: str, extra: str = "") -> Step:
+        """MAPPO of training seed ``s`` in the measured-currents world at 2 m/s, then its
+        evaluation on seed 7."""
+        run, out = f"runs/mappo-currents-{tag}-2-s{s}", f"{info}/mappo-currents-{tag}-2mps-s{s}"
+        if tag == "moving":
+            out = f"{info}/mappo-currents-2mps-s{s}"
+        return Step(
+            "matsmi train --algo mappo --scenario measured-currents --target-speed 2 "
+            f"--num-envs 1024 --episodes 50000 --seed {s} --run-dir {run} {pinger_flags} "
+            f"--set observe_belief_sectors=true --train-set warm_start=replan{extra} && matsmi "
+            f"evaluate --policy {run} --scenario measured-currents --target-speed 2 "
+            f"--episodes 1000 --seed 7 --out {out}",
+            (out,),
+            TRAINING,
         )
-    heading = []
-    for s in (0, 1, 2):
-        run, out = f"runs/mappo-currents-heading-2-s{s}", f"{info}/mappo-currents-heading-2mps-s{s}"
-        heading.append(
-            Step(
-                "matsmi train --algo mappo --scenario measured-currents --target-speed 2 "
-                f"--num-envs 1024 --episodes 50000 --seed {s} --run-dir {run} {pinger_flags} "
-                "--set observe_belief_sectors=true --train-set warm_start=replan "
-                "--train-set heading_actions=true && matsmi evaluate --policy "
-                f"{run} --scenario measured-currents --target-speed 2 --episodes 1000 --seed 7 "
-                f"--out {out}",
-                (out,),
-                TRAINING,
-            )
-        )
+
+    currents += [currents_run(s, "moving") for s in (0, 1, 2)]
+    heading = [currents_run(s, "heading", " --train-set heading_actions=true") for s in (0, 1, 2)]
     return {
         "information-currents-heading": Study(
             "docs/results/information.md",
