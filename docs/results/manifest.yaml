@@ -1673,7 +1673,7 @@ studies:
         docs/results/plans/plan-field-1mps.json:
           sha256: d43fb556eae8cf2f540fd38c6ec4819b02dda6c4b7dcbcd92e2f8dd83f99f2c2
           bytes: 147395
-          in_git: true
+          in_git: false
     - command: python -m studies.advected_tracks src/matsmi/data/maracoos_hfradar_currents_2022-02-21T1200.nc --out docs/results/plans/advected-maracoos.csv
       regenerated: true
       files:
