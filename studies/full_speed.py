@@ -5,8 +5,8 @@ heading (docs/results/information.md, "A learned searcher in the measured-curren
         [--episodes 1000] [--seed 7]
 
 ``POLICY`` is anything ``matsmi evaluate --policy`` takes that has actors. Both flights use the
-same episodes 0..E-1 of the seed (one batch, the first episode of each environment scored, as
-``matsmi evaluate`` scores them). A clone that averages headings it cannot tell apart flies
+same episodes 0..E-1 of the seed, flown by ``matsmi evaluate``'s rollout
+(:func:`matsmi.policies.rollout.run_episodes`). A clone that averages headings it cannot tell apart flies
 slowly; stretched, its actions keep their headings and lose only that averaging. This is a
 diagnostic of a trained actor, not a policy matsmi trains: the stretch is applied after the
 fact.
@@ -20,32 +20,33 @@ import numpy as np
 
 from matsmi.config import load_scenario
 from matsmi.evaluation.stats import paired_difference
+from matsmi.policies.rollout import run_episodes
 from matsmi.rl.policy import load_policy, policy_scenario
 from matsmi.sim.world import World
 
 
+class Stretched:
+    """``policy`` with every action scaled to length 1, its heading kept."""
+
+    def __init__(self, policy) -> None:
+        self.policy = policy
+
+    def reset(self, mask: np.ndarray) -> None:
+        self.policy.reset(mask)
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        actions = self.policy.act(obs)  # [E, N, 2]
+        length = np.linalg.norm(actions, axis=-1, keepdims=True)
+        return actions / np.maximum(length, 1e-12)
+
+
 def fly(spec: str, scenario: str, speed: float, episodes: int, seed: int, stretch: bool):
     """[E] bool: was each episode's target found, flying ``spec`` (``stretch``: every action
-    scaled to length 1, its heading kept)."""
+    scaled to length 1, its heading kept) with the evaluation's own rollout."""
     config = policy_scenario(spec, load_scenario(scenario, target_speed=speed))
     policy = load_policy(spec, config)
     world = World(config, num_envs=episodes, seed=seed)
-    obs = world.reset(seed, episode_ids=np.arange(episodes))
-    policy.reset(np.ones(episodes, dtype=bool))
-    found = np.zeros(episodes, dtype=bool)
-    ended = np.zeros(episodes, dtype=bool)
-    for _ in range(config.env.max_steps):
-        actions = policy.act(obs)  # [E, N, 2]
-        if stretch:
-            length = np.linalg.norm(actions, axis=-1, keepdims=True)
-            actions = actions / np.maximum(length, 1e-12)
-        obs, _, terminated, truncated, info = world.step(actions)
-        found |= ~ended & info["found"]
-        ended |= terminated | truncated
-        if ended.all():
-            break
-        policy.reset(terminated | truncated)
-    return found
+    return run_episodes(world, Stretched(policy) if stretch else policy, episodes, seed).found
 
 
 def main() -> None:
