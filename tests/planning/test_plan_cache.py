@@ -158,6 +158,26 @@ def test_a_damaged_entry_is_planned_again_and_replaced(
     assert capsys.readouterr().err == ""
 
 
+def test_a_hit_stored_by_another_scenario_of_the_key_records_the_callers_scenario(
+    planned, plans, monkeypatch, tmp_path
+):
+    """Scenarios that differ only in name and reward share one plan; the plan a hit gives
+    records the caller's scenario, as the plan a miss gives does, not the one that stored it."""
+    config, _ = planned
+    other = config.replace(name="tiny-renamed", reward="belief")
+    assert plan_key(other, SAMPLES, 0, SMALL) == plan_key(config, SAMPLES, 0, SMALL)
+    monkeypatch.setenv("MATSMI_CACHE_DIR", str(tmp_path / "cache"))
+    stored, _, hit = cached_plan(config, samples=SAMPLES, settings=SMALL)
+    assert not hit and stored.scenario["name"] == "tiny"
+    given_back, _, hit = cached_plan(other, samples=SAMPLES, settings=SMALL)
+    assert hit and len(plans) == 1
+    assert given_back.scenario == json.loads(json.dumps(other.to_dict()))
+    assert given_back.scenario["name"] == "tiny-renamed"
+    steps = config.env.max_steps
+    assert np.array_equal(given_back.plan.positions_m(steps), stored.plan.positions_m(steps))
+    assert given_back.predicted == stored.predicted
+
+
 def test_two_writers_of_one_key_both_succeed(planned, monkeypatch, tmp_path):
     """Processes that plan one key and finish at the same moment write the entry together
     (a few rounds, as a race shows only sometimes): every one succeeds."""

@@ -24,6 +24,7 @@ The cache never ends a plan in a traceback:
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import os
@@ -212,6 +213,14 @@ def _as_read_back(plan_file: PlanFile) -> PlanFile:
         return plan_file
 
 
+def _recorded_for(plan_file: PlanFile, config: ScenarioConfig) -> PlanFile:
+    """``plan_file`` recording ``config`` as its scenario (as a plan made for ``config`` and
+    read back would), so that what a cache hit gives does not depend on which scenario of the
+    key was planned first."""
+    scenario = json.loads(json.dumps(config.to_dict()))
+    return dataclasses.replace(plan_file, scenario=scenario)
+
+
 def planning_samples(config: ScenarioConfig) -> int:
     """The sample size ``optimized`` plans on: :data:`DEFAULT_SAMPLES`, or in a search case at
     most half its planning pool, so that the validation sample (the next ids) holds other
@@ -238,7 +247,9 @@ def cached_plan(
     path = cache_dir() / "plans" / f"{plan_key(config, samples, seed, settings)}.json"
     cached = _read_entry(path, config, samples, seed)
     if cached is not None:
-        return cached, path, True
+        # the entry may have been stored by another scenario of the same key (another name,
+        # reward or observation): the plan is the same, the scenario it records is the caller's
+        return _recorded_for(cached, config), path, True
     problem = _unwritable(path)
     if problem is not None:
         _warn(
