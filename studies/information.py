@@ -27,7 +27,9 @@ each case's own world (its drift ensemble, vehicles and window) with the pinger 
 beacon (3 km hearing range, 10 degree bearings), one column per case.
 
 ``--ablations`` adds, at the first speed, the pinger's hearing range (2 and 4 km against the
-preset's 3) and its bearings (none against the preset's 10 degrees). The file holds no wall-clock, so a rerun reproduces it bit for bit; the
+preset's 3) and its bearings (none against the preset's 10 degrees); in the measured-currents
+world, the measurement noise (0.1 m/s against the preset's 0.01), the error's correlation length
+(5 km against 15) and its decorrelation time (1 h against 6). The file holds no wall-clock, so a rerun reproduces it bit for bit; the
 seconds each row took are printed.
 
     python -m studies.information tables docs/results/information/information.json
@@ -152,6 +154,13 @@ def ablations(world: str) -> list[tuple[str, dict]]:
             ("hearing 2 km", {"pinger_range_m": 2000.0}),
             ("hearing 4 km", {"pinger_range_m": 4000.0}),
             ("no bearings", {"pinger_bearing_noise_deg": None}),
+        ]
+    if world == "measured-currents":
+        return [
+            ("preset", {}),
+            ("noise 0.1 m/s", {"current_noise_mps": 0.1}),
+            ("error length 5 km", {"current_error_length_m": 5000.0}),
+            ("error time 1 h", {"current_error_tau_s": 3600.0}),
         ]
     return [("preset", {})]
 

@@ -333,6 +333,18 @@ def _studies() -> dict[str, Study]:
             ),
         ),
     )
+    information_currents_ablations = Study(
+        "docs/results/information.md",
+        "what each part of the measured currents is worth at 2 m/s: the measurement noise, the "
+        "error's correlation length and its decorrelation time, 1 000 paired episodes of seed 7",
+        (
+            Step(
+                "python -m studies.information --worlds measured-currents --speeds 2 "
+                f"--episodes 1000 --seed 7 --ablations --out {info}/measured-currents-ablations.json",
+                (f"{info}/measured-currents-ablations.json",),
+            ),
+        ),
+    )
     learned = []
     for speed in (1, 3):
         for policy in ("optimized", "replan"):
@@ -439,6 +451,7 @@ def _studies() -> dict[str, Study]:
         ),
         "information-pinger": information["pinger"],
         "information-currents": information["measured-currents"],
+        "information-currents-ablations": information_currents_ablations,
         "information-cases": information_cases,
         "cases": Study(
             "docs/results/cases.md",
