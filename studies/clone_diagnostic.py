@@ -14,7 +14,11 @@ agent-steps, twice: on the observation alone, and with 8 more inputs per agent, 
 the belief's mass that a straight full-speed track in each of 8 headings would sweep within
 20 steps (each future extrapolated by its last step's velocity; what ``replan`` weighs its
 candidates by, without its urgency term). For each fit: the error on the other 20 %, and the
-mean length of the fitted actions against that of ``replan``'s (1 at full speed).
+mean length of the fitted actions against that of ``replan``'s (1 at full speed). Last, a
+categorical student on the observation: the same network with one output per heading of
+``replan``'s 12 candidates (every 30 degrees), fitted by cross entropy to the candidate nearest
+each action, which picks a heading instead of averaging two; printed: how often it picks the
+teacher's heading on the held-out 20 %, how sure it is, and the error of the picked heading.
 """
 
 from __future__ import annotations
@@ -32,6 +36,8 @@ from matsmi.sim.belief import LEAVE_STEPS
 from matsmi.sim.world import World
 
 HEADINGS = 8
+CANDIDATES = 12
+"""The headings ``replan`` chooses among in the measured-currents world (every 30 degrees)."""
 LEAD_STEPS = (5, 10, 15, 20)
 """The track's points where the sweep is tested (steps ahead, up to the belief's look-ahead)."""
 
@@ -94,37 +100,77 @@ def collect(scenario: str, overrides: dict, envs: int, steps: int):
     return np.stack(observations), np.stack(values), np.stack(labels), shares
 
 
-def fit(inputs: np.ndarray, labels: np.ndarray, epochs: int) -> tuple[float, float, float]:
-    """(held-out MSE, mean |fitted action|, mean |label|) of the actor-shaped network fitted to
-    ``labels`` [M, N, 2] from ``inputs`` [M, N, D] on 80 % of the agent-steps."""
-    generator = torch.Generator().manual_seed(0)
+def _agent_steps(inputs: np.ndarray, generator: torch.Generator):
+    """(x [M N, D + N] with the agent's one-hot appended, the 80 % trained on, the 20 % held
+    out) of ``inputs`` [M, N, D]."""
     n = inputs.shape[1]
     x = torch.tensor(inputs.reshape(-1, inputs.shape[-1]), dtype=torch.float32)
     x = torch.cat([x, torch.eye(n).repeat(len(x) // n, 1)], dim=1)
-    y = torch.tensor(labels.reshape(-1, 2), dtype=torch.float32)
     order = torch.randperm(len(x), generator=generator)
-    train, held = order[: int(0.8 * len(x))], order[int(0.8 * len(x)) :]
+    return x, order[: int(0.8 * len(x))], order[int(0.8 * len(x)) :]
+
+
+def _trained(x, target, train, outputs: int, loss, epochs: int, generator) -> torch.nn.Module:
+    """The actor-shaped network (two tanh layers of 128) with ``outputs`` outputs, fitted by
+    ``loss(net(x), target)`` on the rows ``train`` in minibatches of 512."""
     torch.manual_seed(0)
     net = torch.nn.Sequential(
         torch.nn.Linear(x.shape[1], 128),
         torch.nn.Tanh(),
         torch.nn.Linear(128, 128),
         torch.nn.Tanh(),
-        torch.nn.Linear(128, 2),
+        torch.nn.Linear(128, outputs),
     )
     optimizer = torch.optim.Adam(net.parameters(), lr=1e-3)
     for _ in range(epochs):
         shuffled = train[torch.randperm(len(train), generator=generator)]
         for lo in range(0, len(shuffled), 512):
             batch = shuffled[lo : lo + 512]
-            loss = (net(x[batch]) - y[batch]).pow(2).sum(-1).mean()
+            value = loss(net(x[batch]), target[batch])
             optimizer.zero_grad()
-            loss.backward()
+            value.backward()
             optimizer.step()
+    return net
+
+
+def fit(inputs: np.ndarray, labels: np.ndarray, epochs: int) -> tuple[float, float, float]:
+    """(held-out MSE, mean |fitted action|, mean |label|) of the actor-shaped network fitted to
+    ``labels`` [M, N, 2] from ``inputs`` [M, N, D] on 80 % of the agent-steps."""
+    generator = torch.Generator().manual_seed(0)
+    x, train, held = _agent_steps(inputs, generator)
+    y = torch.tensor(labels.reshape(-1, 2), dtype=torch.float32)
+
+    def squared_error(out, target):
+        return (out - target).pow(2).sum(-1).mean()
+
+    net = _trained(x, y, train, 2, squared_error, epochs, generator)
     with torch.no_grad():
         fitted = net(x[held])
         mse = float((fitted - y[held]).pow(2).sum(-1).mean())
         return mse, float(fitted.norm(dim=-1).mean()), float(y[held].norm(dim=-1).mean())
+
+
+def fit_headings(inputs: np.ndarray, labels: np.ndarray, epochs: int) -> tuple[float, float, float]:
+    """A categorical student: the same network with :data:`CANDIDATES` outputs, fitted by cross
+    entropy to the candidate heading nearest each of ``replan``'s actions, so that it picks one
+    heading instead of averaging them. (held-out share of the teacher's heading picked, MSE of
+    the picked heading's unit vector against the action, mean probability of the pick)."""
+    generator = torch.Generator().manual_seed(0)
+    x, train, held = _agent_steps(inputs, generator)
+    step = 2 * np.pi / CANDIDATES
+    angle = np.arctan2(labels[..., 1], labels[..., 0]).reshape(-1) % (2 * np.pi)
+    heading = torch.tensor(np.round(angle / step).astype(np.int64) % CANDIDATES)
+    net = _trained(
+        x, heading, train, CANDIDATES, torch.nn.functional.cross_entropy, epochs, generator
+    )
+    with torch.no_grad():
+        probability = net(x[held]).softmax(-1)
+        picked = probability.argmax(-1)
+        unit = torch.stack([torch.cos(picked * step), torch.sin(picked * step)], -1)
+        y = torch.tensor(labels.reshape(-1, 2)[held.numpy()], dtype=torch.float32)
+        mse = float((unit - y).pow(2).sum(-1).mean())
+        hits = float((picked == heading[held]).float().mean())
+        return hits, mse, float(probability.max(-1).values.mean())
 
 
 def main() -> None:
@@ -156,6 +202,12 @@ def main() -> None:
             f"{name}: held-out MSE {mse:.3f}; mean |action| fitted {fitted:.2f}, "
             f"replan's {label:.2f}"
         )
+    hits, mse, probability = fit_headings(obs, labels, args.epochs)
+    print(
+        f"observation, one of {CANDIDATES} headings (cross entropy): the teacher's heading "
+        f"picked on {100 * hits:.1f} % of held-out agent-steps (mean probability of the pick "
+        f"{probability:.2f}); held-out MSE of the picked heading {mse:.3f}"
+    )
 
 
 if __name__ == "__main__":

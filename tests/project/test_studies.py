@@ -316,6 +316,12 @@ def test_clone_diagnostic(tmp_path, monkeypatch, capsys):
     fit = r"held-out MSE \d+\.\d{3}; mean \|action\| fitted \d+\.\d{2}, replan's \d+\.\d{2}$"
     assert re.fullmatch("observation: " + fit, lines[1])
     assert re.fullmatch("observation \\+ heading values: " + fit, lines[2])
+    assert re.fullmatch(
+        r"observation, one of 12 headings \(cross entropy\): the teacher's heading picked on "
+        r"\d+\.\d % of held-out agent-steps \(mean probability of the pick \d\.\d{2}\); "
+        r"held-out MSE of the picked heading \d+\.\d{3}",
+        lines[3],
+    )
 
 
 def test_full_speed(monkeypatch, capsys):
