@@ -398,35 +398,47 @@ def _studies() -> dict[str, Study]:
             TRAINING,
         )
     )
-    currents = []
-    for policy in ("optimized", "replan"):
-        out = f"{info}/currents-2mps-{policy}"
-        currents.append(
-            Step(
-                "matsmi evaluate --scenario measured-currents --target-speed 2 "
-                f"--policy {policy} --episodes 1000 --seed 7 --out {out}",
-                (out,),
-            )
+
+    def currents_planner(policy: str, speed: int = 2) -> Step:
+        """``policy`` (a planner) in the measured-currents world, on seed 7."""
+        out = f"{info}/currents-{speed}mps-{policy}"
+        return Step(
+            f"matsmi evaluate --scenario measured-currents --target-speed {speed} "
+            f"--policy {policy} --episodes 1000 --seed 7 --out {out}",
+            (out,),
         )
 
-    def currents_run(s: int, tag: str, extra: str = "") -> Step:
-        """MAPPO of training seed ``s`` in the measured-currents world at 2 m/s, then its
-        evaluation on seed 7."""
-        run, out = f"runs/mappo-currents-{tag}-2-s{s}", f"{info}/mappo-currents-{tag}-2mps-s{s}"
+    currents = [currents_planner(policy) for policy in ("optimized", "replan")]
+
+    def currents_run(s: int, tag: str, extra: str = "", speed: int = 2) -> Step:
+        """MAPPO of training seed ``s`` in the measured-currents world at ``speed`` m/s, then
+        its evaluation on seed 7."""
+        run = f"runs/mappo-currents-{tag}-{speed}-s{s}"
+        out = f"{info}/mappo-currents-{tag}-{speed}mps-s{s}"
         if tag == "moving":
-            out = f"{info}/mappo-currents-2mps-s{s}"
+            out = f"{info}/mappo-currents-{speed}mps-s{s}"
         return Step(
-            "matsmi train --algo mappo --scenario measured-currents --target-speed 2 "
+            f"matsmi train --algo mappo --scenario measured-currents --target-speed {speed} "
             f"--num-envs 1024 --episodes 50000 --seed {s} --run-dir {run} {pinger_flags} "
             f"--set observe_belief_sectors=true --train-set warm_start=replan{extra} && matsmi "
-            f"evaluate --policy {run} --scenario measured-currents --target-speed 2 "
+            f"evaluate --policy {run} --scenario measured-currents --target-speed {speed} "
             f"--episodes 1000 --seed 7 --out {out}",
             (out,),
             TRAINING,
         )
 
     currents += [currents_run(s, "moving") for s in (0, 1, 2)]
-    heading = [currents_run(s, "heading", " --train-set heading_actions=true") for s in (0, 1, 2)]
+    heading_flag = " --train-set heading_actions=true"
+    heading = [currents_run(s, "heading", heading_flag) for s in (0, 1, 2)]
+    speeds = [
+        step
+        for speed in (1, 3)
+        for step in (
+            currents_planner("optimized", speed),
+            currents_planner("replan", speed),
+            currents_run(0, "heading", heading_flag, speed),
+        )
+    ]
     return {
         "information-currents-heading": Study(
             "docs/results/information.md",
@@ -434,6 +446,12 @@ def _studies() -> dict[str, Study]:
             "1 000 paired episodes of seed 7 at 2 m/s (the plan and replan rows are "
             "information-currents-learned's)",
             tuple(heading),
+        ),
+        "information-currents-speeds": Study(
+            "docs/results/information.md",
+            "the heading MAPPO at 1 and 3 m/s (training seed 0, shipped), with the plan and "
+            "replan on the same 1 000 paired episodes of seed 7",
+            tuple(speeds),
         ),
         "information-currents-learned": Study(
             "docs/results/information.md",
