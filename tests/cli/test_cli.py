@@ -278,7 +278,7 @@ def test_shipped_pretrained_policies_evaluate_at_each_speed(tmp_path):
 def test_a_preset_with_its_own_shipped_policy_flies_it(tmp_path):
     """In the pinger world ``mappo-pretrained`` is the MAPPO trained there (1 and 3 m/s,
     docs/results/information.md), which observes the beacon and the belief, and in the
-    measured-currents world at 2 m/s the one trained there; at other speeds, and in worlds with
+    measured-currents world at 2 and 3 m/s the one trained there; at other speeds, and in worlds with
     no file of their own, it is the paper world's. The pinger file hears: on the
     same 32 episodes it finds more than the paper world's file flown in the pinger world."""
     import shutil
@@ -295,6 +295,9 @@ def test_a_preset_with_its_own_shipped_policy_flies_it(tmp_path):
     assert policy_file("mappo-pretrained", currents).name == "mappo-measured-currents-2mps.pt"
     flown = policy_scenario("mappo-pretrained", currents).env
     assert flown.measure_currents and flown.observe_belief and flown.observe_belief_sectors
+    assert policy_file("mappo-pretrained", currents.replace(target_speed=3.0)).name == (
+        "mappo-measured-currents-3mps.pt"
+    )
     assert policy_file("mappo-pretrained", currents.replace(target_speed=1.0)).name == (
         "mappo-1mps.pt"
     )
