@@ -362,6 +362,158 @@ studies:
           sha256: 6cac3ae59ca91754fdfccbebe960591b3212613081e92e796a3b609a120ecd11
           bytes: 301
           in_git: false
+  information-currents-speeds:
+    page: docs/results/information.md
+    about: the heading MAPPO at 1 and 3 m/s (training seed 0; the 3 m/s one shipped), with the plan and replan on the same 1 000 paired episodes of seed 7
+    regenerated_at:
+      commit: 2d1ebf9
+      date: '2026-12-21'
+      command: python -m studies.regenerate information-currents-speeds --update
+    steps:
+    - command: matsmi evaluate --scenario measured-currents --target-speed 1 --policy optimized --episodes 1000 --seed 7 --out docs/results/information/currents-1mps-optimized
+      regenerated: true
+      files:
+        docs/results/information/currents-1mps-optimized/detection_curves.json:
+          sha256: 36994cc34614593e7be47e34130be022870746c0e39a9efa12e32b0582bf4096
+          bytes: 11215
+          in_git: false
+        docs/results/information/currents-1mps-optimized/detection_curves.png:
+          sha256: 16399701b66eee47f621941f3781f05dafc043e82d35c107c212634a718c65cc
+          bytes: 51861
+          in_git: false
+        docs/results/information/currents-1mps-optimized/episodes.csv:
+          sha256: f122349b5d4fcf997fdf1ee63d70e399d8b361c7c3fc76920b74416566316532
+          bytes: 41424
+          in_git: false
+        docs/results/information/currents-1mps-optimized/results.json:
+          sha256: 21a23d43eda4afb14e2acd39eb24d20e2dbb17178904e15896ea626a832c7aed
+          bytes: 8700
+          in_git: false
+        docs/results/information/currents-1mps-optimized/table.md:
+          sha256: ce53bc972ce81b74b007994f4bc024fcecc0a25aecdb7a0d00fd45a9fdce4d3a
+          bytes: 276
+          in_git: false
+    - command: matsmi evaluate --scenario measured-currents --target-speed 1 --policy replan --episodes 1000 --seed 7 --out docs/results/information/currents-1mps-replan
+      regenerated: true
+      files:
+        docs/results/information/currents-1mps-replan/detection_curves.json:
+          sha256: ab7c62f29cf0ed53cf28baca68380d5e2cbed310b024096a0a92f0c58b34ee4e
+          bytes: 11247
+          in_git: false
+        docs/results/information/currents-1mps-replan/detection_curves.png:
+          sha256: af5067f26811f6ba2d44cb1b9094a0da84209ed074c62cdd7e01d6cd4b898bc2
+          bytes: 51495
+          in_git: false
+        docs/results/information/currents-1mps-replan/episodes.csv:
+          sha256: bfece84283cbabbeceab8d846502135f5e30a81def78ab6fbfdec1978a41539f
+          bytes: 38193
+          in_git: false
+        docs/results/information/currents-1mps-replan/results.json:
+          sha256: bbe62b48e66ba909ea2e07a52785df3e0813033bf52b94d80d1a2b9ae2284f36
+          bytes: 8758
+          in_git: false
+        docs/results/information/currents-1mps-replan/table.md:
+          sha256: e883896f9b44450395b4dc8e5b1529f7677ab81982c141fc99add66d4ce99cb4
+          bytes: 273
+          in_git: false
+    - command: matsmi train --algo mappo --scenario measured-currents --target-speed 1 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-currents-heading-1-s0 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
+        --train-set heading_actions=true && matsmi evaluate --policy runs/mappo-currents-heading-1-s0 --scenario measured-currents --target-speed 1 --episodes 1000 --seed 7 --out docs/results/information/mappo-currents-heading-1mps-s0
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/information/mappo-currents-heading-1mps-s0/detection_curves.json:
+          sha256: 3a3c876344a990b1d36691b0aa8c6e8a575b3c900f96ce8cd6198222ac6bd895
+          bytes: 11256
+          in_git: false
+        docs/results/information/mappo-currents-heading-1mps-s0/detection_curves.png:
+          sha256: 83c14a7d775b43837ddbf4df214ee261ab31a715bbaea16409fbb852564f9ef6
+          bytes: 53998
+          in_git: false
+        docs/results/information/mappo-currents-heading-1mps-s0/episodes.csv:
+          sha256: 7707c6afdcd1c09c179784161227179c6b666108a0742da6edc35a0e6a2a0190
+          bytes: 67540
+          in_git: false
+        docs/results/information/mappo-currents-heading-1mps-s0/results.json:
+          sha256: f77f845cfad6b3695896f967bf418fdff42b4542ba530c8d4010b66efebde093
+          bytes: 8880
+          in_git: false
+        docs/results/information/mappo-currents-heading-1mps-s0/table.md:
+          sha256: 96a6d7bbefc5517d0ab4c511a8f7777fc770350112b1bcc3e4d76e82129f7b85
+          bytes: 302
+          in_git: false
+    - command: matsmi evaluate --scenario measured-currents --target-speed 3 --policy optimized --episodes 1000 --seed 7 --out docs/results/information/currents-3mps-optimized
+      regenerated: true
+      files:
+        docs/results/information/currents-3mps-optimized/detection_curves.json:
+          sha256: cb6becc60ed508ce710e0e201b582188ae0045aef6f95a04cb7e82453bcfdc0b
+          bytes: 11246
+          in_git: false
+        docs/results/information/currents-3mps-optimized/detection_curves.png:
+          sha256: adcd8eaec09540f8c55946c093d03a369f97d7a3cad40c9356407bdbfa02204e
+          bytes: 50430
+          in_git: false
+        docs/results/information/currents-3mps-optimized/episodes.csv:
+          sha256: 01917075cf7ddeea19e793add63c0b9ae721c3f41018d58525c15f349546753e
+          bytes: 43005
+          in_git: false
+        docs/results/information/currents-3mps-optimized/results.json:
+          sha256: d905ec6f54314d6733cf79f0ca775b1cfebf498e5bd25cc76bbbb1de9dbd5838
+          bytes: 8725
+          in_git: false
+        docs/results/information/currents-3mps-optimized/table.md:
+          sha256: 0bff4a247b9973e9e6136cc0803a598085f7782b1b67e8bb5550cfd101fdc534
+          bytes: 276
+          in_git: false
+    - command: matsmi evaluate --scenario measured-currents --target-speed 3 --policy replan --episodes 1000 --seed 7 --out docs/results/information/currents-3mps-replan
+      regenerated: true
+      files:
+        docs/results/information/currents-3mps-replan/detection_curves.json:
+          sha256: 2ac2ee78c99efc9725861838ba0f2bdd58c85fe51e6888850f833366d070fdc5
+          bytes: 11235
+          in_git: false
+        docs/results/information/currents-3mps-replan/detection_curves.png:
+          sha256: c9f110ee43dfb888abe47bda3ffa5e13392078ea2f7e01142d935cf12815aba7
+          bytes: 50888
+          in_git: false
+        docs/results/information/currents-3mps-replan/episodes.csv:
+          sha256: 560bd6d7f14ddf47530a56e08ec78fc0dda0f70a97164dfa2d6a272c2177efee
+          bytes: 39397
+          in_git: false
+        docs/results/information/currents-3mps-replan/results.json:
+          sha256: bf48c42f02e939623796a7eefb552886cc07a32446d739ffc9ef1c65efe57461
+          bytes: 8731
+          in_git: false
+        docs/results/information/currents-3mps-replan/table.md:
+          sha256: d01fa25d3b064375368fc61b9853f4791dce2305fe54c5c9839e38af5bcf29f1
+          bytes: 273
+          in_git: false
+    - command: matsmi train --algo mappo --scenario measured-currents --target-speed 3 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-currents-heading-3-s0 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
+        --train-set heading_actions=true && matsmi evaluate --policy runs/mappo-currents-heading-3-s0 --scenario measured-currents --target-speed 3 --episodes 1000 --seed 7 --out docs/results/information/mappo-currents-heading-3mps-s0
+      regenerated: false
+      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command; the hashes are those of the files as committed
+      files:
+        docs/results/information/mappo-currents-heading-3mps-s0/detection_curves.json:
+          sha256: f9e071cafa1209b3681a3a0c63ff88e929ce7eeb1cf4b8716a1db42c83b3a064
+          bytes: 11272
+          in_git: false
+        docs/results/information/mappo-currents-heading-3mps-s0/detection_curves.png:
+          sha256: c6d890dbd09c716482a3c388552cf68a2e313508fef1e282577131ee819ba864
+          bytes: 52124
+          in_git: false
+        docs/results/information/mappo-currents-heading-3mps-s0/episodes.csv:
+          sha256: 942b1c7942af1a3172418da8643dcdd735285422702a0e1ac96602e0eea86449
+          bytes: 68686
+          in_git: false
+        docs/results/information/mappo-currents-heading-3mps-s0/results.json:
+          sha256: c293aa25d58e3a1d1da06e34cd119b1daadb109e64547425c7aca91fdebe0bef
+          bytes: 8902
+          in_git: false
+        docs/results/information/mappo-currents-heading-3mps-s0/table.md:
+          sha256: 8a44b0a9b5482da5dad3b1cc65538d3ff81900c149d1dc6d5aabdbeb23ea994d
+          bytes: 302
+          in_git: false
   information-learned:
     page: docs/results/information.md
     about: 'MAPPO in the pinger world warm-started from replan (and from the plan), observing the belief weighed by the pings (and its sectors): 3 seeds, 1 000 paired episodes of seed 7'
