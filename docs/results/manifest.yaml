@@ -144,6 +144,21 @@ studies:
           sha256: 76ca7650f8a5fb9893e38df13e94faf617043114580fc8b461c79ac2823695a8
           bytes: 3183
           in_git: true
+  information-currents-ablations:
+    page: docs/results/information.md
+    about: 'what each part of the measured currents is worth at 2 m/s: the measurement noise, the error''s correlation length and its decorrelation time, 1 000 paired episodes of seed 7'
+    regenerated_at:
+      commit: e8772ab
+      date: '2026-12-21'
+      command: python -m studies.regenerate information-currents-ablations --update
+    steps:
+    - command: python -m studies.information --worlds measured-currents --speeds 2 --episodes 1000 --seed 7 --ablations --out docs/results/information/measured-currents-ablations.json
+      regenerated: true
+      files:
+        docs/results/information/measured-currents-ablations.json:
+          sha256: 4c67994f50127b97789b504ce0a73fc954608b6417ef16b29098921ba2fa7baa
+          bytes: 4200
+          in_git: true
   information-currents-heading:
     page: docs/results/information.md
     about: 'the same MAPPO with heading_actions (a heading flown at full speed): 3 seeds, 1 000 paired episodes of seed 7 at 2 m/s (the plan and replan rows are information-currents-learned''s)'
