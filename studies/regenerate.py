@@ -382,6 +382,26 @@ def _studies() -> dict[str, Study]:
                         TRAINING,
                     )
                 )
+    pinger_2mps = [
+        Step(
+            f"matsmi evaluate --scenario pinger --target-speed 2 --policy {policy} "
+            f"--episodes 1000 --seed 7 --out {info}/pinger-2mps-{policy}",
+            (f"{info}/pinger-2mps-{policy}",),
+        )
+        for policy in ("optimized", "replan")
+    ]
+    sectors_2mps = ("runs/mappo-pinger-sectors-2-s0", f"{info}/mappo-pinger-sectors-2mps-s0")
+    pinger_2mps.append(
+        Step(
+            "matsmi train --algo mappo --scenario pinger --target-speed 2 --num-envs 1024 "
+            f"--episodes 50000 --seed 0 --run-dir {sectors_2mps[0]} {pinger_flags} "
+            "--set observe_belief_sectors=true --train-set warm_start=replan && matsmi evaluate "
+            f"--policy {sectors_2mps[0]} --scenario pinger --target-speed 2 --episodes 1000 "
+            f"--seed 7 --out {sectors_2mps[1]}",
+            (sectors_2mps[1],),
+            TRAINING,
+        )
+    )
     long_run, long_out = (
         "runs/mappo-pinger-sectors-long-3-s0",
         f"{info}/mappo-pinger-sectors-long-3mps-s0",
@@ -469,6 +489,12 @@ def _studies() -> dict[str, Study]:
             tuple(learned),
         ),
         "information-pinger": information["pinger"],
+        "information-pinger-2mps": Study(
+            "docs/results/information.md",
+            "the pinger's sectors MAPPO at 2 m/s (training seed 0), with the plan and replan on "
+            "the same 1 000 paired episodes of seed 7",
+            tuple(pinger_2mps),
+        ),
         "information-currents": information["measured-currents"],
         "information-currents-ablations": information_currents_ablations,
         "information-cases": information_cases,

@@ -982,6 +982,85 @@ studies:
           sha256: 605174f86dbee199c5a547d7790e5b4d01f5d073171527186326051388c0cb1b
           bytes: 7951
           in_git: true
+  information-pinger-2mps:
+    page: docs/results/information.md
+    about: the pinger's sectors MAPPO at 2 m/s (training seed 0), with the plan and replan on the same 1 000 paired episodes of seed 7
+    regenerated_at:
+      commit: bdf2fd4
+      date: '2026-12-21'
+      command: python -m studies.regenerate information-pinger-2mps --update --train
+    steps:
+    - command: matsmi evaluate --scenario pinger --target-speed 2 --policy optimized --episodes 1000 --seed 7 --out docs/results/information/pinger-2mps-optimized
+      regenerated: true
+      files:
+        docs/results/information/pinger-2mps-optimized/detection_curves.json:
+          sha256: 7eb28ad13f1a27f42597e361c54ebe6d3a6d2feaa53c209c98c82fb3d2e7e2f3
+          bytes: 11252
+          in_git: false
+        docs/results/information/pinger-2mps-optimized/detection_curves.png:
+          sha256: b1a8b6539b5f599756332446007043e11a0c8fdb46015ef5aa50d7c7df5b6f73
+          bytes: 49057
+          in_git: false
+        docs/results/information/pinger-2mps-optimized/episodes.csv:
+          sha256: 0d2cbd14afab5f1dc10eff424bc71898d8fac3d92d8af5e9589381f796ab7042
+          bytes: 42836
+          in_git: false
+        docs/results/information/pinger-2mps-optimized/results.json:
+          sha256: 36df585b187ed4d6e8734ef4837bd9aef42894fd84ccc4d73022b3fe9235de70
+          bytes: 8707
+          in_git: false
+        docs/results/information/pinger-2mps-optimized/table.md:
+          sha256: 1aa969c1c2326751df7f2422a1a76ce2a0b8e61e6ae219db5d920a0560472849
+          bytes: 276
+          in_git: false
+    - command: matsmi evaluate --scenario pinger --target-speed 2 --policy replan --episodes 1000 --seed 7 --out docs/results/information/pinger-2mps-replan
+      regenerated: true
+      files:
+        docs/results/information/pinger-2mps-replan/detection_curves.json:
+          sha256: 65b45b3ac1e17be1d1c93e7a43560be72cd802e922263fb641d5df0fdb3744d4
+          bytes: 11245
+          in_git: false
+        docs/results/information/pinger-2mps-replan/detection_curves.png:
+          sha256: f3313cab7af1621979375d5d2dbca24f67373f9cb66e18bbdcbdeea9aa866066
+          bytes: 49780
+          in_git: false
+        docs/results/information/pinger-2mps-replan/episodes.csv:
+          sha256: 84c9f999e9af3382aab524f53bc5d66855794443fc91184aad618da8812edff0
+          bytes: 38112
+          in_git: false
+        docs/results/information/pinger-2mps-replan/results.json:
+          sha256: 14a72d56ba19c5f6c515fbedab8e705b5bac3c2dd2522e5d877149ca990b6e57
+          bytes: 8668
+          in_git: false
+        docs/results/information/pinger-2mps-replan/table.md:
+          sha256: 25df232c671c85a5285a9c8bac63af37b471b27267d9cc7ebd30d55572774156
+          bytes: 273
+          in_git: false
+    - command: matsmi train --algo mappo --scenario pinger --target-speed 2 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-pinger-sectors-2-s0 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
+        && matsmi evaluate --policy runs/mappo-pinger-sectors-2-s0 --scenario pinger --target-speed 2 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-sectors-2mps-s0
+      regenerated: true
+      files:
+        docs/results/information/mappo-pinger-sectors-2mps-s0/detection_curves.json:
+          sha256: 4a3cebe074b8e07d71f8fa6f1eace8b4c34ca5698c06d9ecebf86b607f53a5eb
+          bytes: 11276
+          in_git: false
+        docs/results/information/mappo-pinger-sectors-2mps-s0/detection_curves.png:
+          sha256: fadd63ceb2a883894c8d0d3f06fa02d30df808ddd4924b87581152e15f6818fe
+          bytes: 51824
+          in_git: false
+        docs/results/information/mappo-pinger-sectors-2mps-s0/episodes.csv:
+          sha256: 604ffc7795aad293c786d373423af5ad7e4ed8cbdf50084221bc7281cdaeb504
+          bytes: 65103
+          in_git: false
+        docs/results/information/mappo-pinger-sectors-2mps-s0/results.json:
+          sha256: 9c7ace6cd30b40cf9f175798c8526372002e2c09947f8d1800b8d601861bd66e
+          bytes: 8884
+          in_git: false
+        docs/results/information/mappo-pinger-sectors-2mps-s0/table.md:
+          sha256: e4a0becd9eff18d0eba028e606a8bb0139acb40f0ad52f52301916b0d388fa76
+          bytes: 300
+          in_git: false
   mappo:
     page: docs/results/mappo.md
     about: 'MAPPO warm-started from the optimised plan: 3 seeds at 1, 2, 3 m/s, ablations, learning curves'

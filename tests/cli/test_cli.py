@@ -276,10 +276,10 @@ def test_shipped_pretrained_policies_evaluate_at_each_speed(tmp_path):
 
 
 def test_a_preset_with_its_own_shipped_policy_flies_it(tmp_path):
-    """In the pinger world ``mappo-pretrained`` is the MAPPO trained there (1 and 3 m/s,
+    """In the pinger world ``mappo-pretrained`` is the MAPPO trained there (1, 2 and 3 m/s,
     docs/results/information.md), which observes the beacon and the belief, and in the
-    measured-currents world at 2 and 3 m/s the one trained there; at other speeds, and in worlds with
-    no file of their own, it is the paper world's. The pinger file hears: on the
+    measured-currents world at 2 and 3 m/s the one trained there; at other speeds, and in worlds
+    with no file of their own, it is the paper world's. The pinger file hears: on the
     same 32 episodes it finds more than the paper world's file flown in the pinger world."""
     import shutil
 
@@ -289,7 +289,12 @@ def test_a_preset_with_its_own_shipped_policy_flies_it(tmp_path):
     pinger = load_scenario("pinger", target_speed=1.0)
     assert policy_file("mappo-pretrained", pinger).name == "mappo-pinger-1mps.pt"
     assert policy_scenario("mappo-pretrained", pinger).env.observe_belief
-    assert policy_file("mappo-pretrained", pinger.replace(target_speed=2.0)).name == "mappo-2mps.pt"
+    assert policy_file("mappo-pretrained", pinger.replace(target_speed=2.0)).name == (
+        "mappo-pinger-2mps.pt"
+    )
+    assert policy_scenario(
+        "mappo-pretrained", pinger.replace(target_speed=2.0)
+    ).env.observe_belief_sectors
     assert policy_file("matsmi-pretrained", pinger).name == "matsmi-1mps.pt"
     currents = load_scenario("measured-currents", target_speed=2.0)
     assert policy_file("mappo-pretrained", currents).name == "mappo-measured-currents-2mps.pt"
