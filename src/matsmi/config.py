@@ -556,7 +556,8 @@ class DriftConfig:
     min_window_speed_mps: float = 0.02
     """Library windows slower than this on average are skipped (stationary, cannot be scaled)."""
     field_path: str | None = None
-    """CF NetCDF current field for ``drift=field``."""
+    """CF NetCDF current field for ``drift=field``, relative to the working folder; a path under
+    ``src/matsmi/`` names a file matsmi ships, wherever it runs (:meth:`field_file`)."""
     field_u_var: str | None = None
     """Eastward (or grid-x) velocity variable, when the file lacks CF standard names."""
     field_v_var: str | None = None
@@ -601,6 +602,19 @@ class DriftConfig:
     HF-radar-minus-drifter differences (Ohlmann et al. 2007; Ullman et al. 2006)."""
     current_error_waves: int = 32
     """K, random Fourier wavevectors of the error field (2K features: a cosine and a sine)."""
+
+    def field_file(self) -> Path | None:
+        """The file ``field_path`` names. The shipped presets name matsmi's own current fields
+        as they lie in the repository, from its root (``src/matsmi/data/NAME``); such a path
+        names the installed package's copy, so a preset runs from any folder and from a wheel,
+        and the path recorded with every result stays the same string everywhere. Any other
+        path is the user's, relative to the working folder."""
+        if self.field_path is None:
+            return None
+        path = Path(self.field_path)
+        if not path.is_absolute() and path.parts[:2] == SHIPPED_PREFIX:
+            return package_dir().joinpath(*path.parts[2:])
+        return path
 
     def __post_init__(self) -> None:
         check_choice("drift", self.drift, DRIFT_MODELS)
@@ -987,9 +1001,18 @@ def _flatten(doc: dict[str, Any], where: str) -> dict[str, Any]:
     return flat
 
 
+SHIPPED_PREFIX = ("src", "matsmi")
+"""How a config names a file matsmi ships: its path in the repository (:meth:`DriftConfig.field_file`)."""
+
+
+def package_dir() -> Path:
+    """The installed ``matsmi`` package's folder (``src/matsmi`` of an editable install)."""
+    return Path(str(resources.files("matsmi")))
+
+
 def preset_dir() -> Path:
     """The directory of the shipped YAML presets."""
-    return Path(str(resources.files("matsmi") / "configs"))
+    return package_dir() / "configs"
 
 
 def preset_names() -> list[str]:

@@ -194,6 +194,21 @@ def test_the_world_scales_the_error_like_the_field():
     np.testing.assert_allclose(constant.error.std_at(np.zeros(2)), [0.09 * drift.scale] * 2)
 
 
+def test_the_preset_finds_its_shipped_field_from_any_folder(tmp_path, monkeypatch):
+    """The preset names the field as it lies in the repository (src/matsmi/data/...): from
+    another folder that is still matsmi's own file, and the recorded string is unchanged; a
+    user's relative path stays relative to the working folder."""
+    monkeypatch.chdir(tmp_path)
+    config = load_scenario("measured-currents")
+    assert config.drift.field_path == "src/matsmi/data/" + MARACOOS.name
+    assert config.drift.field_file() == MARACOOS.resolve()
+    assert make_world(1, "measured-currents").drift.error is not None
+    mine = load_scenario("measured-currents", field_path="data/mine.nc")
+    assert mine.drift.field_file() == Path("data/mine.nc")
+    with pytest.raises(DataError, match=r"current field 'mine.nc': no such file \(data/mine.nc\)"):
+        make_world(1, drift="field", field_path="data/mine.nc")
+
+
 def test_a_file_without_error_maps_is_refused_naming_the_setting(tmp_path):
     with xr.open_dataset(MARACOOS) as ds:
         ds.drop_vars(["u_err", "v_err"]).to_netcdf(tmp_path / "bare.nc")

@@ -2,7 +2,8 @@
 # 20 km, 2-minute steps, 4 m/s, 1 km sonar) drifting through the MARACOOS HF-radar field as the
 # studies use it (drift: field, scaled to 1 m/s), where the field is only the forecast: each
 # episode's truth adds an error field drawn from the file's own u_err/v_err maps, and every AUV
-# measures the true current where it is. The field path is relative to the repository root.
+# measures the true current where it is. The field path names the file matsmi ships, as it lies in
+# the repository: it is found in the installed package from any folder.
 name: measured-currents
 env:
   area_m: 20000.0

@@ -271,7 +271,7 @@ def _field_reference(config: ScenarioConfig) -> tuple[float, float] | None:
         return None
     read_current_field, _ = _ocean()
     current = read_current_field(
-        d.field_path, u_var=d.field_u_var, v_var=d.field_v_var, angle_var=d.field_angle_var
+        d.field_file(), u_var=d.field_u_var, v_var=d.field_v_var, angle_var=d.field_angle_var
     )
     ref = current.provenance.get("reference_lonlat_deg")
     return None if ref is None else (float(ref[0]), float(ref[1]))

@@ -14,10 +14,9 @@ still the planner; write ``./spiral`` to mean the directory.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 
-from matsmi.config import ScenarioConfig, speed_text
+from matsmi.config import ScenarioConfig, package_dir, speed_text
 from matsmi.errors import ConfigError
 from matsmi.policies.registry import planner_names
 from matsmi.sim.current_error import measures_currents
@@ -120,7 +119,7 @@ def _shipped_file(name: str, config: ScenarioConfig) -> Path:
     ``config``'s world (its preset name) where one is shipped, since such a policy observes
     what its world offers (a beacon's bearings, the belief weighed by the pings); the paper
     world's otherwise (its observation is every world's, :func:`matsmi.rl.policy.policy_scenario`)."""
-    folder = Path(str(resources.files("matsmi") / "pretrained"))
+    folder = package_dir() / "pretrained"
     algo, speed = name.removesuffix("-pretrained"), speed_text(config.drift.target_speed)
     own = folder / f"{algo}-{config.name}-{speed}mps.pt"
     return own if own.is_file() else folder / f"{algo}-{speed}mps.pt"

@@ -34,13 +34,12 @@ import functools
 import math
 import os
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING, Protocol, runtime_checkable
 
 import numpy as np
 
-from matsmi.config import ScenarioConfig
+from matsmi.config import ScenarioConfig, package_dir
 from matsmi.errors import DataError
 from matsmi.memory import check_fits
 from matsmi.sim import rng
@@ -60,7 +59,7 @@ def uniform_starts(seed: int, episode_ids: np.ndarray, area_m: float) -> np.ndar
 
 def default_library_path() -> Path:
     """The shipped drifter library (built from the Barents Sea drifters, see its provenance)."""
-    return Path(str(resources.files("matsmi") / "data" / DEFAULT_LIBRARY))
+    return package_dir() / "data" / DEFAULT_LIBRARY
 
 
 @dataclass(frozen=True)
@@ -427,7 +426,7 @@ class FieldDrift(DriftBase):
         d, e = config.drift, config.env
         assert d.field_path is not None  # guaranteed by DriftConfig
         self.field = read_current_field(
-            d.field_path, u_var=d.field_u_var, v_var=d.field_v_var, angle_var=d.field_angle_var
+            d.field_file(), u_var=d.field_u_var, v_var=d.field_v_var, angle_var=d.field_angle_var
         )
         f = self.field
         if d.target_speed is None:
@@ -456,7 +455,7 @@ class FieldDrift(DriftBase):
 
         d, f = config.drift, self.field
         if d.current_error_std_mps is None:
-            std, x_m, y_m = file_error_std_mps(d.field_path, f), f.x_m, f.y_m
+            std, x_m, y_m = file_error_std_mps(d.field_file(), f), f.x_m, f.y_m
         else:
             std, x_m, y_m = np.full((2, 1, 1), d.current_error_std_mps), f.x_m[:1], f.y_m[:1]
         return CurrentErrorModel(
