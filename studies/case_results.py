@@ -12,7 +12,9 @@ The **coverage bound** is the particle mass of the densest area the vehicles can
 window (N vehicles x speed x window x sweep width 2 r, on cells of :data:`BOUND_CELL_M`),
 taken at the step where it is largest: what a team could find if it could be spread over the
 densest water at once. It ignores the transit from the launch and the drift during the search,
-so it is a loose bound, not a plan.
+so it is a loose bound, not a plan. **How the cloud changes during the search** says why it is
+loose: the principal standard deviations of the particles at the search start and end, and how
+far apart particles that start as near neighbours end (:func:`cloud_change`).
 """
 
 from __future__ import annotations
@@ -23,6 +25,7 @@ import math
 from pathlib import Path
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from matsmi.cases.case_file import load_case
 from matsmi.cases.plan import hour_steps
@@ -49,6 +52,36 @@ def coverage_bound(tracks_m: np.ndarray, sweep_area_m2: float, area_m: float) ->
         if mass > best:
             best, at = mass, t
     return best, at
+
+
+NEIGHBOURS = 20
+"""Near neighbours per particle in :func:`cloud_change`."""
+PROBES = 2000
+"""Particles whose neighbourhoods :func:`cloud_change` follows (the first of the tracks)."""
+
+
+def _principal_std_m(points_m: np.ndarray) -> list[float]:
+    """The standard deviations [major, minor] of points [K, 2] along their principal axes."""
+    return [float(s) for s in np.sqrt(np.linalg.eigvalsh(np.cov(points_m.T)))[::-1]]
+
+
+def cloud_change(tracks_m: np.ndarray) -> dict:
+    """How particles [K, T+1, 2] move against one another from the first step to the last: the
+    principal standard deviations at both, and the separation of near neighbours, the RMS
+    distance at the last step of each of :data:`PROBES` particles' :data:`NEIGHBOURS` nearest
+    (at the first step) from their mean: what a sweep of water loses, since a swath swept at
+    one time is not the same water later. Zero for a cloud that moves as one."""
+    start, end = tracks_m[:, 0], tracks_m[:, -1]
+    _, near = cKDTree(start).query(start[:PROBES], k=min(NEIGHBOURS, len(start)))  # [P, n]
+    near = np.asarray(near).reshape(min(PROBES, len(start)), -1)
+    moved = end[near] - start[near]  # [P, n, 2]
+    spread = moved - moved.mean(axis=1, keepdims=True)
+    return {
+        "std_start_km": [s / 1e3 for s in _principal_std_m(start)],
+        "std_end_km": [s / 1e3 for s in _principal_std_m(end)],
+        "neighbour_separation_km": float(np.sqrt((spread**2).sum(axis=2).mean())) / 1e3,
+        "neighbours": NEIGHBOURS,
+    }
 
 
 def _found_by(outcome: list[str], search_time: np.ndarray, step: int) -> np.ndarray:
@@ -86,7 +119,8 @@ def summarise_case(case_name: str, folder: Path) -> dict:
             b = _found_by(ref["outcome"], ref["search_time"], t)
             gain_by_hour.append(paired_difference(a.astype(float), b.astype(float)))
     sweep = e.num_agents * e.max_speed_mps * e.max_steps * e.step_s * 2.0 * e.sonar_range_m
-    bound, at = coverage_bound(particle_tracks(world.config), sweep, e.area_m)
+    tracks = particle_tracks(world.config)
+    bound, at = coverage_bound(tracks, sweep, e.area_m)
     return {
         "case": case_name,
         "episodes": len(next(iter(episodes.values()))["outcome"]),
@@ -99,6 +133,7 @@ def summarise_case(case_name: str, folder: Path) -> dict:
             "hour": round(at * e.step_s / 3600.0, 3),
             "sweep_km2": sweep / 1e6,
         },
+        "cloud_change": cloud_change(tracks),
         "world": {"area_m": e.area_m, "step_s": e.step_s, "max_steps": e.max_steps},
     }
 
@@ -121,6 +156,15 @@ def summary_markdown(summary: dict) -> str:
         + " | ".join("" for _ in hours)
         + f" | {100 * b['pos']:.1f} |"
     )
+    c = summary["cloud_change"]
+    lines += [
+        "",
+        "The cloud during the search: its principal standard deviations grow from "
+        f"{c['std_start_km'][0]:.1f} x {c['std_start_km'][1]:.1f} km to "
+        f"{c['std_end_km'][0]:.1f} x {c['std_end_km'][1]:.1f} km, and particles that start "
+        f"among one another's {c['neighbours']} nearest end {c['neighbour_separation_km']:.1f} km "
+        "apart (RMS about their mean).",
+    ]
     by_hour = summary["optimized_minus_best_pattern_by_hour"]
     if by_hour:
         cells = " | ".join(

@@ -34,7 +34,7 @@ studies:
     page: docs/results/cases.md
     about: 'the shipped search cases: IAMSAR patterns, optimized, the oracle and the coverage bound on 1 000 held-out particles'
     regenerated_at:
-      commit: c3706ab
+      commit: b2bbb90
       date: '2026-12-21'
       command: python -m studies.regenerate cases --update
     steps:
@@ -65,12 +65,12 @@ studies:
       regenerated: true
       files:
         docs/results/cases/piw-new-jersey-summary.json:
-          sha256: db58ff305f8c20247cac8a1244c78543602dcb977a776399ed15156fa94abb63
-          bytes: 2398
+          sha256: 8d50abcf16bbdbeb78f56b6996e83fd37f0055c39556c22b8c0313fe23769c97
+          bytes: 2623
           in_git: true
         docs/results/cases/piw-new-jersey-summary.md:
-          sha256: b623ba9c10af30fcff8ecbef3e4abf4c704206f3383f93329c9b67cb33fb2496
-          bytes: 1177
+          sha256: cfcb6912980ad079361a5b6e84dae3005c8cd7d9ba0e9cf366c404165342ee8f
+          bytes: 1379
           in_git: true
         docs/results/cases/piw-new-jersey.png:
           sha256: d55495501c3e230fa156cc203acad24b0ed5f058ea9aacebf10294650a07abac
@@ -92,7 +92,7 @@ studies:
           bytes: 345049
           in_git: false
         docs/results/cases/liferaft-norway/results.json:
-          sha256: e96eaf6e6dd29db351bd7eb54e45f2e46ac7d5774d193219e1901a056d806c02
+          sha256: a0b505743fcb19c335035eb7624bf157c4b1218cbb8779966267cd83cc2f6f55
           bytes: 19645
           in_git: false
         docs/results/cases/liferaft-norway/table.md:
@@ -103,12 +103,12 @@ studies:
       regenerated: true
       files:
         docs/results/cases/liferaft-norway-summary.json:
-          sha256: 050e1871d0fca7887332a8edfd25e6171a127c10af6cea2ecfa65b207862317f
-          bytes: 2330
+          sha256: 1a4a87f1b980f2b876df8f44307ce9920a0209b79128dc71201983376f50a125
+          bytes: 2556
           in_git: true
         docs/results/cases/liferaft-norway-summary.md:
-          sha256: d966720762f7212cd92d599ed8bf988ecc1f34a3471ece941c446d169c00551b
-          bytes: 1179
+          sha256: f340284b3f73f6d2e49c89cee387184474e2e2f583bca8b3b7f4df7d5c4ffd7f
+          bytes: 1381
           in_git: true
         docs/results/cases/liferaft-norway.png:
           sha256: bdb3b75c6072ddab1df12e9409bb55a29528007817affcd61cc319f11e56c1ed

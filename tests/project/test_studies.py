@@ -5,11 +5,13 @@ records a study's files, finds them again bit for bit and reports a changed file
 from __future__ import annotations
 
 import json
+import math
 import re
 import runpy
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from matsmi.bench import heading_anchor
@@ -261,8 +263,28 @@ def test_case_results(tmp_path, monkeypatch, capsys):
     for row in summary["policies"].values():
         assert row["pos_by_hour"] == sorted(row["pos_by_hour"]) and 0 <= row["pos"] <= 1
     assert 0 < summary["coverage_bound"]["pos"] <= 1
+    assert summary["cloud_change"]["neighbour_separation_km"] >= 0
+    assert "The cloud during the search: its principal standard deviations grow from" in printed
     assert f"| optimized - {summary['best_pattern']} |" in printed
     assert (tmp_path / "grid.png").stat().st_size > 10_000
+
+
+def test_cloud_change_by_hand():
+    """Two particles 1 km apart, one drifting 1 km east onto the other's start's east: each is
+    the other's neighbour, their displacements differ by 1 km, so each is 0.5 km from their
+    mean; the spread along the pair (sample std, ddof 1) goes from 0.707 km to 0. A cloud that
+    moves as one keeps its spread and separates nothing."""
+    from studies.case_results import cloud_change
+
+    tracks = np.array([[[0.0, 0.0], [1000.0, 0.0]], [[1000.0, 0.0], [1000.0, 0.0]]])  # [K, T+1, 2]
+    change = cloud_change(tracks)
+    assert change["neighbour_separation_km"] == pytest.approx(0.5)
+    assert change["std_start_km"] == pytest.approx([math.sqrt(0.5), 0.0], abs=1e-12)
+    assert change["std_end_km"] == pytest.approx([0.0, 0.0], abs=1e-12)
+    start = np.random.default_rng(0).normal(size=(300, 2)) * 1000.0
+    rigid = cloud_change(np.stack([start, start + np.array([3000.0, -2000.0])], axis=1))
+    assert rigid["neighbour_separation_km"] == pytest.approx(0.0, abs=1e-9)
+    assert rigid["std_end_km"] == pytest.approx(rigid["std_start_km"])
 
 
 def test_information_headroom(tmp_path, monkeypatch, capsys):
