@@ -30,14 +30,13 @@ import torch
 import yaml
 
 from matsmi.config import load_scenario
+from matsmi.policies.planners.replan import HEADINGS as CANDIDATES
 from matsmi.policies.registry import make_policy
 from matsmi.rl.warm_start import WARM_EPISODE_OFFSET
 from matsmi.sim.belief import LEAVE_STEPS
 from matsmi.sim.world import World
 
 HEADINGS = 8
-CANDIDATES = 12
-"""The headings ``replan`` chooses among in the measured-currents world (every 30 degrees)."""
 LEAD_STEPS = (5, 10, 15, 20)
 """The track's points where the sweep is tested (steps ahead, up to the belief's look-ahead)."""
 

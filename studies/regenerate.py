@@ -470,8 +470,7 @@ def _studies() -> dict[str, Study]:
         "information-currents-speeds": Study(
             "docs/results/information.md",
             "the heading MAPPO at 1 and 3 m/s (training seed 0; the 3 m/s one shipped), with the "
-            "plan and "
-            "replan on the same 1 000 paired episodes of seed 7",
+            "plan and replan on the same 1 000 paired episodes of seed 7",
             tuple(speeds),
         ),
         "information-currents-learned": Study(

@@ -48,7 +48,7 @@ import numpy as np
 
 from matsmi.config import ScenarioConfig, check_int
 from matsmi.errors import ConfigError
-from matsmi.policies.planners.replan import RecedingHorizon, _toward
+from matsmi.policies.planners.replan import HEADINGS, RecedingHorizon, _toward
 from matsmi.sim import rng, sonar
 from matsmi.sim.current_error import measures_currents
 from matsmi.sim.observations import ObservationBuilder
@@ -168,7 +168,7 @@ class CurrentReplan(RecedingHorizon):
         *,
         plan_particles: int = 128,
         horizon_steps: int = HORIZON_STEPS,
-        headings: int = 12,
+        headings: int = HEADINGS,
         replan_steps: int = 4,
         exit_weight: float = 10.0,
     ) -> None:

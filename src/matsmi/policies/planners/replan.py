@@ -39,6 +39,8 @@ from matsmi.sim.observations import ObservationBuilder
 
 DEAD_WEIGHT = 1e-12
 """Total weight below which a belief counts as explained away (relative to its seeding)."""
+HEADINGS = 12
+"""Candidate headings the receding horizon chooses among (every 30 degrees)."""
 
 
 class PingEvidence:
@@ -190,7 +192,7 @@ class Replan(RecedingHorizon):
         num_particles: int = PARTICLES,
         plan_particles: int = 128,
         horizon_steps: int = HORIZON_STEPS,
-        headings: int = 12,
+        headings: int = HEADINGS,
         replan_steps: int = 1,
         rejuvenate_below: float = 0.1,
         jitter_m: float = JITTER_M,
