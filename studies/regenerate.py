@@ -333,6 +333,20 @@ def _studies() -> dict[str, Study]:
             ),
         ),
     )
+    information_cases_currents = Study(
+        "docs/results/information.md",
+        "the measured currents in the shipped search cases, the error from the loss and from "
+        "the search start: the plan, replan, the shifted plan and their informed bounds, "
+        "1 000 paired episodes of seed 7",
+        (
+            Step(
+                "python -m studies.information --cases liferaft-norway piw-new-jersey "
+                "--case-world measured-currents --episodes 1000 --seed 7 "
+                f"--out {info}/cases-currents.json",
+                (f"{info}/cases-currents.json",),
+            ),
+        ),
+    )
     information_currents_ablations = Study(
         "docs/results/information.md",
         "what each part of the measured currents is worth at 2 m/s: the measurement noise, the "
@@ -497,6 +511,7 @@ def _studies() -> dict[str, Study]:
         "information-currents": information["measured-currents"],
         "information-currents-ablations": information_currents_ablations,
         "information-cases": information_cases,
+        "information-cases-currents": information_cases_currents,
         "cases": Study(
             "docs/results/cases.md",
             "the shipped search cases: IAMSAR patterns, optimized, the oracle and the coverage "

@@ -521,6 +521,7 @@ RECORDED_WHEN_SET = (
     "current_error_length_m",
     "current_error_tau_s",
     "current_error_waves",
+    "current_error_lead_s",
     "pinger_range_m",
     "pinger_bearing_noise_deg",
     "observe_belief_sectors",
@@ -590,7 +591,9 @@ class DriftConfig:
     current_error: bool = False
     """``drift=field``: the field is a forecast, not the truth; each episode's target drifts with
     the forecast plus a random, spatially correlated error field of the episode
-    (:mod:`matsmi.sim.current_error`, docs/worlds-currents.md)."""
+    (:mod:`matsmi.sim.current_error`, docs/worlds-currents.md). ``drift=particles``: the case's
+    currents file (``field_path``) is the forecast, and each target leaves its particle's track
+    by the error (:mod:`matsmi.sim.particles`)."""
     current_error_std_mps: float | None = None
     """Std of the error per component, m/s in the field's own units; null: the field file's own
     error maps (MARACOOS ``u_err``/``v_err`` times its signal variance)."""
@@ -602,6 +605,10 @@ class DriftConfig:
     HF-radar-minus-drifter differences (Ohlmann et al. 2007; Ullman et al. 2006)."""
     current_error_waves: int = 32
     """K, random Fourier wavevectors of the error field (2K features: a cosine and a sine)."""
+    current_error_lead_s: float = 0.0
+    """``drift=particles``: seconds before the search start over which the error has already
+    moved each target off its particle's track (a case's delay from the end of the loss window;
+    `--case` sets it), so the probable area at the search start is wider than the ensemble's."""
 
     def field_file(self) -> Path | None:
         """The file ``field_path`` names. The shipped presets name matsmi's own current fields
@@ -666,10 +673,25 @@ class DriftConfig:
         """The error model is a field drift's; its settings are read only when it is on."""
         check_bool("current_error", self.current_error)
         require(
-            not self.current_error or self.drift == "field",
+            not self.current_error or self.drift in ("field", "particles"),
             "current_error",
             self.current_error,
-            f"needs drift=field (the error is of a forecast current field; drift={self.drift})",
+            "needs drift=field or drift=particles (the error is of a forecast current field; "
+            f"drift={self.drift})",
+        )
+        require(
+            not (self.current_error and self.drift == "particles") or self.field_path is not None,
+            "field_path",
+            self.field_path,
+            "current_error=true with drift=particles needs field_path, the case's currents file "
+            "the ensemble was drifted on (`--case` sets it)",
+        )
+        require(
+            self.current_error or self.drift != "particles" or self.field_path is None,
+            "field_path",
+            self.field_path,
+            "drift=particles reads a currents file only with current_error=true (set "
+            "current_error=true, or leave field_path out)",
         )
         if self.current_error_std_mps is not None:
             check_range("current_error_std_mps", self.current_error_std_mps, 0.0, MAX_SPEED_MPS)
@@ -678,6 +700,15 @@ class DriftConfig:
             "current_error_tau_s", self.current_error_tau_s, MIN_STEP_S, MAX_DURATION_S, "seconds"
         )
         check_int("current_error_waves", self.current_error_waves, 1, MAX_ERROR_WAVES)
+        check_range(
+            "current_error_lead_s", self.current_error_lead_s, 0.0, MAX_DURATION_S, "seconds"
+        )
+        require(
+            self.current_error_lead_s == 0.0 or self.drift == "particles",
+            "current_error_lead_s",
+            self.current_error_lead_s,
+            "only drift=particles (a search case) has a time before the search start",
+        )
         if self.current_error:
             return
         for f in fields(self):
@@ -860,11 +891,15 @@ class ScenarioConfig:
     name: str = "paper"
 
     def __post_init__(self) -> None:
+        d = self.drift
         require(
-            not self.env.measure_currents or self.drift.drift == "field",
+            not self.env.measure_currents
+            or d.drift == "field"
+            or (d.drift == "particles" and d.current_error),
             "measure_currents",
             self.env.measure_currents,
-            f"needs drift=field (the AUVs measure a current field; drift={self.drift.drift})",
+            "needs drift=field, or drift=particles with current_error=true (the AUVs measure a "
+            f"current field; drift={d.drift})",
         )
         require(
             self.map.cell_m <= self.env.area_m,

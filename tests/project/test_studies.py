@@ -328,6 +328,39 @@ def test_information_in_a_search_case(tmp_path, monkeypatch, capsys):
     assert config.env.pinger_bearing_noise_deg == 10.0
 
 
+def test_information_measured_currents_in_a_search_case(tmp_path, monkeypatch, capsys):
+    """``--case-world measured-currents`` plays the measured currents in a case, with the
+    shifted plans beside ``replan`` and ``informed``."""
+    import yaml
+    from case_helpers import case_doc, plant
+
+    from matsmi.cases.case_file import read_case
+
+    monkeypatch.setenv("MATSMI_CACHE_DIR", str(tmp_path / "cache"))
+    case_file = tmp_path / "grid.yaml"
+    case_file.write_text(yaml.safe_dump(case_doc()))
+    plant(read_case(case_file))
+    out = tmp_path / "cases.json"
+    study(
+        monkeypatch, capsys, "information", "--cases", str(case_file), "--case-world",
+        "measured-currents", "--episodes", "4", "--seed", "0", "--out", str(out),
+    )  # fmt: skip
+    report = json.loads(out.read_text())
+    columns = report["worlds"]["measured currents in the search cases"]
+    assert list(columns) == [str(case_file), f"{case_file}, error from the search start"]
+    rows = columns[str(case_file)]
+    assert list(rows) == [
+        "optimized", "replan", "shifted-plan", "informed", "shifted-plan-informed", "oracle",
+    ]  # fmt: skip
+    privileged = [label for label, row in rows.items() if row["privileged"]]
+    assert privileged == ["informed", "shifted-plan-informed", "oracle"]
+    from studies import information
+
+    config = information.case_with_currents(str(case_file))
+    assert config.drift.current_error and config.env.measure_currents
+    assert config.drift.field_path.endswith("maracoos_hfradar_currents_2022-02-21T1200.nc")
+
+
 def test_clone_diagnostic(tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("MATSMI_CACHE_DIR", str(tmp_path / "cache"))
     beacon = ("--set", "pinger_range_m=2000", "--set", "pinger_bearing_noise_deg=10")

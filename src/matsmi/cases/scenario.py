@@ -142,10 +142,49 @@ def case_world(case: Any, *, progress: bool = True, **overrides: Any) -> CaseWor
         "step_s": dt_s,
         "max_steps": steps,
     }
+    if overrides.get("current_error"):
+        values.update(forecast_settings(case))
     values.update(overrides)
     config = load_scenario("paper", **values)
     config = _named(config, f"case-{case.name}")
     return recorded_world(case, config, world_m(lonlat[:, 0], center_lonlat, side_m))
+
+
+def forecast_settings(case: Any) -> dict[str, Any]:
+    """The scenario keys that make the case's currents file the forecast of ``current_error``
+    (the measured currents in a case, docs/worlds-currents.md): its path; the error's lead, the
+    delay from the end of the loss window to the search start (the forecast errs then too); and
+    for ROMS native output (:data:`matsmi.cases.leeway.ROMS_MARKERS`, the rule the drift's
+    reader follows) the surface ``u``/``v`` on the grid's axes and the grid's ``angle``."""
+    from matsmi.cases.leeway import ROMS_MARKERS
+    from matsmi.ocean import cf
+
+    if len(case.currents) != 1:
+        raise ConfigError(
+            f"case {case.name!r} has {len(case.currents)} currents files: current_error reads "
+            "one forecast file (give the case one currents file)"
+        )
+    path = case.currents[0]
+    with cf.open_dataset(path) as ds:
+        roms = all(m in ds.variables for m in ROMS_MARKERS)
+    lead_s = (case.search.start_utc - case.datum.end_utc).total_seconds()
+    values: dict[str, Any] = {"field_path": shipped_name(path), "current_error_lead_s": lead_s}
+    if roms:
+        values.update(field_u_var="u", field_v_var="v", field_angle_var="angle")
+    return values
+
+
+def shipped_name(path: Path) -> str:
+    """A file's name in a scenario: a file matsmi ships as it lies in the repository
+    (``src/matsmi/...``, which :meth:`matsmi.config.DriftConfig.field_file` finds in the
+    installed package from any folder, so the record is the same everywhere), else its path."""
+    from matsmi.config import SHIPPED_PREFIX, package_dir
+
+    try:
+        inside = Path(path).resolve().relative_to(package_dir().resolve())
+    except ValueError:
+        return str(path)
+    return str(Path(*SHIPPED_PREFIX, inside))
 
 
 def recorded_world(case: Any, config: ScenarioConfig, first_m: np.ndarray) -> CaseWorld:

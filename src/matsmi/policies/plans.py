@@ -190,7 +190,9 @@ def current_replan_policy(config: ScenarioConfig, num_envs: int, seed: int, *, n
     open-loop start, particles at the planning sample's starts, the filter's posterior."""
     from matsmi.policies.planners.current_replan import CurrentReplan, FilterCurrents, prior_starts
 
-    currents = FilterCurrents(config, num_envs)  # refuses a world without measurements first
+    currents = FilterCurrents(
+        config, num_envs, seed=seed
+    )  # refuses a world without measurements first
     return CurrentReplan(
         config,
         *_plan_arrays(config, seed, CurrentReplan.HORIZON_STEPS),
@@ -206,7 +208,7 @@ def informed_policy(world, seed: int, *, num_particles: int = 512):
     from matsmi.policies.planners.current_replan import Informed, TrueCurrents, prior_starts
 
     config = world.config
-    currents = TrueCurrents(world)  # refuses a world without measurements first
+    currents = TrueCurrents(world, seed)  # refuses a world without measurements first
     return Informed(
         config,
         *_plan_arrays(config, seed, Informed.HORIZON_STEPS),

@@ -37,6 +37,7 @@ import numpy as np
 from matsmi.errors import DataError
 from matsmi.sim.belief import LEAVE_STEPS, BeliefMass
 from matsmi.sim.current_error import CurrentErrorFilter
+from matsmi.sim.futures import PLANNING_EPISODE_OFFSET
 
 
 class CurrentBelief(BeliefMass):
@@ -65,7 +66,8 @@ class CurrentBelief(BeliefMass):
             start_m = start_m[None]
         super().__init__(start_m[:, :, None, :], num_envs, area_m, sonar_range_m)
         self.filter = CurrentErrorFilter(drift, num_envs, noise_mps)
-        self.leeway_mps = np.asarray(drift.leeway_mps, dtype=np.float64)  # [2]
+        self.drift = drift  # read for what carries the futures besides the current
+        self.ids = PLANNING_EPISODE_OFFSET + np.arange(self.num_tracks, dtype=np.int64)  # [K]
         self.step_s = float(step_s)
         shape = (num_envs, self.num_tracks)
         self.x_now = np.repeat(self.x_m[0, :1], num_envs, axis=0)  # [B, K] float32
@@ -102,10 +104,13 @@ class CurrentBelief(BeliefMass):
 
     def step(self, t: np.ndarray, auv_m: np.ndarray, *args, **kwargs) -> np.ndarray:
         """Move every environment's futures from step ``t - 1`` to ``t`` [B] by the posterior
-        mean current of time ``(t - 1) * step_s`` (plus leeway), then
+        mean current of time ``(t - 1) * step_s`` plus the leeway (in a search case, what
+        future k's own particle track carries it by: futures are the planning episodes 0..K-1,
+        :meth:`matsmi.sim.particles.ParticleDrift.carried_mps`), then
         :meth:`BeliefMass.step`: the sonar's and D's negative information."""
         pos = np.stack([self.x_now, self.y_now], axis=2).astype(np.float64)  # [B, K, 2]
-        velocity = self.filter.current_mean(pos, (t - 1) * self.step_s) + self.leeway_mps
+        carried = self.drift.carried_mps(self.ids, t - 1)  # [B, K, 2]
+        velocity = self.filter.current_mean(pos, (t - 1) * self.step_s) + carried
         self.vx_mps[...] = velocity[..., 0]
         self.vy_mps[...] = velocity[..., 1]
         self.x_now += self.vx_mps * np.float32(self.step_s)

@@ -151,11 +151,17 @@ class CurrentErrorModel:
         return z.reshape(len(episode_ids), self.num_features, 2).astype(np.float64)
 
     def advance(
-        self, coeffs: np.ndarray, seed: int, episode_ids: np.ndarray, t: np.ndarray
+        self,
+        coeffs: np.ndarray,
+        seed: int,
+        episode_ids: np.ndarray,
+        t: np.ndarray | int,
+        stream: int = rng.CURRENT,
     ) -> np.ndarray:
         """a(t) [B, M, 2] from a(t - 1) ``coeffs`` [B, M, 2] of episodes ``episode_ids`` [B]
-        at steps ``t`` [B]: the AR(1) step."""
-        xi = rng.normal(seed, episode_ids, rng.CURRENT, t, 2 * self.num_features, np.float32)
+        at steps ``t`` [B]: the AR(1) step, its innovations drawn from ``stream`` (a search
+        case's steps before the search start draw theirs from ``CURRENT_LEAD``)."""
+        xi = rng.normal(seed, episode_ids, stream, t, 2 * self.num_features, np.float32)
         return self.rho * coeffs + self._innovation * xi.reshape(coeffs.shape)
 
 
@@ -360,7 +366,7 @@ class CurrentErrorFilter:
     ) -> tuple[np.ndarray, np.ndarray]:
         """The posterior current at points ``pos_m`` [B, P, 2] at times ``time_s`` [B]: the
         forecast plus the error's posterior mean, and the error's std, each [B, P, 2] m/s (no
-        leeway: add ``drift.leeway_mps`` for the target's drift)."""
+        leeway: add ``drift.carried_mps`` for the target's drift)."""
         time = np.broadcast_to(np.asarray(time_s, dtype=np.float64)[:, None], pos_m.shape[:2])
         mean, std = self.error_mean_std(pos_m)
         return self.drift.forecast_current(pos_m, time) + mean, std
@@ -383,17 +389,20 @@ def measures_currents(config) -> bool:
 
 class KnownCurrents:
     """What a planner may know of a measured-currents scenario, as the world scales it: the
-    forecast, the error model, the leeway and the measurement noise; never an episode's error
+    forecast, the error model, what carries a target besides the current (the leeway, or a
+    case's particle tracks) and the measurement noise; never an episode's error
     (the planners' one door to the drift model, built from the scenario alone)."""
 
-    def __init__(self, config) -> None:
+    def __init__(self, config, seed: int = 0) -> None:
+        """``seed``: the seed whose planning particles a search case's belief follows
+        (:meth:`carried_mps`); the field world's knowledge does not depend on it."""
         from matsmi.sim.drift import make_drift
 
-        self._drift = make_drift(config, 1, 0)  # the scenario's field; no episode is drawn
+        self._drift = make_drift(config, 1, seed)  # the scenario's field; no episode is drawn
+        self.step_s = float(config.env.step_s)
         if self._drift.error is None:
             raise ValueError("the scenario has no current_error model: nothing to know")
         self.error: CurrentErrorModel = self._drift.error
-        self.leeway_mps = np.asarray(self._drift.leeway_mps)  # [2] m/s
         self.noise_mps = config.env.current_noise_mps * float(self._drift.scale)
 
     def forecast_current(self, pos_m: np.ndarray, time_s: np.ndarray) -> np.ndarray:
@@ -404,9 +413,22 @@ class KnownCurrents:
         """A filter over ``num_envs`` environments' error coefficients, with the world's noise."""
         return CurrentErrorFilter(self._drift, num_envs, self.noise_mps)
 
+    def carried_mps(self, num_particles: int, time_s: np.ndarray) -> np.ndarray:
+        """[K, P, 2] m/s what moves a belief's P particles besides the current at their
+        positions during the steps that start at ``time_s`` [K]: the leeway (the field world),
+        or in a search case each particle's track step minus the forecast at its track
+        (:meth:`matsmi.sim.particles.ParticleDrift.carried_mps`). Particle p is the target of
+        planning episode p of the seed, as the prior's starts are
+        (:func:`matsmi.policies.planners.current_replan.prior_starts`)."""
+        from matsmi.sim.futures import PLANNING_EPISODE_OFFSET
 
-def true_drift_mps(world, pos_m: np.ndarray, time_s: np.ndarray, env=slice(None)) -> np.ndarray:
-    """PRIVILEGED: the running episodes' true drift (current + leeway), m/s [K, P, 2], at
-    positions ``pos_m`` [K, P, 2] of environments ``env`` and times ``time_s`` [K, P] (what
-    ``informed`` and no honest searcher may read)."""
-    return world.drift.current(pos_m, time_s, env) + world.drift.leeway_mps
+        ids = PLANNING_EPISODE_OFFSET + np.arange(num_particles, dtype=np.int64)
+        steps = np.rint(np.asarray(time_s) / self.step_s).astype(np.int64)
+        return self._drift.carried_mps(ids, steps)
+
+
+def true_current_mps(world, pos_m: np.ndarray, time_s: np.ndarray, env=slice(None)) -> np.ndarray:
+    """PRIVILEGED: the running episodes' true water current (forecast + error, no leeway), m/s
+    [K, P, 2], at positions ``pos_m`` [K, P, 2] of environments ``env`` and times ``time_s``
+    [K, P] (what ``informed`` and no honest searcher may read)."""
+    return world.drift.current(pos_m, time_s, env)

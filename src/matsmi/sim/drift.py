@@ -450,24 +450,9 @@ class FieldDrift(DriftBase):
             self.STATE = ("coeffs",)
 
     def _error_model(self, config: ScenarioConfig):
-        """The error model of ``current_error``: the file's error maps, or the constant std."""
-        from matsmi.sim.current_error import CurrentErrorModel, file_error_std_mps
-
-        d, f = config.drift, self.field
-        if d.current_error_std_mps is None:
-            std, x_m, y_m = file_error_std_mps(d.field_file(), f), f.x_m, f.y_m
-        else:
-            std, x_m, y_m = np.full((2, 1, 1), d.current_error_std_mps), f.x_m[:1], f.y_m[:1]
-        return CurrentErrorModel(
-            std_mps=self.scale * std,
-            x_m=x_m,
-            y_m=y_m,
-            offset_m=self.offset_m,
-            length_m=d.current_error_length_m,
-            tau_s=d.current_error_tau_s,
-            step_s=config.env.step_s,
-            num_waves=d.current_error_waves,
-        )
+        """The error model of ``current_error``, on the field's own grid and frame."""
+        f = self.field
+        return error_model(config, f, f.x_m, f.y_m, self.scale, self.offset_m)
 
     def reset(self, env: np.ndarray, episode_ids: np.ndarray, start_m: np.ndarray) -> None:
         """The error coefficients a(0) of the episodes starting (``current_error``); without it,
@@ -478,26 +463,17 @@ class FieldDrift(DriftBase):
     def forecast_current(self, pos_m: np.ndarray, time_s: np.ndarray) -> np.ndarray:
         """The field's current (scaled), no leeway, at positions [..., 2] in D's frame and
         times [...], m/s: the forecast (the truth without ``current_error``)."""
-        f = self.field
-        p = pos_m + self.offset_m
-        fx = _grid_coord(p[..., 0], f.x_m)
-        fy = _grid_coord(p[..., 1], f.y_m)
-        ft = _grid_coord(time_s, f.time_s) if len(f.time_s) > 1 else np.zeros_like(time_s)
-        u = _trilinear(f.u_mps, ft, fy, fx)
-        v = _trilinear(f.v_mps, ft, fy, fx)
-        return self.scale * np.stack([u, v], axis=-1)
+        return self.scale * forecast_at(self.field, pos_m + self.offset_m, time_s)
 
     def current(self, pos_m: np.ndarray, time_s: np.ndarray, env=slice(None)) -> np.ndarray:
         """The true water current (forecast + the running episodes' error), no leeway, m/s
         [B', ..., 2], at positions [B', ..., 2] of environments ``env`` (all by default)."""
-        flow = self.forecast_current(pos_m, time_s)
-        if self.error is None:
-            return flow
-        coeffs = self.coeffs[env]  # [B', M, 2]
-        if pos_m.ndim == 2:  # [B', 2]: the targets
-            return flow + self.error.field_error(coeffs, pos_m[:, None])[:, 0]
-        points = pos_m.reshape(len(coeffs), -1, 2)  # [B', P, 2]
-        return flow + self.error.field_error(coeffs, points).reshape(pos_m.shape)
+        return true_current(self, pos_m, time_s, env)
+
+    def carried_mps(self, episode_ids: np.ndarray, steps: np.ndarray) -> np.ndarray:
+        """[K, P, 2] m/s what moves the targets of episodes ``episode_ids`` [P] besides the
+        current at their positions during steps ``steps`` [K]: the leeway, the same for all."""
+        return np.broadcast_to(self.leeway_mps, (len(steps), len(episode_ids), 2))
 
     def velocity(self, pos_m: np.ndarray, time_s: np.ndarray) -> np.ndarray:
         """Current (scaled, true) + leeway at positions [B, ..., 2] in D's frame and times
@@ -513,6 +489,55 @@ class FieldDrift(DriftBase):
         if self.walk_m > 0.0:
             moved = moved + self.walk_m * rng.normal(self.seed, episode_ids, rng.DRIFT, t_next, 2)
         return moved
+
+
+def error_model(config: ScenarioConfig, field, x_m, y_m, scale: float, offset_m=(0.0, 0.0)):
+    """The :class:`matsmi.sim.current_error.CurrentErrorModel` of ``current_error`` for a
+    forecast ``field`` (a :class:`matsmi.ocean.fields.CurrentField` on its file's grid): the
+    file's error maps (or the constant ``current_error_std_mps``) times ``scale``, on axes
+    ``x_m`` [X], ``y_m`` [Y] that ``offset_m`` [2] takes D's frame to."""
+    from matsmi.sim.current_error import CurrentErrorModel, file_error_std_mps
+
+    d = config.drift
+    if d.current_error_std_mps is None:
+        std = file_error_std_mps(d.field_file(), field)
+    else:
+        std, x_m, y_m = np.full((2, 1, 1), d.current_error_std_mps), x_m[:1], y_m[:1]
+    return CurrentErrorModel(
+        std_mps=scale * std,
+        x_m=x_m,
+        y_m=y_m,
+        offset_m=np.asarray(offset_m, dtype=np.float64),
+        length_m=d.current_error_length_m,
+        tau_s=d.current_error_tau_s,
+        step_s=config.env.step_s,
+        num_waves=d.current_error_waves,
+    )
+
+
+def forecast_at(field, pos_m: np.ndarray, time_s: np.ndarray) -> np.ndarray:
+    """A gridded field's current, m/s [..., 2], at positions [..., 2] in its own frame and
+    times [...] (trilinear; clamped to its grid and its times)."""
+    fx = _grid_coord(pos_m[..., 0], field.x_m)
+    fy = _grid_coord(pos_m[..., 1], field.y_m)
+    ft = _grid_coord(time_s, field.time_s) if len(field.time_s) > 1 else np.zeros_like(time_s)
+    u = _trilinear(field.u_mps, ft, fy, fx)
+    v = _trilinear(field.v_mps, ft, fy, fx)
+    return np.stack([u, v], axis=-1)
+
+
+def true_current(drift, pos_m: np.ndarray, time_s: np.ndarray, env=slice(None)) -> np.ndarray:
+    """A forecast drift's true water current (its ``forecast_current`` + the running episodes'
+    error ``error.field_error(coeffs)``; the forecast alone without an error model), no leeway,
+    m/s [B', ..., 2], at positions [B', ..., 2] of environments ``env`` (all by default)."""
+    flow = drift.forecast_current(pos_m, time_s)
+    if drift.error is None:
+        return flow
+    coeffs = drift.coeffs[env]  # [B', M, 2]
+    if pos_m.ndim == 2:  # [B', 2]: the targets
+        return flow + drift.error.field_error(coeffs, pos_m[:, None])[:, 0]
+    points = pos_m.reshape(len(coeffs), -1, 2)  # [B', P, 2]
+    return flow + drift.error.field_error(coeffs, points).reshape(pos_m.shape)
 
 
 def _grid_coord(value: np.ndarray, axis: np.ndarray) -> np.ndarray:

@@ -16,18 +16,34 @@ particles are the two crosswind lobes of the cloud, a few kilometres apart. Epis
 s takes the particle at ``i mod P`` of its pool in an order that depends on s alone
 (``EPISODE`` stream, step :data:`ORDER_STEP`), so the episodes 0..P-1 of a seed are P distinct
 particles and every policy meets the same ones.
+
+With ``current_error`` (the measured-currents world in a case, docs/worlds-currents.md) the
+case's currents file is the *forecast* the ensemble was drifted on, and each episode's truth
+adds the error field of :mod:`matsmi.sim.current_error` to it. The target then leaves its
+particle's track: during step t (from t - 1 to t) its displacement from the track grows by
+
+    step_s * (forecast(x, t0) - forecast(x_track, t0) + e(x, t0; a(t)))
+
+with ``x`` the target's position and ``x_track`` the particle's at step t - 1, ``t0`` the step's
+start: the track's own step carries OpenDrift's leeway (the wind, the object's jibing,
+OpenDrift's integration) and the forecast at the track, so the truth is the same object moved
+by the true current at its true position. The error is evaluated at the step's start (Euler:
+a step moves a target a few hundred metres, against an error correlation length of 10-15 km).
+The forecast is the file read by :func:`matsmi.ocean.fields.read_current_field` and put in D's
+frame exactly (:class:`CaseForecast`); the case's wind is not perturbed.
 """
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
 
 from matsmi.config import ScenarioConfig, utc_time
-from matsmi.errors import ConfigError
+from matsmi.errors import ConfigError, DataError
 from matsmi.sim import rng
-from matsmi.sim.drift import DriftBase
+from matsmi.sim.drift import DriftBase, error_model, forecast_at, true_current
 from matsmi.sim.futures import PLANNING_EPISODE_OFFSET
 
 ORDER_STEP = 3
@@ -36,8 +52,12 @@ POOL_STEP = 4
 """``EPISODE`` stream step of the draw that splits the ensemble into its two pools."""
 
 
-def particle_tracks(config: ScenarioConfig) -> np.ndarray:
-    """[K, max_steps + 1, 2] float32 tracks of every particle of the scenario's ensemble."""
+def particle_tracks(config: ScenarioConfig, lead_steps: int = 0) -> np.ndarray:
+    """[K, max_steps + 1, 2] float32 tracks of every particle of the scenario's ensemble from
+    the search start; with ``lead_steps`` > 0, [K, lead_steps + 1, 2] those of the steps before
+    it instead (the last is the search start)."""
+    from datetime import timedelta
+
     from matsmi.ocean.ensemble import read_ensemble, world_tracks
 
     d, e = config.drift, config.env
@@ -48,9 +68,9 @@ def particle_tracks(config: ScenarioConfig) -> np.ndarray:
         read_ensemble(d.particles_path),
         center_lonlat=d.particles_center_lonlat,
         area_m=e.area_m,
-        start=start,
+        start=start - timedelta(seconds=lead_steps * e.step_s),
         step_s=e.step_s,
-        num_steps=e.max_steps,
+        num_steps=lead_steps if lead_steps else e.max_steps,
     )
 
 
@@ -70,11 +90,58 @@ def planning_pool_size(config: ScenarioConfig) -> int:
         return len(split_pools(int(ds.sizes.get("trajectory", 0)))[1])
 
 
+class CaseForecast:
+    """A case's currents file as a forecast in D's frame (``current_error``).
+
+    Both frames are equirectangular tangent planes (:mod:`matsmi.ocean.projection`): D's about
+    ``particles_center_lonlat`` (shifted by half a side), the field's about its own reference
+    point. So east in one is ``cos(lat_field) / cos(lat_D)`` times east in the other plus a
+    constant, north is north plus a constant, and the field's regular axes map to regular axes
+    of D's frame: the forecast is interpolated in D's frame with no approximation beyond the
+    planes'. Velocities are m/s east and north in both. Times: the field's seconds since its
+    first frame, shifted to the search start (step 0); times outside the file hold its first or
+    last frame (a single map is persistence, as the drift ensemble used it)."""
+
+    def __init__(self, config: ScenarioConfig) -> None:
+        from matsmi.ocean.fields import CurrentField, read_current_field
+        from matsmi.ocean.projection import lonlat_to_local_m
+
+        d, e = config.drift, config.env
+        assert d.field_path is not None and d.particles_center_lonlat is not None
+        field = read_current_field(
+            d.field_file(), u_var=d.field_u_var, v_var=d.field_v_var, angle_var=d.field_angle_var
+        )
+        ref = field.provenance.get("reference_lonlat_deg")
+        if ref is None:
+            raise DataError(
+                f"{d.field_path}: the currents file has projected x/y coordinates, not "
+                "longitude and latitude, so it cannot be placed in the case's frame"
+            )
+        lon_c, lat_c = d.particles_center_lonlat
+        center_m = lonlat_to_local_m(lon_c, lat_c, ref[0], ref[1])  # D's centre, field frame
+        self.east_scale = math.cos(math.radians(ref[1])) / math.cos(math.radians(lat_c))
+        half = e.area_m / 2.0
+        x_m = (field.x_m - center_m[0]) / self.east_scale + half  # [X] in D's frame
+        y_m = field.y_m - center_m[1] + half  # [Y]
+        start = utc_time(d.particles_start_utc or "")
+        first = utc_time(field.provenance["time_start_utc"])
+        assert start is not None and first is not None
+        time_s = field.time_s - (start - first).total_seconds()  # [T] from the search start
+        self.file_field = field  # on its own grid: the cells its error maps are on
+        self.field = CurrentField(x_m, y_m, time_s, field.u_mps, field.v_mps, field.valid, {})
+
+    def current(self, pos_m: np.ndarray, time_s: np.ndarray) -> np.ndarray:
+        """The forecast current, m/s [..., 2], at positions [..., 2] of D and times [...]."""
+        return forecast_at(self.field, pos_m, time_s)
+
+
 class ParticleDrift(DriftBase):
-    """Each episode's target follows one particle of the case's ensemble."""
+    """Each episode's target follows one particle of the case's ensemble (with
+    ``current_error``: displaced from it by the episode's error field, module docstring)."""
 
     uniform_current = False
     STATE = ("particle",)
+    scale = 1.0  # the ensemble drifts at its own speed: currents in the file's m/s
 
     def __init__(
         self, config: ScenarioConfig, num_envs: int, seed: int, tracks: np.ndarray | None = None
@@ -96,6 +163,25 @@ class ParticleDrift(DriftBase):
         self._orders: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         self._last = self.tracks_m.shape[1] - 1
         self.particle = np.zeros(num_envs, dtype=np.int64)  # [B] the running episodes' particles
+        self.step_s = config.env.step_s
+        self.forecast = None  # the case's currents as a forecast (current_error), else None
+        self.error = None
+        self.coeffs = None  # [B, M, 2] each running episode's a(t)
+        self.displacement_m = None  # [B, 2] each target's displacement from its particle's track
+        self.lead_displacement_m = None  # [B, 2] the part of it from before the search start
+        self.lead_steps = 0
+        self._lead = None  # (seed, episode ids [K], displacements [K, 2], a(0) [K, M, 2])
+        if config.drift.current_error:
+            self.forecast = CaseForecast(config)
+            f = self.forecast
+            self.error = error_model(config, f.file_field, f.field.x_m, f.field.y_m, 1.0)
+            self.coeffs = np.zeros((num_envs, self.error.num_features, 2))
+            self.displacement_m = np.zeros((num_envs, 2))
+            self.lead_displacement_m = np.zeros((num_envs, 2))
+            self.STATE = ("particle", "coeffs", "displacement_m", "lead_displacement_m")
+            self.lead_steps = round(config.drift.current_error_lead_s / self.step_s)
+            if self.lead_steps:
+                self.lead_tracks_m = particle_tracks(config, self.lead_steps)  # [K, L + 1, 2]
 
     def _order(self) -> tuple[np.ndarray, np.ndarray]:
         """Both pools in the seed's order (computed once per seed)."""
@@ -116,11 +202,86 @@ class ParticleDrift(DriftBase):
         return out
 
     def target_starts(self, episode_ids: np.ndarray, area_m: float) -> np.ndarray:
-        return self.tracks_m[self.particles_of(episode_ids), 0].astype(np.float64)
+        start = self.tracks_m[self.particles_of(episode_ids), 0].astype(np.float64)
+        if self.lead_steps:
+            start = start + self._lead_of(episode_ids)[1]
+        return start
+
+    def _lead_of(self, episode_ids: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(ids, displacement [K, 2], a(0) [K, M, 2]) of episodes ``episode_ids`` [K]: the
+        error's work over the ``lead_steps`` steps before the search start, computed once for
+        the episodes :meth:`target_starts` and :meth:`reset` are called with in turn.
+
+        The AR(1) runs forward from ``a(-L)`` (``error.initial``: N(0, I)) with innovations of
+        stream :data:`matsmi.sim.rng.CURRENT_LEAD`, step j for step -L + j, and its end is the
+        episode's a(0), N(0, I) like every a(t): the filter's prior at the search start is
+        unchanged, and the lead's displacement is a function of (seed, episode id). Each lead
+        step moves the target as the steps after the start do (module docstring), along the
+        particle's track from the end of the loss window."""
+        ids = np.asarray(episode_ids, dtype=np.int64)
+        last = self._lead
+        if last is not None and last[0] == self.seed and np.array_equal(last[1], ids):
+            return last[1:]
+        model, dt = self.error, self.step_s
+        member = self.particles_of(ids)
+        coeffs = model.initial(self.seed, ids)  # a(-L)
+        moved = np.zeros((len(ids), 2))
+        for j in range(1, self.lead_steps + 1):  # the step from -L + j - 1 to -L + j
+            coeffs = model.advance(coeffs, self.seed, ids, j, rng.CURRENT_LEAD)
+            before = self.lead_tracks_m[member, j - 1].astype(np.float64)  # [K, 2]
+            pos = before + moved
+            t0 = np.full(len(ids), (j - 1 - self.lead_steps) * dt)
+            shear = self.forecast_current(pos, t0) - self.forecast_current(before, t0)
+            moved = moved + dt * (shear + model.field_error(coeffs, pos[:, None])[:, 0])
+        self._lead = (self.seed, ids.copy(), moved, coeffs)
+        return self._lead[1:]
 
     def reset(self, env: np.ndarray, episode_ids: np.ndarray, start_m: np.ndarray) -> None:
         self.particle[env] = self.particles_of(episode_ids)
+        if self.error is None:
+            return
+        if self.lead_steps:
+            _, moved, coeffs = self._lead_of(episode_ids)
+            self.coeffs[env] = coeffs
+            self.displacement_m[env] = moved
+            self.lead_displacement_m[env] = moved
+            return
+        self.coeffs[env] = self.error.initial(self.seed, episode_ids)
+        self.displacement_m[env] = 0.0
+
+    def forecast_current(self, pos_m: np.ndarray, time_s: np.ndarray) -> np.ndarray:
+        """``current_error``: the case's forecast current, m/s [..., 2], at positions [..., 2]
+        and times [...] (seconds from the search start)."""
+        return self.forecast.current(pos_m, time_s)
+
+    def current(self, pos_m: np.ndarray, time_s: np.ndarray, env=slice(None)) -> np.ndarray:
+        """``current_error``: the true water current (forecast + the running episodes' error),
+        m/s [B', ..., 2], at positions [B', ..., 2] of environments ``env`` (all by default)."""
+        return true_current(self, pos_m, time_s, env)
+
+    def carried_mps(self, episode_ids: np.ndarray, steps: np.ndarray) -> np.ndarray:
+        """[K, P, 2] m/s what moves the targets of episodes ``episode_ids`` [P] during steps
+        ``steps`` [K] (from step k to k + 1) besides the current at their own positions: each
+        particle's track step minus the forecast at the track (the object's leeway, module
+        docstring). A target at x then moves by ``forecast(x) + error(x) + carried`` times
+        ``step_s``."""
+        members = self.particles_of(episode_ids)  # [P]
+        k0 = np.clip(steps, 0, self._last - 1)[:, None]  # [K, 1]
+        here = self.tracks_m[members[None, :], k0].astype(np.float64)  # [K, P, 2]
+        ahead = self.tracks_m[members[None, :], k0 + 1].astype(np.float64)
+        time_s = np.broadcast_to((k0 * self.step_s).astype(np.float64), here.shape[:2])
+        return (ahead - here) / self.step_s - self.forecast_current(here, time_s)
 
     def step(self, t_next: np.ndarray, target_m: np.ndarray, episode_ids: np.ndarray) -> np.ndarray:
         step = np.minimum(t_next, self._last)
-        return self.tracks_m[self.particle, step].astype(np.float64)
+        track = self.tracks_m[self.particle, step].astype(np.float64)  # [B, 2]
+        if self.error is None:
+            return track
+        self.coeffs = self.error.advance(self.coeffs, self.seed, episode_ids, t_next)
+        before = self.tracks_m[self.particle, np.minimum(t_next - 1, self._last)].astype(float)
+        pos = before + self.displacement_m  # [B, 2] the target at the step's start
+        t0 = (t_next - 1) * self.step_s
+        shear = self.forecast_current(pos, t0) - self.forecast_current(before, t0)
+        error = self.error.field_error(self.coeffs, pos[:, None])[:, 0]  # [B, 2]
+        self.displacement_m = self.displacement_m + self.step_s * (shear + error)
+        return track + self.displacement_m

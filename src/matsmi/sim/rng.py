@@ -79,6 +79,7 @@ MEASURE = 5  # current-measurement noise of the AUVs' Doppler profilers, drawn e
 WAVES = 6  # the forecast-error field's wavevectors: one fixed draw shared by every episode
 PING = 7  # pinger: whether each AUV hears the beacon, and its bearing noise, drawn every step
 FIELDS = 8  # the measured-currents replan's posterior-field draws: one fixed draw, every episode
+CURRENT_LEAD = 9  # forecast-error innovations before step 0 (a search case's delay), at reset
 
 
 def check_episode_ids(

@@ -69,13 +69,17 @@ def needs_measured_currents(config: ScenarioConfig, name: str) -> None:
 class FilterCurrents:
     """What the AUVs know of the current: the filter's posterior, as ``num_fields`` samples."""
 
-    def __init__(self, config: ScenarioConfig, num_envs: int, num_fields: int = 16) -> None:
+    def __init__(
+        self, config: ScenarioConfig, num_envs: int, num_fields: int = 16, seed: int = 0
+    ) -> None:
+        """``seed``: the seed whose planning particles the belief's particles are (a search
+        case's particles each follow their own track, :meth:`KnownCurrents.carried_mps`)."""
         from matsmi.sim.current_error import KnownCurrents
 
         check_int("num_fields", num_fields, 1)
         needs_measured_currents(config, "replan")
         e = config.env
-        self.known = KnownCurrents(config)  # the forecast and the error model, no episode
+        self.known = KnownCurrents(config, seed)  # the forecast, the error model, no episode
         self.filter = self.known.make_filter(num_envs)
         m = self.known.error.num_features
         self.num_fields = num_fields
@@ -116,14 +120,16 @@ class FilterCurrents:
     def velocity(self, pos_m: np.ndarray, time_s: np.ndarray, env=slice(None)) -> np.ndarray:
         """[K, P, 2] m/s the drift of particles ``pos_m`` [K, P, 2] of environments ``env``
         (all by default; P a multiple of S, particle p in field p // (P / S)) at times
-        ``time_s`` [K]: forecast + the posterior error sample + leeway."""
+        ``time_s`` [K]: forecast + the posterior error sample + the leeway (in a search case,
+        what the particle's own track carries it by, :meth:`KnownCurrents.carried_mps`)."""
         b, p, _ = pos_m.shape
         s = self.num_fields
         model = self.known.error
         time = np.broadcast_to(time_s[:, None], (b, p))
         phi = model.features(pos_m).reshape(b, s, p // s, -1)  # [K, S, R, M]
         error = (phi @ self.coeffs[env]).reshape(b, p, 2) * model.std_at(pos_m)  # [K, P, 2]
-        return self.known.forecast_current(pos_m, time) + error + self.known.leeway_mps
+        carried = self.known.carried_mps(p, time_s)
+        return self.known.forecast_current(pos_m, time) + error + carried
 
 
 class TrueCurrents:
@@ -131,9 +137,13 @@ class TrueCurrents:
 
     num_fields = 1
 
-    def __init__(self, world) -> None:
+    def __init__(self, world, seed: int = 0) -> None:
+        """``seed``: as :class:`FilterCurrents`'s."""
+        from matsmi.sim.current_error import KnownCurrents
+
         needs_measured_currents(world.config, "informed")
         self.world = world
+        self.known = KnownCurrents(world.config, seed)  # the leeway or the particles' tracks
 
     def observe(self, observations: np.ndarray, own_m: np.ndarray, steps: np.ndarray) -> None:
         """Nothing to learn: the truth is known."""
@@ -141,11 +151,13 @@ class TrueCurrents:
     def velocity(self, pos_m: np.ndarray, time_s: np.ndarray, env=slice(None)) -> np.ndarray:
         """[K, P, 2] m/s the true drift (current + leeway) at ``pos_m`` [K, P, 2] of
         environments ``env`` (all by default), times ``time_s`` [K], with the running step's
-        error coefficients."""
-        from matsmi.sim.current_error import true_drift_mps
+        error coefficients (PRIVILEGED: the world's drift), plus what the particles' tracks
+        carry them by as :class:`FilterCurrents` has it."""
+        from matsmi.sim.current_error import true_current_mps
 
         time = np.broadcast_to(time_s[:, None], pos_m.shape[:2])
-        return true_drift_mps(self.world, pos_m, time, env)
+        true_current = true_current_mps(self.world, pos_m, time, env)
+        return true_current + self.known.carried_mps(pos_m.shape[1], time_s)
 
 
 class CurrentReplan(RecedingHorizon):
