@@ -129,6 +129,22 @@ studies:
           sha256: a3f5f416f423a3e07b03c77ab79ddaaf4c85e7d23d62a8e97f729385b654a89d
           bytes: 2736
           in_git: true
+  information-cases-currents:
+    page: docs/results/information.md
+    about: 'the measured currents in the shipped search cases, the error from the loss and from the search start: the plan, replan, the shifted plan and their informed bounds, 1 000 paired episodes of seed
+      7'
+    regenerated_at:
+      commit: 8ec0707
+      date: '2026-12-21'
+      command: python -m studies.regenerate information-cases-currents --update
+    steps:
+    - command: python -m studies.information --cases liferaft-norway piw-new-jersey --case-world measured-currents --episodes 1000 --seed 7 --out docs/results/information/cases-currents.json
+      regenerated: true
+      files:
+        docs/results/information/cases-currents.json:
+          sha256: f9f0088cc9ece14abb7b2728ccedf966ae4c338e3906f241e4d530cd5d5a8f2f
+          bytes: 6548
+          in_git: true
   information-currents:
     page: docs/results/information.md
     about: 'the measured-currents world: the open-loop plan, the closed-loop searcher and the bounds, 1 000 paired episodes of seed 7 at 1, 2, 3 m/s'

@@ -209,3 +209,18 @@ def test_the_closed_loop_searchers_fly_a_case(measured, policy):
     result = evaluate(policy, measured, episodes=4, seed=7)
     assert len(result.records.found) == 4
     assert bool(result.summary["privileged"]) == (policy == "informed")
+
+
+def test_the_belief_features_move_by_the_measured_current_in_a_case(measured):
+    """observe_belief in a case: the futures start at the prior's starts and move along their
+    particles' tracks plus the filter's mean error, so with a forecast that is the truth
+    (std 0) they stay on the planning particles' tracks."""
+    quiet = measured.replace(current_error_std_mps=0.0, observe_belief=True, belief_samples=16)
+    world = World(quiet, num_envs=2, seed=1)
+    world.reset()
+    n = quiet.env.num_agents
+    for _ in range(3):
+        world.step(np.zeros((2, n, 2)))
+    track = FutureSampler(quiet).planning_sample(1, 16, 3).track_m[:, 3]  # [16, 2]
+    got = np.stack([world.belief.x_now[0], world.belief.y_now[0]], axis=1)
+    np.testing.assert_allclose(got, track, rtol=0, atol=0.05)
