@@ -6,8 +6,10 @@
 
 Every episode is a function of (scenario, policy, seed, episode id), so a study's files come out
 bit for bit the same from the same code. The manifest holds, per study, each command and the
-sha256 and size of every file it writes; git keeps only the files a reader reads (tables, plan
-files, the figures the pages embed), the rest is ignored and remade by this command.
+sha256 and size of every file it writes, one line per file (``path: SHA256 BYTES git`` for a
+file git keeps, ``... remade`` for one it ignores); git keeps only the files a reader reads
+(tables, plan files, the figures the pages embed), the rest is ignored and remade by this
+command.
 
 A command is written as it is run from the repository root, writing under ``docs/results/``;
 here it runs, as written, from a scratch folder that holds its own ``docs/results/`` (and links
@@ -46,7 +48,7 @@ from matsmi.files import atomic_write_text, read_yaml
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = "docs/results/"
 MANIFEST = ROOT / "docs" / "results" / "manifest.yaml"
-FORMAT = "matsmi-results-manifest/1"
+FORMAT = "matsmi-results-manifest/2"
 PAPER_GRID_FILES = ("table1.md", "results.csv", "grid.yaml", "timings.csv", "figures")
 """What docs/results/paper/ keeps of the paper grid's output folder (its trials stay in runs/)."""
 WORK = Path("/tmp/matsmi-regenerate")  # fixed: matsmi writes the absolute paths of its inputs
@@ -683,6 +685,16 @@ def read_manifest(path: Path = MANIFEST) -> dict:
     return doc
 
 
+def file_entry(sha: str, size: int, in_git: bool) -> str:
+    """A file's line in the manifest: its sha256, its size in bytes, whether git keeps it."""
+    return f"{sha} {size} {'git' if in_git else 'remade'}"
+
+
+def recorded_sha(entry: str) -> str:
+    """The sha256 of a manifest file line (:func:`file_entry`)."""
+    return str(entry).split()[0]
+
+
 def check(name: str, produced: dict[int, dict[str, Path]], manifest: dict, log=print) -> bool:
     """Print one row per file, manifest against regenerated; True if all match."""
     entries = manifest["studies"].get(name, {}).get("steps", [])
@@ -694,14 +706,14 @@ def check(name: str, produced: dict[int, dict[str, Path]], manifest: dict, log=p
         recorded = by_command.get(step.command, {}).get("files", {})
         for path, f in produced[i].items():
             got = sha256(f)
-            want = recorded.get(path, {}).get("sha256")
+            want = recorded_sha(recorded[path]) if path in recorded else None
             state = "new" if want is None else ("match" if want == got else "MISMATCH")
             ok &= state == "match"
             rows.append((state, path, (want or "-")[:12], got[:12]))
         for path in recorded:
             if path not in produced[i]:
                 ok = False
-                rows.append(("missing", path, recorded[path]["sha256"][:12], "-"))
+                rows.append(("missing", path, recorded_sha(recorded[path])[:12], "-"))
     log(f"| {name}: file | manifest | regenerated | state |")
     log("| --- | --- | --- | --- |")
     for state, path, want, got in rows:
@@ -739,7 +751,7 @@ def _ignored(paths: list[str]) -> set[str]:
 def _file_entries(files: dict[str, Path]) -> dict[str, dict]:
     ignored = _ignored(list(files))
     return {
-        p: {"sha256": sha256(f), "bytes": f.stat().st_size, "in_git": p not in ignored}
+        p: file_entry(sha256(f), f.stat().st_size, p not in ignored)
         for p, f in sorted(files.items())
     }
 
@@ -758,27 +770,24 @@ def update(
     old = {e["command"]: e for e in manifest["studies"].get(name, {}).get("steps", [])}
     steps = []
     for i, step in enumerate(study.steps):
-        entry: dict = {"command": step.command}
+        entry: dict = {"command": step.command}  # rerun, unless marked regenerated: false
         if i in produced:
             for p, f in produced[i].items():
                 target = results / p[len(RESULTS) :]
                 target.parent.mkdir(parents=True, exist_ok=True)
                 shutil.copy2(f, target)
-            entry["regenerated"] = True
             entry["files"] = _file_entries(produced[i])
         elif step.command in old and old[step.command].get("files"):
             entry = dict(old[step.command])
         else:
             why = f"needs {step.needs}" if step.needs else not_rerun
             entry["regenerated"] = False
-            entry["why_not"] = f"{why}; the hashes are those of the files as committed"
+            entry["why_not"] = why  # the hashes are those of the files as committed
             entry["files"] = _file_entries(output_files(results, step.outputs))
         steps.append(entry)
     commit = _git("rev-parse", "--short", "HEAD")
     manifest = read_manifest(path)  # afresh: another study may have been recorded meanwhile
-    manifest["studies"][name] = {
-        "page": study.page,
-        "about": study.about,
+    manifest["studies"][name] = {  # its page and what it is: STUDIES (--list)
         # regenerated_at where commands were rerun; recorded_at where the files were only hashed
         ("regenerated_at" if produced else "recorded_at"): {
             "commit": commit,

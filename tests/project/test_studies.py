@@ -184,7 +184,7 @@ def test_regenerate_records_checks_and_refuses(tmp_path, monkeypatch, capsys):
     )
     manifest = regenerate.read_manifest(manifest_path)
     steps = manifest["studies"]["tiny"]["steps"]
-    assert steps[0]["regenerated"] is True and steps[1]["regenerated"] is False
+    assert "regenerated" not in steps[0] and steps[1]["regenerated"] is False  # rerun, not
     assert "docs/results/tiny-spiral/episodes.csv" in steps[0]["files"]
     assert "docs/results/tiny-spiral/matsmi-output.json" not in steps[0]["files"]  # carries a time
     assert (results / "tiny-spiral" / "table.md").is_file()
@@ -205,7 +205,7 @@ def test_regenerate_records_checks_and_refuses(tmp_path, monkeypatch, capsys):
     regenerate.update("tiny", trained, manifest, manifest_path, results)
     made = regenerate.read_manifest(manifest_path)["studies"]["tiny"]
     assert made["regenerated_at"]["command"] == "python -m studies.regenerate tiny --update --train"
-    assert all(step["regenerated"] for step in made["steps"])
+    assert not any("regenerated" in step for step in made["steps"])  # every step rerun
 
 
 def test_results_pages_link_to_what_exists():
@@ -302,8 +302,9 @@ def test_information_headroom(tmp_path, monkeypatch, capsys):
     assert "| heard-then-oracle (privileged) |" in table and "| replan |" in table
 
 
-def test_information_in_a_search_case(tmp_path, monkeypatch, capsys):
-    """``--cases`` plays the pinger's rows in a case's own world with the preset's beacon."""
+def _grid_case(tmp_path, monkeypatch) -> Path:
+    """The hand-written grid case (tests/case_helpers.py) as a case file, its ensemble planted
+    in a drift cache of the test's own."""
     import yaml
     from case_helpers import case_doc, plant
 
@@ -313,7 +314,12 @@ def test_information_in_a_search_case(tmp_path, monkeypatch, capsys):
     case_file = tmp_path / "grid.yaml"
     case_file.write_text(yaml.safe_dump(case_doc()))
     plant(read_case(case_file))
-    out = tmp_path / "cases.json"
+    return case_file
+
+
+def test_information_in_a_search_case(tmp_path, monkeypatch, capsys):
+    """``--cases`` plays the pinger's rows in a case's own world with the preset's beacon."""
+    case_file, out = _grid_case(tmp_path, monkeypatch), tmp_path / "cases.json"
     study(
         monkeypatch, capsys, "information", "--cases", str(case_file), "--episodes", "6",
         "--seed", "0", "--out", str(out),
@@ -331,16 +337,7 @@ def test_information_in_a_search_case(tmp_path, monkeypatch, capsys):
 def test_information_measured_currents_in_a_search_case(tmp_path, monkeypatch, capsys):
     """``--case-world measured-currents`` plays the measured currents in a case, with the
     shifted plans beside ``replan`` and ``informed``."""
-    import yaml
-    from case_helpers import case_doc, plant
-
-    from matsmi.cases.case_file import read_case
-
-    monkeypatch.setenv("MATSMI_CACHE_DIR", str(tmp_path / "cache"))
-    case_file = tmp_path / "grid.yaml"
-    case_file.write_text(yaml.safe_dump(case_doc()))
-    plant(read_case(case_file))
-    out = tmp_path / "cases.json"
+    case_file, out = _grid_case(tmp_path, monkeypatch), tmp_path / "cases.json"
     study(
         monkeypatch, capsys, "information", "--cases", str(case_file), "--case-world",
         "measured-currents", "--episodes", "4", "--seed", "0", "--out", str(out),
