@@ -224,3 +224,18 @@ def test_the_belief_features_move_by_the_measured_current_in_a_case(measured):
     track = FutureSampler(quiet).planning_sample(1, 16, 3).track_m[:, 3]  # [16, 2]
     got = np.stack([world.belief.x_now[0], world.belief.y_now[0]], axis=1)
     np.testing.assert_allclose(got, track, rtol=0, atol=0.05)
+
+
+def test_a_forecast_without_error_maps_asks_for_a_std(cache):
+    """A ROMS forecast states no error: the world refuses it until the std is given."""
+    from matsmi.errors import DataError
+
+    doc = case_doc()
+    doc["currents"] = str(DATA / "nordic4km_roms_currents_2016-02.nc")
+    case = case_from_dict(doc, "case.yaml", DATA)
+    plant(case)
+    config = case_world(case, progress=False, current_error=True, measure_currents=True).config
+    with pytest.raises(DataError, match=r"no error maps u_err, v_err .* current_error_std_mps"):
+        make_drift(config, 1, 0)
+    given = make_drift(config.replace(current_error_std_mps=0.1), 1, 0)
+    np.testing.assert_array_equal(given.error.std_at(np.zeros(2)), [0.1, 0.1])

@@ -221,11 +221,6 @@ def file_error_std_mps(path: str | Path, field) -> np.ndarray:
 
     path = Path(path)
     names = field.provenance["variables"]
-    if not str(field.provenance["grid"]["method"]).startswith("native"):
-        raise DataError(
-            f"{path.name}: the field was regridded, so its error maps have no cells to match: "
-            "give current_error_std_mps"
-        )
     maps = []
     with cf.open_dataset(path) as ds:
         wanted = [f"{names[c]}_err" for c in ("u", "v")]
@@ -234,6 +229,11 @@ def file_error_std_mps(path: str | Path, field) -> np.ndarray:
             raise DataError(
                 f"{path.name}: no error maps {', '.join(missing)} (the current_error std comes "
                 "from the file's own u_err/v_err): give current_error_std_mps"
+            )
+        if not str(field.provenance["grid"]["method"]).startswith("native"):
+            raise DataError(
+                f"{path.name}: the field was regridded, so its error maps have no cells to "
+                "match: give current_error_std_mps"
             )
         for name in wanted:
             if str(ds[name].attrs.get("units", "")) != "1":
