@@ -190,9 +190,8 @@ def current_replan_policy(config: ScenarioConfig, num_envs: int, seed: int, *, n
     open-loop start, particles at the planning sample's starts, the filter's posterior."""
     from matsmi.policies.planners.current_replan import CurrentReplan, FilterCurrents, prior_starts
 
-    currents = FilterCurrents(
-        config, num_envs, seed=seed
-    )  # refuses a world without measurements first
+    # refuses a world without measurements first
+    currents = FilterCurrents(config, num_envs, seed=seed)
     return CurrentReplan(
         config,
         *_plan_arrays(config, seed, CurrentReplan.HORIZON_STEPS),

@@ -30,7 +30,7 @@ OpenDrift's integration) and the forecast at the track, so the truth is the same
 by the true current at its true position. The error is evaluated at the step's start (Euler:
 a step moves a target a few hundred metres, against an error correlation length of 10-15 km).
 The forecast is the file read by :func:`matsmi.ocean.fields.read_current_field` and put in D's
-frame exactly (:class:`CaseForecast`); the case's wind is not perturbed.
+frame exactly (:func:`case_forecast`); the case's wind is not perturbed.
 """
 
 from __future__ import annotations
@@ -90,8 +90,9 @@ def planning_pool_size(config: ScenarioConfig) -> int:
         return len(split_pools(int(ds.sizes.get("trajectory", 0)))[1])
 
 
-class CaseForecast:
-    """A case's currents file as a forecast in D's frame (``current_error``).
+def case_forecast(config: ScenarioConfig) -> tuple:
+    """(the file's field on its own grid, the same field in D's frame): a case's currents file
+    as the forecast of ``current_error``.
 
     Both frames are equirectangular tangent planes (:mod:`matsmi.ocean.projection`): D's about
     ``particles_center_lonlat`` (shifted by half a side), the field's about its own reference
@@ -100,39 +101,33 @@ class CaseForecast:
     of D's frame: the forecast is interpolated in D's frame with no approximation beyond the
     planes'. Velocities are m/s east and north in both. Times: the field's seconds since its
     first frame, shifted to the search start (step 0); times outside the file hold its first or
-    last frame (a single map is persistence, as the drift ensemble used it)."""
+    last frame (a single map is persistence, as the drift ensemble used it). The file's own grid
+    is kept for its error maps, whose cells are its cells."""
+    from matsmi.ocean.fields import CurrentField, read_current_field
+    from matsmi.ocean.projection import lonlat_to_local_m
 
-    def __init__(self, config: ScenarioConfig) -> None:
-        from matsmi.ocean.fields import CurrentField, read_current_field
-        from matsmi.ocean.projection import lonlat_to_local_m
-
-        d, e = config.drift, config.env
-        assert d.field_path is not None and d.particles_center_lonlat is not None
-        field = read_current_field(
-            d.field_file(), u_var=d.field_u_var, v_var=d.field_v_var, angle_var=d.field_angle_var
+    d, e = config.drift, config.env
+    assert d.field_path is not None and d.particles_center_lonlat is not None
+    field = read_current_field(
+        d.field_file(), u_var=d.field_u_var, v_var=d.field_v_var, angle_var=d.field_angle_var
+    )
+    ref = field.provenance.get("reference_lonlat_deg")
+    if ref is None:
+        raise DataError(
+            f"{d.field_path}: the currents file has projected x/y coordinates, not "
+            "longitude and latitude, so it cannot be placed in the case's frame"
         )
-        ref = field.provenance.get("reference_lonlat_deg")
-        if ref is None:
-            raise DataError(
-                f"{d.field_path}: the currents file has projected x/y coordinates, not "
-                "longitude and latitude, so it cannot be placed in the case's frame"
-            )
-        lon_c, lat_c = d.particles_center_lonlat
-        center_m = lonlat_to_local_m(lon_c, lat_c, ref[0], ref[1])  # D's centre, field frame
-        self.east_scale = math.cos(math.radians(ref[1])) / math.cos(math.radians(lat_c))
-        half = e.area_m / 2.0
-        x_m = (field.x_m - center_m[0]) / self.east_scale + half  # [X] in D's frame
-        y_m = field.y_m - center_m[1] + half  # [Y]
-        start = utc_time(d.particles_start_utc or "")
-        first = utc_time(field.provenance["time_start_utc"])
-        assert start is not None and first is not None
-        time_s = field.time_s - (start - first).total_seconds()  # [T] from the search start
-        self.file_field = field  # on its own grid: the cells its error maps are on
-        self.field = CurrentField(x_m, y_m, time_s, field.u_mps, field.v_mps, field.valid, {})
-
-    def current(self, pos_m: np.ndarray, time_s: np.ndarray) -> np.ndarray:
-        """The forecast current, m/s [..., 2], at positions [..., 2] of D and times [...]."""
-        return forecast_at(self.field, pos_m, time_s)
+    lon_c, lat_c = d.particles_center_lonlat
+    center_m = lonlat_to_local_m(lon_c, lat_c, ref[0], ref[1])  # D's centre, field frame
+    east_scale = math.cos(math.radians(ref[1])) / math.cos(math.radians(lat_c))
+    half = e.area_m / 2.0
+    x_m = (field.x_m - center_m[0]) / east_scale + half  # [X] in D's frame
+    y_m = field.y_m - center_m[1] + half  # [Y]
+    start = utc_time(d.particles_start_utc or "")
+    first = utc_time(field.provenance["time_start_utc"])
+    assert start is not None and first is not None
+    time_s = field.time_s - (start - first).total_seconds()  # [T] from the search start
+    return field, CurrentField(x_m, y_m, time_s, field.u_mps, field.v_mps, field.valid, {})
 
 
 class ParticleDrift(DriftBase):
@@ -164,7 +159,7 @@ class ParticleDrift(DriftBase):
         self._last = self.tracks_m.shape[1] - 1
         self.particle = np.zeros(num_envs, dtype=np.int64)  # [B] the running episodes' particles
         self.step_s = config.env.step_s
-        self.forecast = None  # the case's currents as a forecast (current_error), else None
+        self.forecast_field = None  # the case's currents in D's frame (current_error)
         self.error = None
         self.coeffs = None  # [B, M, 2] each running episode's a(t)
         self.displacement_m = None  # [B, 2] each target's displacement from its particle's track
@@ -172,9 +167,9 @@ class ParticleDrift(DriftBase):
         self.lead_steps = 0
         self._lead = None  # (seed, episode ids [K], displacements [K, 2], a(0) [K, M, 2])
         if config.drift.current_error:
-            self.forecast = CaseForecast(config)
-            f = self.forecast
-            self.error = error_model(config, f.file_field, f.field.x_m, f.field.y_m, 1.0)
+            file_field, self.forecast_field = case_forecast(config)
+            f = self.forecast_field
+            self.error = error_model(config, file_field, f.x_m, f.y_m, 1.0)
             self.coeffs = np.zeros((num_envs, self.error.num_features, 2))
             self.displacement_m = np.zeros((num_envs, 2))
             self.lead_displacement_m = np.zeros((num_envs, 2))
@@ -222,17 +217,13 @@ class ParticleDrift(DriftBase):
         last = self._lead
         if last is not None and last[0] == self.seed and np.array_equal(last[1], ids):
             return last[1:]
-        model, dt = self.error, self.step_s
         member = self.particles_of(ids)
-        coeffs = model.initial(self.seed, ids)  # a(-L)
+        coeffs = self.error.initial(self.seed, ids)  # a(-L)
         moved = np.zeros((len(ids), 2))
         for j in range(1, self.lead_steps + 1):  # the step from -L + j - 1 to -L + j
-            coeffs = model.advance(coeffs, self.seed, ids, j, rng.CURRENT_LEAD)
-            before = self.lead_tracks_m[member, j - 1].astype(np.float64)  # [K, 2]
-            pos = before + moved
-            t0 = np.full(len(ids), (j - 1 - self.lead_steps) * dt)
-            shear = self.forecast_current(pos, t0) - self.forecast_current(before, t0)
-            moved = moved + dt * (shear + model.field_error(coeffs, pos[:, None])[:, 0])
+            coeffs = self.error.advance(coeffs, self.seed, ids, j, rng.CURRENT_LEAD)
+            t0 = np.full(len(ids), (j - 1 - self.lead_steps) * self.step_s)
+            moved = self._displaced(self.lead_tracks_m[member, j - 1], moved, coeffs, t0)
         self._lead = (self.seed, ids.copy(), moved, coeffs)
         return self._lead[1:]
 
@@ -249,10 +240,23 @@ class ParticleDrift(DriftBase):
         self.coeffs[env] = self.error.initial(self.seed, episode_ids)
         self.displacement_m[env] = 0.0
 
+    def _displaced(
+        self, track_m: np.ndarray, moved_m: np.ndarray, coeffs: np.ndarray, t0_s: np.ndarray
+    ) -> np.ndarray:
+        """[K, 2] the displacements ``moved_m`` [K, 2] from the tracks, whose positions at a
+        step's start are ``track_m`` [K, 2], after that step (starting at ``t0_s`` [K], the
+        error ``coeffs`` [K, M, 2] its a(t)): the forecast's shear between the target and its
+        track plus the error at the target, times ``step_s`` (module docstring)."""
+        before = track_m.astype(np.float64)
+        pos = before + moved_m  # [K, 2] the targets at the step's start
+        shear = self.forecast_current(pos, t0_s) - self.forecast_current(before, t0_s)
+        error = self.error.field_error(coeffs, pos[:, None])[:, 0]  # [K, 2]
+        return moved_m + self.step_s * (shear + error)
+
     def forecast_current(self, pos_m: np.ndarray, time_s: np.ndarray) -> np.ndarray:
         """``current_error``: the case's forecast current, m/s [..., 2], at positions [..., 2]
         and times [...] (seconds from the search start)."""
-        return self.forecast.current(pos_m, time_s)
+        return forecast_at(self.forecast_field, pos_m, time_s)
 
     def current(self, pos_m: np.ndarray, time_s: np.ndarray, env=slice(None)) -> np.ndarray:
         """``current_error``: the true water current (forecast + the running episodes' error),
@@ -278,10 +282,7 @@ class ParticleDrift(DriftBase):
         if self.error is None:
             return track
         self.coeffs = self.error.advance(self.coeffs, self.seed, episode_ids, t_next)
-        before = self.tracks_m[self.particle, np.minimum(t_next - 1, self._last)].astype(float)
-        pos = before + self.displacement_m  # [B, 2] the target at the step's start
+        before = self.tracks_m[self.particle, np.minimum(t_next - 1, self._last)]
         t0 = (t_next - 1) * self.step_s
-        shear = self.forecast_current(pos, t0) - self.forecast_current(before, t0)
-        error = self.error.field_error(self.coeffs, pos[:, None])[:, 0]  # [B, 2]
-        self.displacement_m = self.displacement_m + self.step_s * (shear + error)
+        self.displacement_m = self._displaced(before, self.displacement_m, self.coeffs, t0)
         return track + self.displacement_m
