@@ -27,8 +27,10 @@ rate with a bootstrap interval and its paired difference from ``optimized``:
 each case's own world (its drift ensemble, vehicles and window) with the pinger preset's
 beacon (3 km hearing range, 10 degree bearings), one column per case. With ``--case-world
 measured-currents`` it plays the measured currents there (:func:`case_with_currents`), with
-two more rows: ``shifted-plan`` and ``shifted-plan-informed`` (privileged), the plan moved with
-the drift the belief learns (:class:`ShiftedPlan`), and two columns per case: the error from
+three more rows: ``shifted-plan``, the plan moved with the drift the belief learns
+(:mod:`matsmi.policies.planners.shifted_plan`), and its privileged variants
+``shifted-plan-true-lead`` (the true displacement before the search start, the filter's after)
+and ``shifted-plan-informed`` (the truth for both); and two columns per case: the error from
 the end of the loss window (the case's lead) and from the search start only.
 
 ``--ablations`` adds, at the first speed, the pinger's hearing range (2 and 4 km against the
@@ -172,86 +174,23 @@ def case_with_currents(name: str) -> ScenarioConfig:
 NO_LEAD = "error from the search start"
 """The column of a case whose error acts in the search window only (no lead)."""
 SHIFTED = "shifted-plan"
+SHIFTED_TRUE_LEAD = "shifted-plan-true-lead"
 SHIFTED_INFORMED = "shifted-plan-informed"
+SHIFTED_ROWS = (SHIFTED, SHIFTED_TRUE_LEAD, SHIFTED_INFORMED)
 
 
-class ShiftedPlan:
-    """Diagnostic: the ``optimized`` plan moved with the drift the belief learns. Each step the
-    AUVs fly toward the plan's next positions shifted by how far the probable area has moved
-    from where the forecast puts it:
-
-    - since the search start, the mean displacement of ``replan``'s particles
-      (:class:`matsmi.policies.planners.current_replan.CurrentReplan`, moved by the filter's
-      current, or by the true one for ``shifted-plan-informed``) from each particle's own track;
-    - before it (a case's ``current_error_lead_s``): the error's expected displacement of the
-      area's centre given the filter's estimate of a(0) after the first measurements,
-      ``step_s sum_j rho^(L - j) e(x_j; E[a(0)])`` along the mean lead track of the particles
-      (the AR(1) reversed: E[a(-i) | a(0)] = rho^i a(0)); ``shifted-plan-informed`` takes the
-      displacement the true current gave the target itself (PRIVILEGED).
-
-    In a search case the error is nearly uniform over the probable area (its correlation length,
-    10-15 km, against a cloud of about 10 km), so the whole area moves, and moving the plan with
-    it is what a crew does with a datum marker buoy's drift: re-datum and shift the pattern."""
-
-    privileged = False
-
-    def __init__(self, world, config: ScenarioConfig, seed: int, informed: bool) -> None:
-        from matsmi.policies.plans import current_replan_policy, informed_policy
-        from matsmi.sim.drift import make_drift
-        from matsmi.sim.futures import PLANNING_EPISODE_OFFSET
-
-        self.world, self.privileged = world, informed
-        if informed:
-            self.belief = informed_policy(world, seed)
-        else:
-            self.belief = current_replan_policy(config, world.num_envs, seed)
-        drift = make_drift(config, 1, seed)  # a case's particles: their forecast tracks
-        ids = PLANNING_EPISODE_OFFSET + np.arange(self.belief.num_particles)  # prior_starts'
-        members = drift.particles_of(ids)
-        self.tracks_m = drift.tracks_m[members].astype(np.float64)  # [P, T + 1, 2]
-        self.lead_weights = None  # [M, 2]: the lead's expected displacement per unit of a(0)
-        if drift.lead_steps:
-            model, lead = drift.error, drift.lead_steps
-            centre = drift.lead_tracks_m[members, :-1].astype(np.float64).mean(axis=0)  # [L, 2]
-            decay = model.rho ** (lead - 1 - np.arange(lead))  # [L]: rho^(L - j), j = 1..L
-            phi = model.features(centre).astype(np.float64)  # [L, M]
-            std = model.std_at(centre)  # [L, 2]
-            self.lead_weights = config.env.step_s * np.einsum("l,lm,lc->mc", decay, phi, std)
-        self.lead_m = np.zeros((world.num_envs, 2))  # [B, 2] each episode's lead estimate
-
-    def reset(self, mask: np.ndarray) -> None:
-        self.belief.reset(mask)
-
-    def act(self, observations: np.ndarray) -> np.ndarray:
-        from matsmi.policies.planners.replan import _toward
-
-        b = self.belief
-        k = b.steps.copy()  # [B]
-        own_m = observations[..., 0:2].astype(np.float64) * b.area_m  # [B, N, 2]
-        b.currents.observe(observations, own_m, k)
-        b.advance(own_m, k)
-        fresh = np.flatnonzero(k == 0)
-        if fresh.size and self.lead_weights is not None:
-            if self.privileged:
-                self.lead_m[fresh] = self.world.drift.lead_displacement_m[fresh]
-            else:
-                mean = b.currents.filter.mean[fresh]  # [K, M, 2] E[a(0)] after step 0's update
-                self.lead_m[fresh] = np.einsum("mc,kmc->kc", self.lead_weights, mean)
-        now = np.minimum(k, self.tracks_m.shape[1] - 1)
-        forecast_m = np.moveaxis(self.tracks_m[:, now] - self.tracks_m[:, :1], 1, 0)  # [B, P, 2]
-        since_m = (b.particle_m - b.start_m - forecast_m).mean(axis=1)  # [B, 2]
-        goal_m = b.plan_m[np.minimum(k + 1, len(b.plan_m) - 1)] + (since_m + self.lead_m)[:, None]
-        b.steps += 1
-        return _toward(own_m, goal_m, b.move_m)
-
-
-def shifted_plan(config: ScenarioConfig, episodes: int, seed: int, informed: bool):
-    """The records of :class:`ShiftedPlan` on episodes 0..episodes-1 of ``seed``."""
+def shifted_plan(config: ScenarioConfig, episodes: int, seed: int, row: str):
+    """The records of ``row`` (one of :data:`SHIFTED_ROWS`: ``shifted-plan``,
+    :mod:`matsmi.policies.planners.shifted_plan`, or a privileged variant) on episodes
+    0..episodes-1 of ``seed``."""
+    from matsmi.policies.planners.shifted_plan import ShiftedPlan
     from matsmi.policies.rollout import run_episodes
     from matsmi.sim.world import World
 
     world = World(config, num_envs=min(episodes, 500), seed=seed)
-    return run_episodes(world, ShiftedPlan(world, config, seed, informed), episodes, seed)
+    privileged = world if row != SHIFTED else None
+    policy = ShiftedPlan(config, world.num_envs, seed, privileged, row == SHIFTED_INFORMED)
+    return run_episodes(world, policy, episodes, seed)
 
 
 CASE_ROWS: dict[str, list[Row]] = {
@@ -260,6 +199,7 @@ CASE_ROWS: dict[str, list[Row]] = {
         ("optimized", "optimized", _same),
         ("replan", "replan", _same),
         (SHIFTED, SHIFTED, _same),
+        (SHIFTED_TRUE_LEAD, SHIFTED_TRUE_LEAD, _same),
         ("informed", "informed", _same),
         (SHIFTED_INFORMED, SHIFTED_INFORMED, _same),
         ("oracle", "oracle", _same),
@@ -309,9 +249,8 @@ def run_world(
         started = time.perf_counter()
         if policy == HEARD_THEN_ORACLE:
             records, privileged = heard_then_oracle(config, episodes, seed), True
-        elif policy in (SHIFTED, SHIFTED_INFORMED):
-            informed = policy == SHIFTED_INFORMED
-            records, privileged = shifted_plan(config, episodes, seed, informed), informed
+        elif policy in SHIFTED_ROWS:
+            records, privileged = shifted_plan(config, episodes, seed, policy), policy != SHIFTED
         else:
             result = evaluate(policy, scenario(config), episodes=episodes, seed=seed)
             records, privileged = result.records, bool(result.summary["privileged"])

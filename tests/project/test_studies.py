@@ -347,10 +347,13 @@ def test_information_measured_currents_in_a_search_case(tmp_path, monkeypatch, c
     assert list(columns) == [str(case_file), f"{case_file}, error from the search start"]
     rows = columns[str(case_file)]
     assert list(rows) == [
-        "optimized", "replan", "shifted-plan", "informed", "shifted-plan-informed", "oracle",
+        "optimized", "replan", "shifted-plan", "shifted-plan-true-lead", "informed",
+        "shifted-plan-informed", "oracle",
     ]  # fmt: skip
     privileged = [label for label, row in rows.items() if row["privileged"]]
-    assert privileged == ["informed", "shifted-plan-informed", "oracle"]
+    assert privileged == [
+        "shifted-plan-true-lead", "informed", "shifted-plan-informed", "oracle",
+    ]  # fmt: skip
     from studies import information
 
     config = information.case_with_currents(str(case_file))

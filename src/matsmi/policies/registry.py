@@ -65,6 +65,12 @@ def _replan(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
     return current_replan_policy(config, num_envs, seed)
 
 
+def _shifted_plan(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
+    from matsmi.policies.planners.shifted_plan import ShiftedPlan
+
+    return ShiftedPlan(config, num_envs, seed)
+
+
 def _optimized(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
     from matsmi.policies.plans import optimized_policy
 
@@ -88,18 +94,23 @@ PLANNERS: dict[str, Callable[[ScenarioConfig, int, int], Policy]] = {
     "optimized": _optimized,
     "optimized-per-speed": _optimized_per_speed,
     "replan": _replan,
+    "shifted-plan": _shifted_plan,
 }
 VARYING_ONLY = ("optimized-per-speed",)
 """Planners that differ from the others only in a scenario whose speed class varies."""
-INFORMED_ONLY = ("replan",)
+INFORMED_ONLY = ("replan", "shifted-plan")
 """Planners that use information before detection: only where the AUVs can hear the target
 or measure the current that carries it."""
+CASE_CURRENTS_ONLY = ("shifted-plan",)
+"""Planners that shift each particle's forecast track: only where the AUVs measure the current
+and the targets follow particle tracks (a search case)."""
 
 
 def planner_names(config: ScenarioConfig | None = None) -> list[str]:
     """Every planner; given a scenario, those ``--policy all`` flies in it (the per-speed plans
     only where the speed class varies per episode and is observed, ``replan`` only where the
-    target carries a beacon or the AUVs measure the current, the spiral only where the AUVs start at the corners of D)."""
+    target carries a beacon or the AUVs measure the current, ``shifted-plan`` only where they
+    measure it in a search case, the spiral only where the AUVs start at the corners of D)."""
     if config is None:
         return list(PLANNERS)
     from matsmi.policies.planners.spiral import spiral_applies
@@ -108,6 +119,8 @@ def planner_names(config: ScenarioConfig | None = None) -> list[str]:
     names = [name for name in PLANNERS if varying or name not in VARYING_ONLY]
     if config.env.pinger_range_m is None and not measures_currents(config):
         names = [name for name in names if name not in INFORMED_ONLY]
+    if not (measures_currents(config) and config.drift.drift == "particles"):
+        names = [name for name in names if name not in CASE_CURRENTS_ONLY]
     return names if spiral_applies(config) else [name for name in names if name != "spiral"]
 
 
