@@ -183,13 +183,14 @@ def shifted_plan(config: ScenarioConfig, episodes: int, seed: int, row: str):
     """The records of ``row`` (one of :data:`SHIFTED_ROWS`: ``shifted-plan``,
     :mod:`matsmi.policies.planners.shifted_plan`, or a privileged variant) on episodes
     0..episodes-1 of ``seed``."""
-    from matsmi.policies.planners.shifted_plan import ShiftedPlan
+    from matsmi.policies.plans import shifted_plan_policy
     from matsmi.policies.rollout import run_episodes
     from matsmi.sim.world import World
 
     world = World(config, num_envs=min(episodes, 500), seed=seed)
     privileged = world if row != SHIFTED else None
-    policy = ShiftedPlan(config, world.num_envs, seed, privileged, row == SHIFTED_INFORMED)
+    informed = row == SHIFTED_INFORMED
+    policy = shifted_plan_policy(config, world.num_envs, seed, privileged, informed=informed)
     return run_episodes(world, policy, episodes, seed)
 
 

@@ -1,7 +1,8 @@
 """The measured currents in a search case (docs/worlds-currents.md, "In a search case"): the
 case's currents file as the forecast in D's frame (sim.particles.case_forecast), the target
 displaced from its particle's track by the episode's error, the AUVs' measurements, what a
-planner knows (KnownCurrents.carried_mps) and the closed-loop searchers flying it.
+planner knows (KnownCurrents.carried_mps) and the closed-loop searchers flying it, the
+shifted plan (matsmi.policies.planners.shifted_plan) among them.
 
 The world is the hand-written grid case of tests/case_helpers.py (its tracks known exactly) on
 the shipped MARACOOS map, planted in the drift cache: no OpenDrift is needed."""
@@ -17,9 +18,11 @@ from matsmi.cases.scenario import case_world, forecast_settings, world_m
 from matsmi.config import load_scenario
 from matsmi.errors import ConfigError
 from matsmi.ocean.projection import local_m_to_lonlat
-from matsmi.sim.current_error import KnownCurrents
+from matsmi.policies.plans import shifted_plan_policy
+from matsmi.policies.registry import make_policy, planner_names
+from matsmi.sim.current_error import KnownCurrents, true_lead_displacement_m
 from matsmi.sim.drift import make_drift
-from matsmi.sim.futures import FutureSampler
+from matsmi.sim.futures import PLANNING_EPISODE_OFFSET, FutureSampler
 from matsmi.sim.world import World
 
 
@@ -241,3 +244,82 @@ def test_a_forecast_without_error_maps_asks_for_a_std(cache):
         make_drift(config, 1, 0)
     given = make_drift(config.replace(current_error_std_mps=0.1), 1, 0)
     np.testing.assert_array_equal(given.error.std_at(np.zeros(2)), [0.1, 0.1])
+
+
+def _paths(config, policy_of, steps=8, num_envs=2, seed=7):
+    """[steps + 1, B, N, 2] the AUVs' true positions under the policy ``policy_of(world)``."""
+    world = World(config, num_envs=num_envs, seed=seed)
+    obs = world.reset()
+    policy = policy_of(world)
+    policy.reset(np.ones(num_envs, dtype=bool))
+    out = [world.pos_m.copy()]
+    for _ in range(steps):
+        obs = world.step(policy.act(obs))[0]
+        out.append(world.pos_m.copy())
+    return np.stack(out)
+
+
+def test_with_a_forecast_that_is_the_truth_the_shifted_plan_flies_the_plan(measured):
+    """Error std 0: the measurements say the forecast is right, so the plan is not shifted
+    and every episode's AUVs fly where the open-loop plan flies them (with exact observed
+    positions: the shifted plan steers from them, the open-loop plan flies its commands)."""
+    quiet = measured.replace(current_error_std_mps=0.0, position_noise_m=0.0)
+    plan = _paths(quiet, lambda w: make_policy("optimized", quiet, w.num_envs, 7))
+    shifted = _paths(quiet, lambda w: make_policy("shifted-plan", quiet, w.num_envs, 7))
+    np.testing.assert_allclose(shifted, plan, rtol=0, atol=1e-3)
+
+
+def test_with_an_error_the_shifted_plan_moves_and_its_privileged_variants_read_the_truth(
+    measured,
+):
+    plan = _paths(measured, lambda w: make_policy("optimized", measured, w.num_envs, 7))
+    shifted = _paths(measured, lambda w: shifted_plan_policy(measured, w.num_envs, 7))
+    lead = _paths(measured, lambda w: shifted_plan_policy(measured, w.num_envs, 7, w))
+    assert np.abs(shifted - plan).max() > 10.0  # metres: the plan moved
+    assert np.abs(lead - shifted).max() > 10.0  # the true lead is not its estimate
+    world = World(measured, num_envs=1, seed=7)
+    policies = [shifted_plan_policy(measured, 1, 7, world, informed=i) for i in (False, True)]
+    assert [p.name for p in policies] == ["shifted-plan-true-lead", "shifted-plan-informed"]
+    assert all(p.privileged for p in policies)
+    assert not shifted_plan_policy(measured, 1, 7).privileged
+
+
+def test_one_lead_steps_weights_give_the_lead_of_a_known_a0(measured):
+    """A lead of one step and a belief of one particle: the expected displacement per unit of
+    a(0), applied to the episode's a(0), is the displacement its target got before the start
+    (step_s times the error a(0) at the particle's position one step before the start)."""
+    one = measured.replace(current_error_lead_s=measured.env.step_s)
+    weights = KnownCurrents(one, 3).lead_weights(1)  # [M, 2]
+    world = World(one, num_envs=1, seed=3)
+    world.reset(episode_ids=np.array([PLANNING_EPISODE_OFFSET]))  # the belief's particle 0
+    a0 = world.drift.coeffs  # [1, M, 2] the episode's a(0), the truth checked against
+    np.testing.assert_allclose(
+        np.einsum("mc,bmc->bc", weights, a0), true_lead_displacement_m(world), atol=1e-6
+    )
+    assert KnownCurrents(one.replace(current_error_lead_s=0.0), 3).lead_weights(1) is None
+
+
+def test_the_shifted_plan_is_a_planner_of_measured_currents_in_a_case_only(measured):
+    assert "shifted-plan" in planner_names(measured)
+    assert "shifted-plan" not in planner_names(measured.replace(measure_currents=False))
+    paper = load_scenario("measured-currents")
+    assert "shifted-plan" not in planner_names(paper) and "replan" in planner_names(paper)
+    with pytest.raises(ConfigError, match=r"it needs drift: particles .* use replan"):
+        make_policy("shifted-plan", paper, 1, 0)
+    plain = measured.replace(measure_currents=False)
+    with pytest.raises(ConfigError, match="shifted-plan in the measured-currents world needs"):
+        make_policy("shifted-plan", plain, 1, 0)
+
+
+def test_a_lead_is_the_same_alone_in_a_batch_and_run_ahead(measured):
+    """The leads of the episodes after those asked for are run in the same batch and kept
+    (ParticleDrift.LEAD_AHEAD): an episode's start is the same whichever way it was made."""
+    ids = np.array([3, 9])
+    alone = [make_drift(measured, 1, 5).target_starts(ids[i : i + 1], 1.0) for i in range(2)]
+    batch = make_drift(measured, 1, 5)
+    together = batch.target_starts(np.arange(12), 1.0)[ids]
+    ahead = make_drift(measured, 1, 5)
+    ahead.target_starts(np.array([0]), 1.0)  # runs 1..64 ahead
+    kept = ahead.target_starts(ids, 1.0)
+    np.testing.assert_array_equal(np.concatenate(alone), together)
+    np.testing.assert_array_equal(kept, together)

@@ -217,6 +217,23 @@ def informed_policy(world, seed: int, *, num_particles: int = 512):
     )
 
 
+def shifted_plan_policy(
+    config: ScenarioConfig, num_envs: int, seed: int, world=None, *, informed=False
+):
+    """``--policy shifted-plan`` (:mod:`matsmi.policies.planners.shifted_plan`): the
+    ``optimized`` plan moved with the drift ``replan``'s belief learns. With ``world``
+    (PRIVILEGED) the targets' true lead displacement, and with ``informed`` the belief moved
+    by the true current too."""
+    from matsmi.policies.planners.shifted_plan import ShiftedPlan, check_shifted_plan
+
+    check_shifted_plan(config)  # before the plan is made
+    if informed:
+        belief = informed_policy(world, seed)
+    else:
+        belief = current_replan_policy(config, num_envs, seed)
+    return ShiftedPlan(config, belief, world)
+
+
 def _plan_arrays(config: ScenarioConfig, seed: int, horizon: int) -> tuple[np.ndarray, np.ndarray]:
     """The scenario's ``optimized`` plan as the closed-loop searchers take it: its commands
     [T + 1, N, 2] and the positions they fly to [T + horizon + 2, N, 2]."""

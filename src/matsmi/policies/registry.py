@@ -66,9 +66,9 @@ def _replan(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
 
 
 def _shifted_plan(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:
-    from matsmi.policies.planners.shifted_plan import ShiftedPlan
+    from matsmi.policies.plans import shifted_plan_policy
 
-    return ShiftedPlan(config, num_envs, seed)
+    return shifted_plan_policy(config, num_envs, seed)
 
 
 def _optimized(config: ScenarioConfig, num_envs: int, seed: int) -> Policy:

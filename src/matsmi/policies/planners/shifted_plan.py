@@ -4,12 +4,12 @@ case with measured currents (docs/worlds-currents.md, "In a search case").
 In a search case the forecast's error is nearly uniform over the probable area (its correlation
 length, 10-15 km, against a cloud of about 10 km), so the error moves the whole area, and moving
 the plan with it is what a crew does with a datum marker buoy's drift: re-datum and shift the
-pattern (IAMSAR Manual vol. II, §4.4). Each step the AUVs fly toward the plan's next positions
+pattern (IAMSAR Manual, vol. II). Each step the AUVs fly toward the plan's next positions
 shifted by how far the probable area has moved from where the forecast puts it, in two parts:
 
 - **since the search start**: the mean displacement of ``replan``'s particles
   (:class:`matsmi.policies.planners.current_replan.CurrentReplan`'s belief, moved by the
-  filter's current, or by the true one for the privileged variant) from each particle's own
+  filter's current, or by the true one for ``shifted-plan-informed``) from each particle's own
   forecast track;
 - **before it** (a case's ``current_error_lead_s``, the time from the end of the loss window
   to the search start): the error's expected displacement of the area's centre,
@@ -18,8 +18,8 @@ shifted by how far the probable area has moved from where the forecast puts it, 
   E[a(0)] after the first step's measurements, fixed for the episode. Most of the lead's
   displacement is the error's innovations before the search start, which no measurement made
   after it can tell (the lead, 22 h in Norway's case and 18 h in New Jersey's, is three to four
-  of the error's 6 h decorrelation times), so refining E[a(0)] later buys little. The privileged variant takes the displacement
-  the true current gave the target itself.
+  of the error's 6 h decorrelation times), so refining E[a(0)] later buys little. The
+  privileged variants take the displacement the true current gave the target itself.
 
 Only a world whose targets follow particle tracks has a forecast track to shift from (``drift:
 particles``, a search case); the paper's world has the closed-loop ``replan``.
@@ -31,53 +31,42 @@ import numpy as np
 
 from matsmi.config import ScenarioConfig
 from matsmi.errors import ConfigError
-from matsmi.policies.planners.current_replan import needs_measured_currents
+from matsmi.policies.planners.current_replan import CurrentReplan, needs_measured_currents
 from matsmi.policies.planners.replan import _toward
+
+NAME = "shifted-plan"
+
+
+def check_shifted_plan(config: ScenarioConfig) -> None:
+    """Refuse a scenario whose AUVs measure no current, or whose targets follow no track."""
+    needs_measured_currents(config, NAME)
+    if config.drift.drift != "particles":
+        raise ConfigError(
+            f"{NAME} shifts the plan from each particle's forecast track: it needs drift: "
+            "particles (a search case, --case); in the paper's world use replan"
+        )
 
 
 class ShiftedPlan:
-    """The ``optimized`` plan shifted by the area's estimated displacement, for ``num_envs``
-    environments (module docstring). With ``world``, a privileged variant that takes its
-    targets' true lead displacement and, with ``true_current``, moves its particles with that
-    world's true current (``-informed``); without, with the filter's (``-true-lead``: what the
-    lead alone is worth)."""
+    """The ``optimized`` plan shifted by the area's estimated displacement (module docstring),
+    carried by ``belief``: ``replan``'s (:func:`matsmi.policies.plans.shifted_plan_policy`
+    builds it). With ``world``, a privileged variant that takes its targets' true lead
+    displacement: ``-informed`` with ``informed``'s belief (the true current since the start
+    too), ``-true-lead`` with the filter's (what the lead alone is worth)."""
 
-    name = "shifted-plan"
+    def __init__(self, config: ScenarioConfig, belief: CurrentReplan, world=None) -> None:
+        from matsmi.sim.current_error import true_lead_displacement_m
 
-    def __init__(
-        self, config: ScenarioConfig, num_envs: int, seed: int, world=None, true_current=True
-    ) -> None:
-        from matsmi.policies.plans import current_replan_policy, informed_policy
-        from matsmi.sim.drift import make_drift
-        from matsmi.sim.futures import PLANNING_EPISODE_OFFSET
-
-        needs_measured_currents(config, self.name)
-        if config.drift.drift != "particles":
-            raise ConfigError(
-                f"{self.name} shifts the plan from each particle's forecast track: it needs "
-                "drift: particles (a search case, --case); in the paper's world use replan"
-            )
-        self.world, self.privileged = world, world is not None
-        if world is not None and true_current:
-            self.belief = informed_policy(world, seed)
-            self.name = f"{self.name}-informed"
-        else:
-            self.belief = current_replan_policy(config, num_envs, seed)
-            if world is not None:
-                self.name = f"{self.name}-true-lead"
-        drift = make_drift(config, 1, seed)  # the case's particles: their forecast tracks
-        ids = PLANNING_EPISODE_OFFSET + np.arange(self.belief.num_particles)  # prior_starts'
-        members = drift.particles_of(ids)
-        self.tracks_m = drift.tracks_m[members].astype(np.float64)  # [P, T + 1, 2]
-        self.lead_m = np.zeros((num_envs, 2))  # [B, 2] each episode's lead displacement
-        self.lead_weights = None  # [M, 2]: the lead's expected displacement per unit of a(0)
-        if drift.lead_steps:
-            model, lead = drift.error, drift.lead_steps
-            centre = drift.lead_tracks_m[members, :-1].astype(np.float64).mean(axis=0)  # [L, 2]
-            decay = model.rho ** (lead - 1 - np.arange(lead))  # [L]: rho^(L - j), j = 1..L
-            phi = model.features(centre).astype(np.float64)  # [L, M]
-            std = model.std_at(centre)  # [L, 2]
-            self.lead_weights = config.env.step_s * np.einsum("l,lm,lc->mc", decay, phi, std)
+        check_shifted_plan(config)
+        self.belief, self.world, self.privileged = belief, world, world is not None
+        self.name = NAME
+        if world is not None:
+            self.name += "-informed" if belief.privileged else "-true-lead"
+        self.true_lead_m = true_lead_displacement_m if world is not None else None
+        known = belief.currents.known
+        self.tracks_m = known.forecast_tracks_m(belief.num_particles)  # [P, T + 1, 2]
+        self.lead_weights = known.lead_weights(belief.num_particles)  # [M, 2] or None
+        self.lead_m = np.zeros((belief.num_envs, 2))  # [B, 2] each episode's lead displacement
 
     def reset(self, mask: np.ndarray) -> None:
         self.belief.reset(mask)
@@ -91,8 +80,8 @@ class ShiftedPlan:
         b.advance(own_m, k)
         fresh = np.flatnonzero(k == 0)
         if fresh.size and self.lead_weights is not None:
-            if self.privileged:
-                self.lead_m[fresh] = self.world.drift.lead_displacement_m[fresh]
+            if self.true_lead_m is not None:
+                self.lead_m[fresh] = self.true_lead_m(self.world)[fresh]
             else:
                 mean = b.currents.filter.mean[fresh]  # [K, M, 2] E[a(0)] after step 0's update
                 self.lead_m[fresh] = np.einsum("mc,kmc->kc", self.lead_weights, mean)
