@@ -5,9 +5,13 @@ speed over D (a 41 x 41 grid, ``--episodes`` episodes at t = 0) and over the fil
 cells; how far apart the truth's and the forecast's target positions are after 100 and 400
 steps (mean over ``--episodes`` episodes, the same starts); the world's env-steps/s without the
 error, with it, and with the measurements too (``matsmi.bench.world_rate``, best of 3, random
-actions); and the filter's predict + update time per step. Never asserted in the tests; run
-from the repository root (the preset's field path is relative to it):
-``.venv/bin/python benchmarks/bench_currents.py``.
+actions); and the filter's predict + update time per step. With ``--case CASE`` (a shipped
+search case, its currents file's own error maps, ``measure_currents``) it prints instead the
+seconds ``optimized`` takes for ``--case-episodes`` episodes in ``--case-envs`` environments, each episode's lead
+(the error from the end of the loss window to the search start) run at its reset, with the
+leads of the next episodes run in the same batch (the default) and without (``LEAD_AHEAD`` 0),
+alternately, best of 2. Never asserted in the tests; run from the repository root (the
+preset's field path is relative to it): ``.venv/bin/python benchmarks/bench_currents.py``.
 """
 
 from __future__ import annotations
@@ -104,12 +108,42 @@ def filter_cost(num_envs: int, steps: int) -> None:
     print(f"{num_envs} envs: filter predict + update {1e3 * best:.2f} ms a step")
 
 
+def lead_cost(case: str, episodes: int, num_envs: int) -> None:
+    """Seconds of ``optimized`` in the case's measured currents, leads run ahead or not."""
+    from matsmi.cases.case_file import load_case
+    from matsmi.cases.scenario import case_world
+    from matsmi.evaluation.evaluate import evaluate
+    from matsmi.sim import particles
+
+    config = case_world(load_case(case), current_error=True, measure_currents=True).config
+    evaluate("optimized", config, episodes=1, seed=0)  # the plan made before the clock starts
+    best = {particles.LEAD_AHEAD: math.inf, 0: math.inf}
+    default = particles.LEAD_AHEAD
+    for _ in range(2):
+        for ahead in best:
+            particles.LEAD_AHEAD = ahead
+            start = time.perf_counter()
+            evaluate("optimized", config, episodes=episodes, seed=0, num_envs=num_envs)
+            best[ahead] = min(best[ahead], time.perf_counter() - start)
+    particles.LEAD_AHEAD = default
+    print(
+        f"{case}, {episodes} episodes in {num_envs} envs: leads run {default} ahead "
+        f"{best[default]:.1f} s, each at its reset {best[0]:.1f} s (x{best[0] / best[default]:.2f})"
+    )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--episodes", type=int, default=200)
     parser.add_argument("--num-envs", type=int, nargs="+", default=[64, 1024])
     parser.add_argument("--steps", type=int, default=50)
+    parser.add_argument("--case", help="time the leads in this shipped search case instead")
+    parser.add_argument("--case-episodes", type=int, default=300)
+    parser.add_argument("--case-envs", type=int, default=50)
     args = parser.parse_args()
+    if args.case:
+        lead_cost(args.case, args.case_episodes, args.case_envs)
+        return
     error_against_forecast(args.episodes)
     truth_against_forecast(args.episodes)
     for num_envs in args.num_envs:

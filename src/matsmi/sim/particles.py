@@ -130,6 +130,13 @@ def case_forecast(config: ScenarioConfig) -> tuple:
     return field, CurrentField(x_m, y_m, time_s, field.u_mps, field.v_mps, field.valid, {})
 
 
+LEAD_AHEAD = 64
+"""Episodes past the highest one asked for whose leads :meth:`ParticleDrift._lead_of` runs in
+the same batch (the next episodes to start, in an evaluation)."""
+LEAD_KEPT = 8192
+"""Leads kept at most before the store starts afresh (about 1 kB each)."""
+
+
 class ParticleDrift(DriftBase):
     """Each episode's target follows one particle of the case's ensemble (with
     ``current_error``: displaced from it by the episode's error field, module docstring)."""
@@ -165,7 +172,8 @@ class ParticleDrift(DriftBase):
         self.displacement_m = None  # [B, 2] each target's displacement from its particle's track
         self.lead_displacement_m = None  # [B, 2] the part of it from before the search start
         self.lead_steps = 0
-        self._lead = None  # (seed, episode ids [K], displacements [K, 2], a(0) [K, M, 2])
+        self._leads: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
+        # (seed, episode id) -> (its lead's displacement [2], its a(0) [M, 2])
         if config.drift.current_error:
             file_field, self.forecast_field = case_forecast(config)
             f = self.forecast_field
@@ -204,19 +212,38 @@ class ParticleDrift(DriftBase):
 
     def _lead_of(self, episode_ids: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(ids, displacement [K, 2], a(0) [K, M, 2]) of episodes ``episode_ids`` [K]: the
-        error's work over the ``lead_steps`` steps before the search start, computed once for
-        the episodes :meth:`target_starts` and :meth:`reset` are called with in turn.
+        error's work over the ``lead_steps`` steps before the search start, kept for the
+        episodes :meth:`target_starts` and :meth:`reset` are called with in turn.
 
         The AR(1) runs forward from ``a(-L)`` (``error.initial``: N(0, I)) with innovations of
         stream :data:`matsmi.sim.rng.CURRENT_LEAD`, step j for step -L + j, and its end is the
         episode's a(0), N(0, I) like every a(t): the filter's prior at the search start is
         unchanged, and the lead's displacement is a function of (seed, episode id). Each lead
         step moves the target as the steps after the start do (module docstring), along the
-        particle's track from the end of the loss window."""
+        particle's track from the end of the loss window.
+
+        Episodes start a few at a time as others end, and a lead's hundreds of steps cost about
+        as much for one episode as for many, so the leads of the :data:`LEAD_AHEAD` episodes
+        after the highest one asked for are run in the same batch and kept (every row of the
+        batch is computed on its own: an episode's lead does not depend on its batch)."""
         ids = np.asarray(episode_ids, dtype=np.int64)
-        last = self._lead
-        if last is not None and last[0] == self.seed and np.array_equal(last[1], ids):
-            return last[1:]
+        missing = np.array([i for i in ids.tolist() if (self.seed, i) not in self._leads])
+        if missing.size:
+            if len(self._leads) > LEAD_KEPT:
+                self._leads.clear()
+            ahead = np.arange(missing.max() + 1, missing.max() + 1 + LEAD_AHEAD)
+            ahead = ahead[[(self.seed, i) not in self._leads for i in ahead.tolist()]]
+            batch = np.unique(np.concatenate([missing.astype(np.int64), ahead]))
+            moved, coeffs = self._run_leads(batch)
+            for i, m, c in zip(batch.tolist(), moved, coeffs, strict=True):
+                self._leads[(self.seed, i)] = (m, c)
+        kept = [self._leads[(self.seed, i)] for i in ids.tolist()]
+        moved = np.array([m for m, _ in kept]).reshape(len(ids), 2)
+        coeffs = np.array([c for _, c in kept]).reshape(len(ids), self.error.num_features, 2)
+        return ids, moved, coeffs
+
+    def _run_leads(self, ids: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(displacement [K, 2], a(0) [K, M, 2]) of the leads of episodes ``ids`` [K]."""
         member = self.particles_of(ids)
         coeffs = self.error.initial(self.seed, ids)  # a(-L)
         moved = np.zeros((len(ids), 2))
@@ -224,8 +251,7 @@ class ParticleDrift(DriftBase):
             coeffs = self.error.advance(coeffs, self.seed, ids, j, rng.CURRENT_LEAD)
             t0 = np.full(len(ids), (j - 1 - self.lead_steps) * self.step_s)
             moved = self._displaced(self.lead_tracks_m[member, j - 1], moved, coeffs, t0)
-        self._lead = (self.seed, ids.copy(), moved, coeffs)
-        return self._lead[1:]
+        return moved, coeffs
 
     def reset(self, env: np.ndarray, episode_ids: np.ndarray, start_m: np.ndarray) -> None:
         self.particle[env] = self.particles_of(episode_ids)
@@ -275,6 +301,26 @@ class ParticleDrift(DriftBase):
         ahead = self.tracks_m[members[None, :], k0 + 1].astype(np.float64)
         time_s = np.broadcast_to((k0 * self.step_s).astype(np.float64), here.shape[:2])
         return (ahead - here) / self.step_s - self.forecast_current(here, time_s)
+
+    def forecast_tracks_m(self, episode_ids: np.ndarray) -> np.ndarray:
+        """[K, T + 1, 2] the tracks of episodes ``episode_ids`` [K]' particles: where the
+        forecast and the leeway carry each target, step by step from the search start."""
+        return self.tracks_m[self.particles_of(episode_ids)].astype(np.float64)
+
+    def lead_weights(self, episode_ids: np.ndarray) -> np.ndarray | None:
+        """[M, 2] the lead's expected displacement of the centre of episodes ``episode_ids``
+        [K]' targets per unit of a(0), component by component (None without a lead):
+        ``d_c = step_s sum_j rho^(L - j) s_c(x_j) phi(x_j) . a_c(0)`` along the mean lead track
+        x_j of their particles (the AR(1) run backwards, ``E[a(-i) | a(0)] = rho^i a(0)``; the
+        forecast's shear between a target and its track left out)."""
+        if not self.lead_steps:
+            return None
+        lead, model = self.lead_steps, self.error
+        members = self.particles_of(episode_ids)
+        centre = self.lead_tracks_m[members, :-1].astype(np.float64).mean(axis=0)  # [L, 2]
+        decay = model.rho ** (lead - 1 - np.arange(lead))  # [L]: rho^(L - j), j = 1..L
+        phi = model.features(centre).astype(np.float64)  # [L, M]
+        return self.step_s * np.einsum("l,lm,lc->mc", decay, phi, model.std_at(centre))
 
     def step(self, t_next: np.ndarray, target_m: np.ndarray, episode_ids: np.ndarray) -> np.ndarray:
         step = np.minimum(t_next, self._last)
