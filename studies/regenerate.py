@@ -6,8 +6,9 @@
 
 Every episode is a function of (scenario, policy, seed, episode id), so a study's files come out
 bit for bit the same from the same code. The manifest holds, per study, each command and the
-sha256 and size of every file it writes, one line per file (``path: SHA256 BYTES git`` for a
-file git keeps, ``... remade`` for one it ignores); git keeps only the files a reader reads
+digest and size of every file it writes, one line per file (``path: DIGEST BYTES git`` for a
+file git keeps, ``... remade`` for one it ignores; the path under ``docs/results/``, the digest
+the first 128 bits of the file's sha256, 32 hex digits); git keeps only the files a reader reads
 (tables, plan files, the figures the pages embed), the rest is ignored and remade by this
 command.
 
@@ -48,7 +49,7 @@ from matsmi.files import atomic_write_text, read_yaml
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = "docs/results/"
 MANIFEST = ROOT / "docs" / "results" / "manifest.yaml"
-FORMAT = "matsmi-results-manifest/2"
+FORMAT = "matsmi-results-manifest/3"
 PAPER_GRID_FILES = ("table1.md", "results.csv", "grid.yaml", "timings.csv", "figures")
 """What docs/results/paper/ keeps of the paper grid's output folder (its trials stay in runs/)."""
 WORK = Path("/tmp/matsmi-regenerate")  # fixed: matsmi writes the absolute paths of its inputs
@@ -576,12 +577,18 @@ def _studies() -> dict[str, Study]:
 STUDIES = _studies()
 
 
-def sha256(path: Path) -> str:
-    digest = hashlib.sha256()
+DIGEST_HEX = 32
+"""Hex digits of a file's sha256 the manifest keeps: 128 bits, far beyond any chance of two
+versions of a file colliding, at half the size."""
+
+
+def digest(path: Path) -> str:
+    """The first :data:`DIGEST_HEX` hex digits of the sha256 of the file at ``path``."""
+    h = hashlib.sha256()
     with path.open("rb") as fh:
         for block in iter(lambda: fh.read(1 << 20), b""):
-            digest.update(block)
-    return digest.hexdigest()
+            h.update(block)
+    return h.hexdigest()[:DIGEST_HEX]
 
 
 def output_files(root: Path, outputs: tuple[str, ...]) -> dict[str, Path]:
@@ -686,13 +693,20 @@ def read_manifest(path: Path = MANIFEST) -> dict:
 
 
 def file_entry(sha: str, size: int, in_git: bool) -> str:
-    """A file's line in the manifest: its sha256, its size in bytes, whether git keeps it."""
+    """A file's line in the manifest: its :func:`digest`, its size in bytes, whether git
+    keeps it."""
     return f"{sha} {size} {'git' if in_git else 'remade'}"
 
 
 def recorded_sha(entry: str) -> str:
-    """The sha256 of a manifest file line (:func:`file_entry`)."""
+    """The digest of a manifest file line (:func:`file_entry`)."""
     return str(entry).split()[0]
+
+
+def recorded_files(step_entry: dict) -> dict[str, str]:
+    """A manifest step's file lines by their full ``docs/results/...`` names (the manifest
+    keeps them relative to ``docs/results/``)."""
+    return {RESULTS + name: line for name, line in step_entry.get("files", {}).items()}
 
 
 def check(name: str, produced: dict[int, dict[str, Path]], manifest: dict, log=print) -> bool:
@@ -703,9 +717,9 @@ def check(name: str, produced: dict[int, dict[str, Path]], manifest: dict, log=p
     for i, step in enumerate(STUDIES[name].steps):
         if i not in produced:
             continue
-        recorded = by_command.get(step.command, {}).get("files", {})
+        recorded = recorded_files(by_command.get(step.command, {}))
         for path, f in produced[i].items():
-            got = sha256(f)
+            got = digest(f)
             want = recorded_sha(recorded[path]) if path in recorded else None
             state = "new" if want is None else ("match" if want == got else "MISMATCH")
             ok &= state == "match"
@@ -748,10 +762,10 @@ def _ignored(paths: list[str]) -> set[str]:
     return set(done.stdout.split())
 
 
-def _file_entries(files: dict[str, Path]) -> dict[str, dict]:
+def _file_entries(files: dict[str, Path]) -> dict[str, str]:
     ignored = _ignored(list(files))
     return {
-        p: file_entry(sha256(f), f.stat().st_size, p not in ignored)
+        p.removeprefix(RESULTS): file_entry(digest(f), f.stat().st_size, p not in ignored)
         for p, f in sorted(files.items())
     }
 

@@ -4,6 +4,7 @@ records a study's files, finds them again bit for bit and reports a changed file
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import re
@@ -185,8 +186,12 @@ def test_regenerate_records_checks_and_refuses(tmp_path, monkeypatch, capsys):
     manifest = regenerate.read_manifest(manifest_path)
     steps = manifest["studies"]["tiny"]["steps"]
     assert "regenerated" not in steps[0] and steps[1]["regenerated"] is False  # rerun, not
-    assert "docs/results/tiny-spiral/episodes.csv" in steps[0]["files"]
-    assert "docs/results/tiny-spiral/matsmi-output.json" not in steps[0]["files"]  # carries a time
+    assert "tiny-spiral/episodes.csv" in steps[0]["files"]  # under docs/results/
+    assert "tiny-spiral/matsmi-output.json" not in steps[0]["files"]  # carries a time
+    digest, size, kept = steps[0]["files"]["tiny-spiral/table.md"].split()
+    table = results / "tiny-spiral" / "table.md"
+    assert digest == hashlib.sha256(table.read_bytes()).hexdigest()[:32]
+    assert int(size) == table.stat().st_size and kept in ("git", "remade")
     assert (results / "tiny-spiral" / "table.md").is_file()
     # What --check does after a rerun (tests/evaluation/test_evaluation.py and the digests check that a rerun
     # is bit for bit; here, once, to keep the smoke test short): the recorded files match ...
@@ -226,7 +231,8 @@ def test_results_pages_link_to_what_exists():
             if not file.is_dir() and file.suffix != ".md":
                 name = file.relative_to(ROOT).as_posix()
                 assert file.suffix in {".png", ".yaml", ".csv", ".json"}, target
-                assert name in manifest or "manifest" in name or file.suffix == ".csv", name
+                listed = name.removeprefix("docs/results/") in manifest  # its names are under it
+                assert listed or "manifest" in name or file.suffix == ".csv", name
             if anchor:
                 headings = re.findall(r"^#+ (.*)$", file.read_text(), flags=re.M)
                 assert anchor in {heading_anchor(h) for h in headings}, f"{page.name}: {target}"
