@@ -160,11 +160,14 @@ def test_an_interrupted_evaluation_leaves_the_old_result_whole(tmp_path, signum,
         ],
         stdout=subprocess.DEVNULL,
         stderr=subprocess.PIPE,
+        # A shell's background job ignores SIGINT and its children inherit that (Python then
+        # installs no Ctrl-C handler): the command gets the disposition a terminal gives it.
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )
     # Signalled once the progress bar has counted an episode: inside the episode loop, not in
     # the bar's first print (tqdm's constructor, before the with block that closes it: the
     # error line was then glued to the bar) or the work around it (signalled there, the run
-    # twice finished with status 0: the Ctrl-C was lost, where is not known).
+    # twice finished with status 0: the Ctrl-C was lost, most likely to an ignored SIGINT).
     seen = bytearray()
     counted = re.compile(rb"episodes:\s+\d+%\|[^|]*\|\s*[1-9]")
     while not counted.search(seen) and (chunk := proc.stderr.read1(256)):
