@@ -282,6 +282,8 @@ def test_with_an_error_the_shifted_plan_moves_and_its_privileged_variants_read_t
     assert [p.name for p in policies] == ["shifted-plan-true-lead", "shifted-plan-informed"]
     assert all(p.privileged for p in policies)
     assert not shifted_plan_policy(measured, 1, 7).privileged
+    with pytest.raises(ValueError, match="reads the true current: give the world"):
+        shifted_plan_policy(measured, 1, 7, informed=True)
 
 
 def test_one_lead_steps_weights_give_the_lead_of_a_known_a0(measured):

@@ -227,6 +227,8 @@ def shifted_plan_policy(
     from matsmi.policies.planners.shifted_plan import ShiftedPlan, check_shifted_plan
 
     check_shifted_plan(config)  # before the plan is made
+    if informed and world is None:
+        raise ValueError("the informed shifted plan reads the true current: give the world")
     if informed:
         belief = informed_policy(world, seed)
     else:
