@@ -692,13 +692,13 @@ def read_manifest(path: Path = MANIFEST) -> dict:
     return doc
 
 
-def file_entry(sha: str, size: int, in_git: bool) -> str:
+def file_entry(digest_hex: str, size: int, in_git: bool) -> str:
     """A file's line in the manifest: its :func:`digest`, its size in bytes, whether git
     keeps it."""
-    return f"{sha} {size} {'git' if in_git else 'remade'}"
+    return f"{digest_hex} {size} {'git' if in_git else 'remade'}"
 
 
-def recorded_sha(entry: str) -> str:
+def recorded_digest(entry: str) -> str:
     """The digest of a manifest file line (:func:`file_entry`)."""
     return str(entry).split()[0]
 
@@ -720,14 +720,14 @@ def check(name: str, produced: dict[int, dict[str, Path]], manifest: dict, log=p
         recorded = recorded_files(by_command.get(step.command, {}))
         for path, f in produced[i].items():
             got = digest(f)
-            want = recorded_sha(recorded[path]) if path in recorded else None
+            want = recorded_digest(recorded[path]) if path in recorded else None
             state = "new" if want is None else ("match" if want == got else "MISMATCH")
             ok &= state == "match"
             rows.append((state, path, (want or "-")[:12], got[:12]))
         for path in recorded:
             if path not in produced[i]:
                 ok = False
-                rows.append(("missing", path, recorded_sha(recorded[path])[:12], "-"))
+                rows.append(("missing", path, recorded_digest(recorded[path])[:12], "-"))
     log(f"| {name}: file | manifest | regenerated | state |")
     log("| --- | --- | --- | --- |")
     for state, path, want, got in rows:

@@ -233,7 +233,7 @@ def shifted_plan_policy(
         belief = informed_policy(world, seed)
     else:
         belief = current_replan_policy(config, num_envs, seed)
-    return ShiftedPlan(config, belief, world)
+    return ShiftedPlan(belief, world)
 
 
 def _plan_arrays(config: ScenarioConfig, seed: int, horizon: int) -> tuple[np.ndarray, np.ndarray]:

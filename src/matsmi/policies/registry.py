@@ -98,7 +98,7 @@ PLANNERS: dict[str, Callable[[ScenarioConfig, int, int], Policy]] = {
 }
 VARYING_ONLY = ("optimized-per-speed",)
 """Planners that differ from the others only in a scenario whose speed class varies."""
-INFORMED_ONLY = ("replan", "shifted-plan")
+INFORMED_ONLY = ("replan",)
 """Planners that use information before detection: only where the AUVs can hear the target
 or measure the current that carries it."""
 CASE_CURRENTS_ONLY = ("shifted-plan",)

@@ -37,7 +37,7 @@ import numpy as np
 from matsmi.errors import DataError
 from matsmi.sim.belief import LEAVE_STEPS, BeliefMass
 from matsmi.sim.current_error import CurrentErrorFilter
-from matsmi.sim.futures import PLANNING_EPISODE_OFFSET
+from matsmi.sim.futures import planning_episode_ids
 
 
 class CurrentBelief(BeliefMass):
@@ -67,7 +67,7 @@ class CurrentBelief(BeliefMass):
         super().__init__(start_m[:, :, None, :], num_envs, area_m, sonar_range_m)
         self.filter = CurrentErrorFilter(drift, num_envs, noise_mps)
         self.drift = drift  # read for what carries the futures besides the current
-        self.ids = PLANNING_EPISODE_OFFSET + np.arange(self.num_tracks, dtype=np.int64)  # [K]
+        self.ids = planning_episode_ids(self.num_tracks)  # [K]
         self.step_s = float(step_s)
         shape = (num_envs, self.num_tracks)
         self.x_now = np.repeat(self.x_m[0, :1], num_envs, axis=0)  # [B, K] float32

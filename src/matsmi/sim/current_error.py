@@ -44,6 +44,7 @@ import numpy as np
 
 from matsmi.errors import DataError
 from matsmi.sim import rng
+from matsmi.sim.futures import planning_episode_ids
 
 SIGNAL_VARIANCE = re.compile(r"signal variance", re.IGNORECASE)
 """How a HFRProgs optimal-interpolation file names the signal variance its normalised error
@@ -421,32 +422,23 @@ class KnownCurrents:
         planning episode p of the seed, as the prior's starts are
         (:func:`matsmi.policies.planners.current_replan.prior_starts`)."""
         steps = np.rint(np.asarray(time_s) / self.step_s).astype(np.int64)
-        return self._drift.carried_mps(_planning_ids(num_particles), steps)
+        return self._drift.carried_mps(planning_episode_ids(num_particles), steps)
 
     def forecast_tracks_m(self, num_particles: int) -> np.ndarray:
         """[P, T + 1, 2] a search case's belief particles' own tracks (drift: particles; the
         particles of :meth:`carried_mps`, :meth:`ParticleDrift.forecast_tracks_m`)."""
-        return self._drift.forecast_tracks_m(_planning_ids(num_particles))
+        return self._drift.forecast_tracks_m(planning_episode_ids(num_particles))
 
     def lead_weights(self, num_particles: int) -> np.ndarray | None:
         """[M, 2] the expected displacement of the belief particles' centre before the search
         start per unit of a(0) (None without a lead, :meth:`ParticleDrift.lead_weights`)."""
-        return self._drift.lead_weights(_planning_ids(num_particles))
-
-
-def _planning_ids(num_particles: int) -> np.ndarray:
-    """[P] the episodes whose targets a belief's particles are: planning episodes 0..P-1 of
-    the seed, as the prior's starts are."""
-    from matsmi.sim.futures import PLANNING_EPISODE_OFFSET
-
-    return PLANNING_EPISODE_OFFSET + np.arange(num_particles, dtype=np.int64)
+        return self._drift.lead_weights(planning_episode_ids(num_particles))
 
 
 def true_lead_displacement_m(world) -> np.ndarray:
     """PRIVILEGED: [B, 2] how far the error moved each running episode's target before the
-    search start (a search case's ``current_error_lead_s``; zeros without a lead)."""
-    lead = world.drift.lead_displacement_m
-    return np.zeros((world.num_envs, 2)) if lead is None else lead
+    search start (a search case with ``current_error``; zeros where its lead is 0 s)."""
+    return world.drift.lead_displacement_m
 
 
 def true_current_mps(world, pos_m: np.ndarray, time_s: np.ndarray, env=slice(None)) -> np.ndarray:

@@ -28,6 +28,13 @@ PLANNING_EPISODE_OFFSET = 1 << 40
 MAX_PLANNING_TRACKS = 1 << 30
 """Most futures one planning sample holds (its size in bytes is checked too)."""
 
+
+def planning_episode_ids(count: int) -> np.ndarray:
+    """[count] the first ``count`` planning episodes' ids (a planning sample's targets, and
+    the particles of the beliefs that start from it)."""
+    return PLANNING_EPISODE_OFFSET + np.arange(count, dtype=np.int64)
+
+
 _CHUNK = 4096  # drift models hold per-environment arrays: sample in chunks of this many
 
 
@@ -80,8 +87,7 @@ class FutureSampler:
         """``num_tracks`` futures from the planning range of episode ids (disjoint from every
         evaluation episode of ``seed``); ``num_tracks`` is a whole number >= 1."""
         check_int("num_tracks", num_tracks, 1, MAX_PLANNING_TRACKS)
-        ids = PLANNING_EPISODE_OFFSET + np.arange(num_tracks, dtype=np.int64)
-        return self.sample(seed, ids, num_steps)
+        return self.sample(seed, planning_episode_ids(num_tracks), num_steps)
 
     def _sample_chunk(self, seed: int, ids: np.ndarray, steps: int) -> np.ndarray:
         """[K, steps+1, 2] for K <= chunk ids, stepping the drift model as the world does."""

@@ -33,6 +33,7 @@ from matsmi.config import ScenarioConfig
 from matsmi.errors import ConfigError
 from matsmi.policies.planners.current_replan import CurrentReplan, needs_measured_currents
 from matsmi.policies.planners.replan import _toward
+from matsmi.sim.current_error import true_lead_displacement_m
 
 NAME = "shifted-plan"
 
@@ -50,19 +51,16 @@ def check_shifted_plan(config: ScenarioConfig) -> None:
 class ShiftedPlan:
     """The ``optimized`` plan shifted by the area's estimated displacement (module docstring),
     carried by ``belief``: ``replan``'s (:func:`matsmi.policies.plans.shifted_plan_policy`
-    builds it). With ``world``, a privileged variant that takes its targets' true lead
+    builds it, on a scenario :func:`check_shifted_plan` passed). With ``world``, a privileged
+    variant that takes its targets' true lead
     displacement: ``-informed`` with ``informed``'s belief (the true current since the start
     too), ``-true-lead`` with the filter's (what the lead alone is worth)."""
 
-    def __init__(self, config: ScenarioConfig, belief: CurrentReplan, world=None) -> None:
-        from matsmi.sim.current_error import true_lead_displacement_m
-
-        check_shifted_plan(config)
+    def __init__(self, belief: CurrentReplan, world=None) -> None:
         self.belief, self.world, self.privileged = belief, world, world is not None
         self.name = NAME
         if world is not None:
             self.name += "-informed" if belief.privileged else "-true-lead"
-        self.true_lead_m = true_lead_displacement_m if world is not None else None
         known = belief.currents.known
         self.tracks_m = known.forecast_tracks_m(belief.num_particles)  # [P, T + 1, 2]
         self.lead_weights = known.lead_weights(belief.num_particles)  # [M, 2] or None
@@ -80,8 +78,8 @@ class ShiftedPlan:
         b.advance(own_m, k)
         fresh = np.flatnonzero(k == 0)
         if fresh.size and self.lead_weights is not None:
-            if self.true_lead_m is not None:
-                self.lead_m[fresh] = self.true_lead_m(self.world)[fresh]
+            if self.world is not None:
+                self.lead_m[fresh] = true_lead_displacement_m(self.world)[fresh]
             else:
                 mean = b.currents.filter.mean[fresh]  # [K, M, 2] E[a(0)] after step 0's update
                 self.lead_m[fresh] = np.einsum("mc,kmc->kc", self.lead_weights, mean)
