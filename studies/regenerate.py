@@ -8,7 +8,7 @@ Every episode is a function of (scenario, policy, seed, episode id), so a study'
 bit for bit the same from the same code. The manifest holds, per study, each command and the
 digest and size of every file it writes, one line per file (``path: DIGEST BYTES git`` for a
 file git keeps, ``... remade`` for one it ignores; the path under ``docs/results/``, the digest
-the first 128 bits of the file's sha256, 32 hex digits); git keeps only the files a reader reads
+the first 64 bits of the file's sha256, 16 hex digits); git keeps only the files a reader reads
 (tables, plan files, the figures the pages embed), the rest is ignored and remade by this
 command.
 
@@ -49,7 +49,7 @@ from matsmi.files import atomic_write_text, read_yaml
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = "docs/results/"
 MANIFEST = ROOT / "docs" / "results" / "manifest.yaml"
-FORMAT = "matsmi-results-manifest/3"
+FORMAT = "matsmi-results-manifest/4"
 PAPER_GRID_FILES = ("table1.md", "results.csv", "grid.yaml", "timings.csv", "figures")
 """What docs/results/paper/ keeps of the paper grid's output folder (its trials stay in runs/)."""
 WORK = Path("/tmp/matsmi-regenerate")  # fixed: matsmi writes the absolute paths of its inputs
@@ -577,9 +577,10 @@ def _studies() -> dict[str, Study]:
 STUDIES = _studies()
 
 
-DIGEST_HEX = 32
-"""Hex digits of a file's sha256 the manifest keeps: 128 bits, far beyond any chance of two
-versions of a file colliding, at half the size."""
+DIGEST_HEX = 16
+"""Hex digits of a file's sha256 the manifest keeps: 64 bits. The manifest tells a
+regenerated file from its recorded version, not from a forgery: the chance that a changed file
+of the few hundred keeps its 64 bits is below 1e-16, at a quarter of the digest's size."""
 
 
 def digest(path: Path) -> str:

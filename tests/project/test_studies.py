@@ -190,7 +190,7 @@ def test_regenerate_records_checks_and_refuses(tmp_path, monkeypatch, capsys):
     assert "tiny-spiral/matsmi-output.json" not in steps[0]["files"]  # carries a time
     digest, size, kept = steps[0]["files"]["tiny-spiral/table.md"].split()
     table = results / "tiny-spiral" / "table.md"
-    assert digest == hashlib.sha256(table.read_bytes()).hexdigest()[:32]
+    assert digest == hashlib.sha256(table.read_bytes()).hexdigest()[:16]
     assert int(size) == table.stat().st_size and kept in ("git", "remade")
     assert (results / "tiny-spiral" / "table.md").is_file()
     # What --check does after a rerun (tests/evaluation/test_evaluation.py and the digests check that a rerun
