@@ -623,6 +623,15 @@ class DriftConfig:
             return package_dir().joinpath(*path.parts[2:])
         return path
 
+    def field_options(self) -> dict[str, str | None]:
+        """The options :func:`matsmi.ocean.fields.read_current_field` reads ``field_path``
+        with (the variable names the scenario gives)."""
+        return {
+            "u_var": self.field_u_var,
+            "v_var": self.field_v_var,
+            "angle_var": self.field_angle_var,
+        }
+
     def __post_init__(self) -> None:
         check_choice("drift", self.drift, DRIFT_MODELS)
         self._check_current_error()

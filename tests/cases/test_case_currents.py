@@ -54,6 +54,16 @@ def test_the_case_sets_its_currents_file_as_the_forecast(measured, plain):
     }
 
 
+def test_case_worlds_share_one_reading_of_their_files(measured):
+    """Two worlds of the case (other seeds, other batch sizes) share the tracks, the forecast
+    and the error maps, read once per process (matsmi.sim.file_cache)."""
+    first, second = World(measured, num_envs=2, seed=0).drift, World(measured, 3, seed=1).drift
+    assert first.lead_steps > 0
+    assert first.tracks_m is second.tracks_m and first.lead_tracks_m is second.lead_tracks_m
+    assert first.forecast_field.u_mps is second.forecast_field.u_mps
+    assert not first.tracks_m.flags.writeable
+
+
 def test_a_roms_forecast_reads_the_surface_u_v_and_the_grid_angle(cache):
     doc = case_doc()
     doc["currents"] = str(DATA / "nordic4km_roms_currents_2016-02.nc")

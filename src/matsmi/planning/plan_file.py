@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -255,24 +254,14 @@ def load_plan(path: Path, config: ScenarioConfig) -> tuple[PlanFile, list[str]]:
 # ------------------------------------------------------------------------ GeoJSON
 
 
-def _ocean():
-    """The current-field reader and the Earth radius of the local projection."""
-    try:
-        from matsmi.ocean import EARTH_RADIUS_M, read_current_field
-    except ImportError:  # the ocean readers before they moved to matsmi.ocean
-        from matsmi.sim.ocean_data import EARTH_RADIUS_M, read_current_field
-    return read_current_field, EARTH_RADIUS_M
-
-
 def _field_reference(config: ScenarioConfig) -> tuple[float, float] | None:
     """(lon0, lat0) of a geographic current field's local frame, or None."""
     d = config.drift
     if d.drift != "field" or d.field_path is None:
         return None
-    read_current_field, _ = _ocean()
-    current = read_current_field(
-        d.field_file(), u_var=d.field_u_var, v_var=d.field_v_var, angle_var=d.field_angle_var
-    )
+    from matsmi.sim.file_cache import read_field
+
+    current = read_field(d.field_file(), **d.field_options())
     ref = current.provenance.get("reference_lonlat_deg")
     return None if ref is None else (float(ref[0]), float(ref[1]))
 
@@ -288,22 +277,20 @@ def routes_geojson(plan: SearchPlan, config: ScenarioConfig) -> dict[str, Any] |
     ref = _field_reference(config)
     if ref is None:
         return None
-    _, earth_radius_m = _ocean()
-    lon0, lat0 = ref
+    from matsmi.ocean.projection import local_m_to_lonlat
+
     offset = np.asarray(config.drift.field_center_m) - config.env.area_m / 2.0
     features = []
     for i, (start, route) in enumerate(zip(plan.starts_m, plan.waypoints, strict=True)):
         xy = np.vstack([start, route[:, 1:]]) + offset  # [W + 1, 2] field frame, metres
-        lat = lat0 + np.degrees(xy[:, 1] / earth_radius_m)
-        lon = lon0 + np.degrees(xy[:, 0] / (earth_radius_m * math.cos(math.radians(lat0))))
-        lon = (lon + 180.0) % 360.0 - 180.0
+        lonlat = local_m_to_lonlat(xy, *ref)  # [W + 1, 2]
         features.append(
             {
                 "type": "Feature",
                 "properties": {"auv": i, "steps": [0, *route[:, 0].astype(int).tolist()]},
                 "geometry": {
                     "type": "LineString",
-                    "coordinates": np.round(np.stack([lon, lat], 1), 7).tolist(),
+                    "coordinates": np.round(lonlat, 7).tolist(),
                 },
             }
         )

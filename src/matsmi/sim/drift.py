@@ -30,9 +30,7 @@ Every per-episode draw comes from :mod:`matsmi.sim.rng`, so an episode's drift d
 
 from __future__ import annotations
 
-import functools
 import math
-import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Protocol, runtime_checkable
@@ -43,6 +41,7 @@ from matsmi.config import ScenarioConfig, package_dir
 from matsmi.errors import DataError
 from matsmi.memory import check_fits
 from matsmi.sim import rng
+from matsmi.sim.file_cache import field_error_std_mps, per_file_version, read_field
 from matsmi.sim.statedict import load_arrays, save_arrays
 
 if TYPE_CHECKING:
@@ -277,32 +276,17 @@ def _rotate(vec_m: np.ndarray, cos: np.ndarray, sin: np.ndarray) -> np.ndarray:
     return out
 
 
-def file_windows(path: str | Path, is_tracks: bool, **settings) -> Windows:
+@per_file_version(maxsize=8)
+def file_windows(path: str | Path, *, is_tracks: bool, **settings) -> Windows:
     """The windows :func:`cut_windows` cuts from a drift library (or, ``is_tracks``, a tracks
     file) with ``settings``, cut once per process and file version: every world of a run (one
     per policy evaluated, per evaluation during training, per test) shares them, read-only.
-    Cutting is most of the cost of building a world (about 0.1 s of the paper world's 0.15 s).
-    A file that cannot be read is handed to its reader uncached, which names what is wrong."""
-    try:
-        st = os.stat(path)
-    except OSError:
-        return _cut_file(str(path), None, is_tracks, tuple(sorted(settings.items())))
-    stamp = (st.st_mtime_ns, st.st_size, st.st_ino)  # a file written anew is cut anew
-    return _cached_cut(str(path), stamp, is_tracks, tuple(sorted(settings.items())))
-
-
-def _cut_file(path: str, stamp, is_tracks: bool, settings: tuple) -> Windows:
+    Cutting is most of the cost of building a world (about 0.1 s of the paper world's 0.15 s)."""
     from matsmi.ocean.library import load_library
     from matsmi.ocean.tracks import read_tracks
 
     tracks = read_tracks(path) if is_tracks else load_library(path)
-    windows = cut_windows(tracks, **dict(settings))
-    for array in (windows.disp_m, windows.track_index, windows.start_s, windows.native_speed_mps):
-        array.flags.writeable = False  # shared by every world that asks for these windows
-    return windows
-
-
-_cached_cut = functools.lru_cache(maxsize=8)(_cut_file)
+    return cut_windows(tracks, **settings)
 
 
 class LibraryDrift(DriftBase):
@@ -314,7 +298,7 @@ class LibraryDrift(DriftBase):
         d, e = config.drift, config.env
         self.windows = file_windows(
             d.tracks if d.tracks is not None else (d.library or default_library_path()),
-            d.tracks is not None,
+            is_tracks=d.tracks is not None,
             step_s=e.step_s,
             num_steps=max(d.window_steps, e.max_steps),
             scaled_steps=d.window_steps,
@@ -421,13 +405,9 @@ class FieldDrift(DriftBase):
     uniform_current = False
 
     def __init__(self, config: ScenarioConfig, num_envs: int, seed: int) -> None:
-        from matsmi.ocean.fields import read_current_field
-
         d, e = config.drift, config.env
         assert d.field_path is not None  # guaranteed by DriftConfig
-        self.field = read_current_field(
-            d.field_file(), u_var=d.field_u_var, v_var=d.field_v_var, angle_var=d.field_angle_var
-        )
+        self.field = read_field(d.field_file(), **d.field_options())
         f = self.field
         if d.target_speed is None:
             self.scale = 1.0
@@ -452,7 +432,7 @@ class FieldDrift(DriftBase):
     def _error_model(self, config: ScenarioConfig):
         """The error model of ``current_error``, on the field's own grid and frame."""
         f = self.field
-        return error_model(config, f, f.x_m, f.y_m, self.scale, self.offset_m)
+        return error_model(config, f.x_m, f.y_m, self.scale, self.offset_m)
 
     def reset(self, env: np.ndarray, episode_ids: np.ndarray, start_m: np.ndarray) -> None:
         """The error coefficients a(0) of the episodes starting (``current_error``); without it,
@@ -491,16 +471,16 @@ class FieldDrift(DriftBase):
         return moved
 
 
-def error_model(config: ScenarioConfig, field, x_m, y_m, scale: float, offset_m=(0.0, 0.0)):
-    """The :class:`matsmi.sim.current_error.CurrentErrorModel` of ``current_error`` for a
-    forecast ``field`` (a :class:`matsmi.ocean.fields.CurrentField` on its file's grid): the
-    file's error maps (or the constant ``current_error_std_mps``) times ``scale``, on axes
-    ``x_m`` [X], ``y_m`` [Y] that ``offset_m`` [2] takes D's frame to."""
-    from matsmi.sim.current_error import CurrentErrorModel, file_error_std_mps
+def error_model(config: ScenarioConfig, x_m, y_m, scale: float, offset_m=(0.0, 0.0)):
+    """The :class:`matsmi.sim.current_error.CurrentErrorModel` of ``current_error`` for the
+    scenario's forecast: its file's error maps on the file's own grid (or the constant
+    ``current_error_std_mps``) times ``scale``, on axes ``x_m`` [X], ``y_m`` [Y] (the file's
+    cells) that ``offset_m`` [2] takes D's frame to."""
+    from matsmi.sim.current_error import CurrentErrorModel
 
     d = config.drift
     if d.current_error_std_mps is None:
-        std = file_error_std_mps(d.field_file(), field)
+        std = field_error_std_mps(d.field_file(), **d.field_options())
     else:
         std, x_m, y_m = np.full((2, 1, 1), d.current_error_std_mps), x_m[:1], y_m[:1]
     return CurrentErrorModel(

@@ -44,6 +44,7 @@ from matsmi.config import ScenarioConfig, utc_time
 from matsmi.errors import ConfigError, DataError
 from matsmi.sim import rng
 from matsmi.sim.drift import DriftBase, error_model, forecast_at, true_current
+from matsmi.sim.file_cache import per_file_version, read_field, read_particles
 from matsmi.sim.futures import PLANNING_EPISODE_OFFSET
 
 ORDER_STEP = 3
@@ -55,23 +56,29 @@ POOL_STEP = 4
 def particle_tracks(config: ScenarioConfig, lead_steps: int = 0) -> np.ndarray:
     """[K, max_steps + 1, 2] float32 tracks of every particle of the scenario's ensemble from
     the search start; with ``lead_steps`` > 0, [K, lead_steps + 1, 2] those of the steps before
-    it instead (the last is the search start)."""
+    it instead (the last is the search start). Read-only: computed once per process and file
+    version for every world of the case."""
     from datetime import timedelta
-
-    from matsmi.ocean.ensemble import read_ensemble, world_tracks
 
     d, e = config.drift, config.env
     assert d.particles_path is not None and d.particles_center_lonlat is not None
     start = utc_time(d.particles_start_utc or "")
     assert start is not None  # guaranteed by DriftConfig
-    return world_tracks(
-        read_ensemble(d.particles_path),
-        center_lonlat=d.particles_center_lonlat,
+    return _world_tracks(
+        d.particles_path,
+        center_lonlat=tuple(d.particles_center_lonlat),
         area_m=e.area_m,
         start=start - timedelta(seconds=lead_steps * e.step_s),
         step_s=e.step_s,
         num_steps=lead_steps if lead_steps else e.max_steps,
     )
+
+
+@per_file_version(maxsize=8)
+def _world_tracks(path: str | Path, **settings) -> np.ndarray:
+    from matsmi.ocean.ensemble import world_tracks
+
+    return world_tracks(read_particles(path), **settings)
 
 
 def split_pools(count: int) -> tuple[np.ndarray, np.ndarray]:
@@ -103,14 +110,12 @@ def case_forecast(config: ScenarioConfig) -> tuple:
     first frame, shifted to the search start (step 0); times outside the file hold its first or
     last frame (a single map is persistence, as the drift ensemble used it). The file's own grid
     is kept for its error maps, whose cells are its cells."""
-    from matsmi.ocean.fields import CurrentField, read_current_field
+    from matsmi.ocean.fields import CurrentField
     from matsmi.ocean.projection import lonlat_to_local_m
 
     d, e = config.drift, config.env
     assert d.field_path is not None and d.particles_center_lonlat is not None
-    field = read_current_field(
-        d.field_file(), u_var=d.field_u_var, v_var=d.field_v_var, angle_var=d.field_angle_var
-    )
+    field = read_field(d.field_file(), **d.field_options())
     ref = field.provenance.get("reference_lonlat_deg")
     if ref is None:
         raise DataError(
@@ -175,9 +180,9 @@ class ParticleDrift(DriftBase):
         self._leads: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
         # (seed, episode id) -> (its lead's displacement [2], its a(0) [M, 2])
         if config.drift.current_error:
-            file_field, self.forecast_field = case_forecast(config)
+            _, self.forecast_field = case_forecast(config)
             f = self.forecast_field
-            self.error = error_model(config, file_field, f.x_m, f.y_m, 1.0)
+            self.error = error_model(config, f.x_m, f.y_m, 1.0)
             self.coeffs = np.zeros((num_envs, self.error.num_features, 2))
             self.displacement_m = np.zeros((num_envs, 2))
             self.lead_displacement_m = np.zeros((num_envs, 2))
