@@ -29,8 +29,11 @@ def _studies_importable(monkeypatch, tmp_path):
 
 
 def study(monkeypatch, capsys, name: str, *args: str) -> str:
-    """``python -m studies.NAME ARGS`` in this process; its stdout."""
+    """``python -m studies.NAME ARGS`` in this process; its stdout. A copy of the module an
+    earlier test imported is set aside first: ``-m`` runs the module's code afresh, as
+    ``__main__``, and runpy warns when the module is also imported under its own name."""
     monkeypatch.setattr(sys, "argv", [name, *args])
+    monkeypatch.delitem(sys.modules, f"studies.{name}", raising=False)
     runpy.run_module(f"studies.{name}", run_name="__main__")
     return capsys.readouterr().out
 

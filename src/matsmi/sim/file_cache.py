@@ -87,12 +87,3 @@ def field_error_std_mps(path: str | Path, **options) -> np.ndarray:
     from matsmi.sim.current_error import file_error_std_mps
 
     return file_error_std_mps(path, read_field(path, **options))
-
-
-@per_file_version(maxsize=4)
-def read_particles(path: str | Path):
-    """:func:`matsmi.ocean.ensemble.read_ensemble` once per process and file version (its
-    arrays read-only): every world of a case shares the one reading of its ensemble."""
-    from matsmi.ocean.ensemble import read_ensemble
-
-    return read_ensemble(path)

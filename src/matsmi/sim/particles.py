@@ -44,7 +44,7 @@ from matsmi.config import ScenarioConfig, utc_time
 from matsmi.errors import ConfigError, DataError
 from matsmi.sim import rng
 from matsmi.sim.drift import DriftBase, error_model, forecast_at, true_current
-from matsmi.sim.file_cache import per_file_version, read_field, read_particles
+from matsmi.sim.file_cache import per_file_version, read_field
 from matsmi.sim.futures import PLANNING_EPISODE_OFFSET
 
 ORDER_STEP = 3
@@ -76,9 +76,10 @@ def particle_tracks(config: ScenarioConfig, lead_steps: int = 0) -> np.ndarray:
 
 @per_file_version(maxsize=8)
 def _world_tracks(path: str | Path, **settings) -> np.ndarray:
-    from matsmi.ocean.ensemble import world_tracks
+    """The ensemble itself (tens of MB) is not kept: only its tracks on the world's steps."""
+    from matsmi.ocean.ensemble import read_ensemble, world_tracks
 
-    return world_tracks(read_particles(path), **settings)
+    return world_tracks(read_ensemble(path), **settings)
 
 
 def split_pools(count: int) -> tuple[np.ndarray, np.ndarray]:
