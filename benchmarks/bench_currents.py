@@ -10,7 +10,8 @@ search case, its currents file's own error maps, ``measure_currents``) it prints
 seconds ``optimized`` takes for ``--case-episodes`` episodes in ``--case-envs`` environments, each episode's lead
 (the error from the end of the loss window to the search start) run at its reset, with the
 leads of the next episodes run in the same batch (the default) and without (``LEAD_AHEAD`` 0),
-alternately, best of 2. Never asserted in the tests; run from the repository root (the
+alternately, best of 2, then how long a world of the case takes to build once its files are read
+(:mod:`matsmi.sim.file_cache`) against reading them. Never asserted in the tests; run from the repository root (the
 preset's field path is relative to it): ``.venv/bin/python benchmarks/bench_currents.py``.
 """
 
@@ -130,6 +131,37 @@ def lead_cost(case: str, episodes: int, num_envs: int) -> None:
         f"{case}, {episodes} episodes in {num_envs} envs: leads run {default} ahead "
         f"{best[default]:.1f} s, each at its reset {best[0]:.1f} s (x{best[0] / best[default]:.2f})"
     )
+    build_cost(config, num_envs)
+
+
+def build_cost(config, num_envs: int) -> None:
+    """Seconds to build a world of the case once its files are read (matsmi.sim.file_cache),
+    against the reading every build did before: the field, its error maps, the ensemble's tracks
+    and lead tracks (the readers uncached, through ``__wrapped__``); best of 3."""
+    from matsmi.sim import file_cache, particles
+
+    d, lead = config.drift, round(config.drift.current_error_lead_s / config.env.step_s)
+
+    def read() -> None:
+        field = file_cache.read_field.__wrapped__(d.field_file(), **d.field_options())
+        file_error_std_mps(d.field_file(), field)
+        for steps in (0, lead):
+            settings = particles.track_settings(config, steps)
+            particles._world_tracks.__wrapped__(d.particles_path, **settings)
+
+    seconds = {}
+    for name, work in (("build", lambda: World(config, num_envs, seed=0)), ("read", read)):
+        seconds[name] = min(_timed(work) for _ in range(3))
+    print(
+        f"a world of the case built in {seconds['build']:.3f} s with its files read once, "
+        f"against {seconds['read']:.2f} s reading them (x{seconds['read'] / seconds['build']:.0f})"
+    )
+
+
+def _timed(work) -> float:
+    start = time.perf_counter()
+    work()
+    return time.perf_counter() - start
 
 
 def main() -> None:

@@ -90,9 +90,7 @@ def _evaluate(policy: str, out: str, *extra: str, episodes: int = 1000, json: bo
     return Step(" ".join(command.split()), (out,))
 
 
-TRAINING = (
-    "a training run per policy (matsmi train, minutes to an hour each); not rerun by this command"
-)
+TRAINING = "matsmi train runs (minutes to an hour each)"
 PLANS = "docs/results/plans"
 CASES = ("piw-new-jersey", "liferaft-norway")
 

@@ -94,7 +94,7 @@ studies:
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
         --train-set heading_actions=true && matsmi evaluate --policy runs/mappo-currents-heading-2-s0 --scenario measured-currents --target-speed 2 --episodes 1000 --seed 7 --out docs/results/information/mappo-currents-heading-2mps-s0
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         information/mappo-currents-heading-2mps-s0/detection_curves.json: dfa9ee1c06457fc1 11276 remade
         information/mappo-currents-heading-2mps-s0/detection_curves.png: a3fcebfa05f19a75 53020 remade
@@ -105,7 +105,7 @@ studies:
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
         --train-set heading_actions=true && matsmi evaluate --policy runs/mappo-currents-heading-2-s1 --scenario measured-currents --target-speed 2 --episodes 1000 --seed 7 --out docs/results/information/mappo-currents-heading-2mps-s1
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         information/mappo-currents-heading-2mps-s1/detection_curves.json: c5cf47dd460bdfef 11273 remade
         information/mappo-currents-heading-2mps-s1/detection_curves.png: 064d0857ba7ac5c9 52857 remade
@@ -116,7 +116,7 @@ studies:
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
         --train-set heading_actions=true && matsmi evaluate --policy runs/mappo-currents-heading-2-s2 --scenario measured-currents --target-speed 2 --episodes 1000 --seed 7 --out docs/results/information/mappo-currents-heading-2mps-s2
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         information/mappo-currents-heading-2mps-s2/detection_curves.json: 594d97f75fcde56d 11256 remade
         information/mappo-currents-heading-2mps-s2/detection_curves.png: 363f239f9f1700d7 52123 remade
@@ -147,7 +147,7 @@ studies:
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
         && matsmi evaluate --policy runs/mappo-currents-moving-2-s0 --scenario measured-currents --target-speed 2 --episodes 1000 --seed 7 --out docs/results/information/mappo-currents-2mps-s0
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         information/mappo-currents-2mps-s0/detection_curves.json: 25083927a226a4fc 11262 remade
         information/mappo-currents-2mps-s0/detection_curves.png: a11d23a73cd2d737 53924 remade
@@ -158,7 +158,7 @@ studies:
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
         && matsmi evaluate --policy runs/mappo-currents-moving-2-s1 --scenario measured-currents --target-speed 2 --episodes 1000 --seed 7 --out docs/results/information/mappo-currents-2mps-s1
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         information/mappo-currents-2mps-s1/detection_curves.json: bc0418b8a80d3d7b 11266 remade
         information/mappo-currents-2mps-s1/detection_curves.png: 83009aabfea1e20d 53875 remade
@@ -169,7 +169,7 @@ studies:
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
         && matsmi evaluate --policy runs/mappo-currents-moving-2-s2 --scenario measured-currents --target-speed 2 --episodes 1000 --seed 7 --out docs/results/information/mappo-currents-2mps-s2
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         information/mappo-currents-2mps-s2/detection_curves.json: 919deb0039eda221 11255 remade
         information/mappo-currents-2mps-s2/detection_curves.png: 4008443401f59847 53836 remade
@@ -200,7 +200,7 @@ studies:
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
         --train-set heading_actions=true && matsmi evaluate --policy runs/mappo-currents-heading-1-s0 --scenario measured-currents --target-speed 1 --episodes 1000 --seed 7 --out docs/results/information/mappo-currents-heading-1mps-s0
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         information/mappo-currents-heading-1mps-s0/detection_curves.json: 3a3c876344a990b1 11256 remade
         information/mappo-currents-heading-1mps-s0/detection_curves.png: 83c14a7d775b4383 53998 remade
@@ -225,7 +225,7 @@ studies:
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
         --train-set heading_actions=true && matsmi evaluate --policy runs/mappo-currents-heading-3-s0 --scenario measured-currents --target-speed 3 --episodes 1000 --seed 7 --out docs/results/information/mappo-currents-heading-3mps-s0
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         information/mappo-currents-heading-3mps-s0/detection_curves.json: f9e071cafa1209b3 11272 remade
         information/mappo-currents-heading-3mps-s0/detection_curves.png: c6d890dbd09c7164 52124 remade
@@ -270,7 +270,7 @@ studies:
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=replan && matsmi evaluate --policy
         runs/mappo-pinger-replan-1-s0 --scenario pinger --target-speed 1 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-replan-1mps-s0
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         information/mappo-pinger-replan-1mps-s0/detection_curves.json: 45e439ae87af3934 11270 remade
         information/mappo-pinger-replan-1mps-s0/detection_curves.png: ce3dd68387bee6ec 52635 remade
@@ -281,7 +281,7 @@ studies:
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=replan && matsmi evaluate --policy
         runs/mappo-pinger-replan-1-s1 --scenario pinger --target-speed 1 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-replan-1mps-s1
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         information/mappo-pinger-replan-1mps-s1/detection_curves.json: eaee2007ef37c6bd 11273 remade
         information/mappo-pinger-replan-1mps-s1/detection_curves.png: e1b95b863e76908e 52207 remade
@@ -292,7 +292,7 @@ studies:
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=replan && matsmi evaluate --policy
         runs/mappo-pinger-replan-1-s2 --scenario pinger --target-speed 1 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-replan-1mps-s2
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         information/mappo-pinger-replan-1mps-s2/detection_curves.json: eb084ae9eaf90724 11266 remade
         information/mappo-pinger-replan-1mps-s2/detection_curves.png: 1d7c139cd50926e8 52697 remade
@@ -303,7 +303,7 @@ studies:
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=replan && matsmi evaluate --policy
         runs/mappo-pinger-replan-3-s0 --scenario pinger --target-speed 3 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-replan-3mps-s0
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         information/mappo-pinger-replan-3mps-s0/detection_curves.json: e93a248d5c18cef2 11275 remade
         information/mappo-pinger-replan-3mps-s0/detection_curves.png: 4ae10d4e827b9c63 51242 remade
@@ -314,7 +314,7 @@ studies:
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=replan && matsmi evaluate --policy
         runs/mappo-pinger-replan-3-s1 --scenario pinger --target-speed 3 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-replan-3mps-s1
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         information/mappo-pinger-replan-3mps-s1/detection_curves.json: f7557e7c1682c61f 11270 remade
         information/mappo-pinger-replan-3mps-s1/detection_curves.png: 0bf31eb6c055a56a 51197 remade
@@ -325,7 +325,7 @@ studies:
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=replan && matsmi evaluate --policy
         runs/mappo-pinger-replan-3-s2 --scenario pinger --target-speed 3 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-replan-3mps-s2
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         information/mappo-pinger-replan-3mps-s2/detection_curves.json: 22897b288338d5d8 11275 remade
         information/mappo-pinger-replan-3mps-s2/detection_curves.png: 8f4c6bb1d55620d0 51337 remade
@@ -336,7 +336,7 @@ studies:
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=optimized && matsmi evaluate
         --policy runs/mappo-pinger-opt-1-s0 --scenario pinger --target-speed 1 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-opt-1mps-s0
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         information/mappo-pinger-opt-1mps-s0/detection_curves.json: 2801b765199cdf61 11256 remade
         information/mappo-pinger-opt-1mps-s0/detection_curves.png: cc42ea9ea2c2ab30 51764 remade
@@ -347,7 +347,7 @@ studies:
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=optimized && matsmi evaluate
         --policy runs/mappo-pinger-opt-1-s1 --scenario pinger --target-speed 1 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-opt-1mps-s1
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         information/mappo-pinger-opt-1mps-s1/detection_curves.json: 3c050caeb9ef1b5f 11267 remade
         information/mappo-pinger-opt-1mps-s1/detection_curves.png: 4480d858d1c05238 51600 remade
@@ -358,7 +358,7 @@ studies:
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=optimized && matsmi evaluate
         --policy runs/mappo-pinger-opt-1-s2 --scenario pinger --target-speed 1 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-opt-1mps-s2
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         information/mappo-pinger-opt-1mps-s2/detection_curves.json: 3df5e6118a6dc513 11261 remade
         information/mappo-pinger-opt-1mps-s2/detection_curves.png: eb309fe2c9e70e96 51922 remade
@@ -369,7 +369,7 @@ studies:
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
         && matsmi evaluate --policy runs/mappo-pinger-sectors-3-s0 --scenario pinger --target-speed 3 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-sectors-3mps-s0
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         information/mappo-pinger-sectors-3mps-s0/detection_curves.json: 8382aa8e84ab5893 11279 remade
         information/mappo-pinger-sectors-3mps-s0/detection_curves.png: 111d0db49870c543 51271 remade
@@ -380,7 +380,7 @@ studies:
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
         && matsmi evaluate --policy runs/mappo-pinger-sectors-3-s1 --scenario pinger --target-speed 3 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-sectors-3mps-s1
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         information/mappo-pinger-sectors-3mps-s1/detection_curves.json: c22b050875607493 11274 remade
         information/mappo-pinger-sectors-3mps-s1/detection_curves.png: 356e725224fbd57e 50967 remade
@@ -391,7 +391,7 @@ studies:
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
         && matsmi evaluate --policy runs/mappo-pinger-sectors-3-s2 --scenario pinger --target-speed 3 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-sectors-3mps-s2
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         information/mappo-pinger-sectors-3mps-s2/detection_curves.json: a876ccd342eaa7dd 10948 remade
         information/mappo-pinger-sectors-3mps-s2/detection_curves.png: 23da01a173c721ab 51379 remade
@@ -402,7 +402,7 @@ studies:
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=50000 --train-set checkpoint_every=10000 --set observe_belief_sectors=true --train-set warm_start=replan
         && matsmi evaluate --policy runs/mappo-pinger-sectors-long-3-s0 --scenario pinger --target-speed 3 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-sectors-long-3mps-s0
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         information/mappo-pinger-sectors-long-3mps-s0/detection_curves.json: f997c8bd76f1064b 11281 remade
         information/mappo-pinger-sectors-long-3mps-s0/detection_curves.png: 1a0c7cf32711a49f 51458 remade
@@ -457,7 +457,7 @@ studies:
         --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-warm-1-s0 --target-speed 1
         --episodes 1000 --seed 0 --out docs/results/mappo-warm-1mps-s0
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         mappo-warm-1mps-s0/episodes.csv: 0ad9041f04df82ee 57007 remade
         mappo-warm-1mps-s0/results.json: 376bc29b69e81671 8289 git
@@ -466,7 +466,7 @@ studies:
         --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-warm-1-s1 --target-speed 1
         --episodes 1000 --seed 0 --out docs/results/mappo-warm-1mps-s1
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         mappo-warm-1mps-s1/episodes.csv: 7b7c7942eaf87fa3 59924 remade
         mappo-warm-1mps-s1/results.json: be38ff8878b87579 8474 git
@@ -475,7 +475,7 @@ studies:
         --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-warm-1-s2 --target-speed 1
         --episodes 1000 --seed 0 --out docs/results/mappo-warm-1mps-s2
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         mappo-warm-1mps-s2/episodes.csv: 718946a36e54003e 60029 remade
         mappo-warm-1mps-s2/results.json: 8751e09d239738c2 8424 git
@@ -484,7 +484,7 @@ studies:
         --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-warm-2-s0 --target-speed 2
         --episodes 1000 --seed 0 --out docs/results/mappo-warm-2mps-s0
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         mappo-warm-2mps-s0/episodes.csv: 7425b4a2efeae2b5 60862 remade
         mappo-warm-2mps-s0/results.json: 796ea6fc98375b19 8459 git
@@ -493,7 +493,7 @@ studies:
         --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-warm-2-s1 --target-speed 2
         --episodes 1000 --seed 0 --out docs/results/mappo-warm-2mps-s1
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         mappo-warm-2mps-s1/episodes.csv: fdc990302cc8bf33 60922 remade
         mappo-warm-2mps-s1/results.json: ed183830fc403f2b 8216 git
@@ -502,7 +502,7 @@ studies:
         --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-warm-2-s2 --target-speed 2
         --episodes 1000 --seed 0 --out docs/results/mappo-warm-2mps-s2
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         mappo-warm-2mps-s2/episodes.csv: 568bacdb9ecd3fee 60930 remade
         mappo-warm-2mps-s2/results.json: dbe0cbb8a46e2510 8453 git
@@ -511,7 +511,7 @@ studies:
         --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-warm-3-s0 --target-speed 3
         --episodes 1000 --seed 0 --out docs/results/mappo-warm-3mps-s0
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         mappo-warm-3mps-s0/episodes.csv: 5ca7ebc0d8330a70 61295 remade
         mappo-warm-3mps-s0/results.json: f0f039f82aeb7de7 8419 git
@@ -520,7 +520,7 @@ studies:
         --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-warm-3-s1 --target-speed 3
         --episodes 1000 --seed 0 --out docs/results/mappo-warm-3mps-s1
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         mappo-warm-3mps-s1/episodes.csv: 0d0d88da297bb9b4 61274 remade
         mappo-warm-3mps-s1/results.json: a1286eb3de2d9724 8466 git
@@ -529,14 +529,14 @@ studies:
         --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-warm-3-s2 --target-speed 3
         --episodes 1000 --seed 0 --out docs/results/mappo-warm-3mps-s2
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         mappo-warm-3mps-s2/episodes.csv: 2c17ed4418526175 61286 remade
         mappo-warm-3mps-s2/results.json: df15cd43b86561e6 8459 git
         mappo-warm-3mps-s2/table.md: 860f0e8bbae4a7e9 294 git
     - command: matsmi train (the 1 m/s seed-0 recipe above with --episodes 2000) --run-dir runs/abl-bc-only && matsmi evaluate --policy runs/abl-bc-only --target-speed 1 --episodes 1000 --seed 0 --out docs/results/mappo-ablations/bc-only
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         mappo-ablations/bc-only/episodes.csv: 906cc05c614f0a20 52001 remade
         mappo-ablations/bc-only/results.json: c39057e2bdfd8a04 8435 git
@@ -544,7 +544,7 @@ studies:
     - command: matsmi train (the 1 m/s seed-0 recipe above with --train-set warm_start=none) --run-dir runs/abl-no-warm && matsmi evaluate --policy runs/abl-no-warm --target-speed 1 --episodes 1000 --seed
         0 --out docs/results/mappo-ablations/no-warm
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         mappo-ablations/no-warm/episodes.csv: c2e1daf6d157349a 53028 remade
         mappo-ablations/no-warm/results.json: 2e14d737efd7ee91 8440 git
@@ -552,7 +552,7 @@ studies:
     - command: matsmi train (the 1 m/s seed-0 recipe above with --train-set warm_start=none --set observe_step_fraction=false) --run-dir runs/abl-no-step-fraction && matsmi evaluate --policy runs/abl-no-step-fraction
         --target-speed 1 --episodes 1000 --seed 0 --out docs/results/mappo-ablations/no-step-fraction
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         mappo-ablations/no-step-fraction/episodes.csv: 7861770b5ba5b0e5 62114 remade
         mappo-ablations/no-step-fraction/results.json: 292dd81766969386 8424 git
@@ -560,7 +560,7 @@ studies:
     - command: matsmi train (the 1 m/s seed-0 recipe above with --train-set warm_start=spiral) --run-dir runs/abl-warm-spiral && matsmi evaluate --policy runs/abl-warm-spiral --target-speed 1 --episodes
         1000 --seed 0 --out docs/results/mappo-ablations/warm-spiral
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         mappo-ablations/warm-spiral/episodes.csv: 12a71712138fb8a0 54151 remade
         mappo-ablations/warm-spiral/results.json: bf1e39b5e866ab86 8328 git
@@ -568,7 +568,7 @@ studies:
     - command: matsmi train (the 1 m/s seed-0 recipe above with --set reward=paper) --run-dir runs/abl-paper-reward && matsmi evaluate --policy runs/abl-paper-reward --target-speed 1 --episodes 1000 --seed
         0 --out docs/results/mappo-ablations/paper-reward
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         mappo-ablations/paper-reward/episodes.csv: bcdf283bebc6610e 56962 remade
         mappo-ablations/paper-reward/results.json: 692a47f5abca15c6 8458 git
@@ -576,14 +576,14 @@ studies:
     - command: matsmi train (the 1 m/s seed-0 recipe above with --train-set ppo_gamma=0.95) --run-dir runs/abl-gamma-0.95 && matsmi evaluate --policy runs/abl-gamma-0.95 --target-speed 1 --episodes 1000
         --seed 0 --out docs/results/mappo-ablations/gamma-0.95
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         mappo-ablations/gamma-0.95/episodes.csv: 32f39049923fd053 54929 remade
         mappo-ablations/gamma-0.95/results.json: cace382d750367a2 8454 git
         mappo-ablations/gamma-0.95/table.md: 6a595b0f90192f62 289 git
     - command: matsmi train (the 1 m/s seed-0 recipe above with --algo ippo) --run-dir runs/abl-ippo && matsmi evaluate --policy runs/abl-ippo --target-speed 1 --episodes 1000 --seed 0 --out docs/results/mappo-ablations/ippo
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         mappo-ablations/ippo/episodes.csv: 99d4ad9f4800b436 47893 remade
         mappo-ablations/ippo/results.json: 24c624b8fc7b803e 8439 git
@@ -591,7 +591,7 @@ studies:
     - command: matsmi train (the 1 m/s seed-0 recipe above with --algo ippo --seed 1) --run-dir runs/abl-ippo-s1 && matsmi evaluate --policy runs/abl-ippo-s1 --target-speed 1 --episodes 1000 --seed 0 --out
         docs/results/mappo-ablations/ippo-s1
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         mappo-ablations/ippo-s1/detection_curves.json: d53269e16b37f743 11228 remade
         mappo-ablations/ippo-s1/detection_curves.png: b2e33596d4e1197a 49623 remade
@@ -601,7 +601,7 @@ studies:
     - command: matsmi train (the 1 m/s seed-0 recipe above with --algo ippo --seed 2) --run-dir runs/abl-ippo-s2 && matsmi evaluate --policy runs/abl-ippo-s2 --target-speed 1 --episodes 1000 --seed 0 --out
         docs/results/mappo-ablations/ippo-s2
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         mappo-ablations/ippo-s2/detection_curves.json: 28882e62a41c0a9d 11243 remade
         mappo-ablations/ippo-s2/detection_curves.png: c28a746627e45a8b 50824 remade
@@ -611,7 +611,7 @@ studies:
     - command: matsmi train (the 1 m/s seed-0 recipe above with --num-envs 256) --run-dir runs/abl-envs-256 && matsmi evaluate --policy runs/abl-envs-256 --target-speed 1 --episodes 1000 --seed 0 --out
         docs/results/mappo-ablations/envs-256
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         mappo-ablations/envs-256/episodes.csv: 60f0075fea54afeb 53074 remade
         mappo-ablations/envs-256/results.json: 83e6fa4bcc0c83d1 8426 git
@@ -619,7 +619,7 @@ studies:
     - command: matsmi train (the 1 m/s seed-0 recipe above with --set observe_belief=true) --run-dir runs/abl-belief-obs && matsmi evaluate --policy runs/abl-belief-obs --target-speed 1 --episodes 1000
         --seed 0 --out docs/results/mappo-ablations/belief-obs
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         mappo-ablations/belief-obs/detection_curves.json: 224afd851358fecc 11256 remade
         mappo-ablations/belief-obs/detection_curves.png: afc7365648d24a92 51366 remade
@@ -629,7 +629,7 @@ studies:
     - command: matsmi train (the 1 m/s seed-0 recipe above with --episodes 300000 --train-set init_action_std=0.3) --run-dir runs/abl-long-finetune-std0.3 && matsmi evaluate --policy runs/abl-long-finetune-std0.3
         --target-speed 1 --episodes 1000 --seed 0 --out docs/results/mappo-ablations/long-finetune-std0.3
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         mappo-ablations/long-finetune-std0.3/detection_curves.json: 377b86029fe187fa 11249 remade
         mappo-ablations/long-finetune-std0.3/detection_curves.png: 81af02dadbeef3e7 50844 remade
@@ -931,7 +931,7 @@ studies:
         --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-varying-s0 --scenario varying
         --episodes 10000 --seed 0 --out docs/results/varying/e10k-mappo-varying-s0
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         varying/e10k-mappo-varying-s0/detection_curves.json: 011f69103977f5b0 11613 remade
         varying/e10k-mappo-varying-s0/detection_curves.png: fd3dceb5e08847c9 51569 remade
@@ -942,7 +942,7 @@ studies:
         --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-varying-s1 --scenario varying
         --episodes 10000 --seed 0 --out docs/results/varying/e10k-mappo-varying-s1
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         varying/e10k-mappo-varying-s1/detection_curves.json: 6084951527de73aa 11646 remade
         varying/e10k-mappo-varying-s1/detection_curves.png: 1bad8caef78097f7 51556 remade
@@ -953,7 +953,7 @@ studies:
         --train-set init_action_std=0.2 --train-set warm_start=optimized --train-set eval_every=10000 --train-set checkpoint_every=2000 && matsmi evaluate --policy runs/mappo-varying-s2 --scenario varying
         --episodes 10000 --seed 0 --out docs/results/varying/e10k-mappo-varying-s2
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         varying/e10k-mappo-varying-s2/detection_curves.json: 456ea42c0b3711f3 11656 remade
         varying/e10k-mappo-varying-s2/detection_curves.png: f9a973bdd623559c 51620 remade
@@ -963,7 +963,7 @@ studies:
     - command: matsmi train ... --train-set warm_rounds=6 --train-set warm_epochs=20 --seed 0 --run-dir runs/mappo-varying-long-clone-s0 (the recipe above, one change) && matsmi evaluate --policy runs/mappo-varying-long-clone-s0
         --scenario varying --episodes 10000 --seed 0 --out docs/results/varying/e10k-mappo-varying-long-clone-s0
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         varying/e10k-mappo-varying-long-clone-s0/detection_curves.json: dc84b55e180d1a73 11655 remade
         varying/e10k-mappo-varying-long-clone-s0/detection_curves.png: b5d3a07a2a8d5702 52268 remade
@@ -973,7 +973,7 @@ studies:
     - command: matsmi train ... --set observe_start=true --train-set warm_epochs=10 --seed 0 --run-dir runs/mappo-varying-start-s0 (the recipe above, one change) && matsmi evaluate --policy runs/mappo-varying-start-s0
         --scenario varying --episodes 10000 --seed 0 --out docs/results/varying/e10k-mappo-varying-start-s0
       regenerated: false
-      why_not: needs a training run per policy (matsmi train, minutes to an hour each); not rerun by this command
+      why_not: needs matsmi train runs (minutes to an hour each)
       files:
         varying/e10k-mappo-varying-start-s0/detection_curves.json: 34b7759152058332 11643 remade
         varying/e10k-mappo-varying-start-s0/detection_curves.png: f1771b4a1d8c4419 51976 remade

@@ -88,3 +88,15 @@ def test_the_measured_currents_benchmark_runs():
     )
     assert proc.returncode == 0, proc.stderr[-3000:]
     assert "filter predict + update" in proc.stdout
+
+
+@pytest.mark.slow
+def test_the_case_mode_of_the_measured_currents_benchmark_runs():
+    """The case's drift by OpenDrift and its plan, then the timings."""
+    args = ("--case", "piw-new-jersey", "--case-episodes", "4", "--case-envs", "2")
+    proc = subprocess.run(
+        [sys.executable, str(BENCHMARKS / "bench_currents.py"), *args],
+        capture_output=True, text=True, timeout=900, cwd=BENCHMARKS.parent,
+    )  # fmt: skip
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert "leads run 64 ahead" in proc.stdout and "built in" in proc.stdout

@@ -58,20 +58,27 @@ def particle_tracks(config: ScenarioConfig, lead_steps: int = 0) -> np.ndarray:
     the search start; with ``lead_steps`` > 0, [K, lead_steps + 1, 2] those of the steps before
     it instead (the last is the search start). Read-only: computed once per process and file
     version for every world of the case."""
+    path = config.drift.particles_path
+    assert path is not None
+    return _world_tracks(path, **track_settings(config, lead_steps))
+
+
+def track_settings(config: ScenarioConfig, lead_steps: int = 0) -> dict:
+    """The settings of :func:`matsmi.ocean.ensemble.world_tracks` that put the ensemble on the
+    world's steps (:func:`particle_tracks`)."""
     from datetime import timedelta
 
     d, e = config.drift, config.env
-    assert d.particles_path is not None and d.particles_center_lonlat is not None
+    assert d.particles_center_lonlat is not None
     start = utc_time(d.particles_start_utc or "")
     assert start is not None  # guaranteed by DriftConfig
-    return _world_tracks(
-        d.particles_path,
-        center_lonlat=tuple(d.particles_center_lonlat),
-        area_m=e.area_m,
-        start=start - timedelta(seconds=lead_steps * e.step_s),
-        step_s=e.step_s,
-        num_steps=lead_steps if lead_steps else e.max_steps,
-    )
+    return {
+        "center_lonlat": tuple(d.particles_center_lonlat),
+        "area_m": e.area_m,
+        "start": start - timedelta(seconds=lead_steps * e.step_s),
+        "step_s": e.step_s,
+        "num_steps": lead_steps if lead_steps else e.max_steps,
+    }
 
 
 @per_file_version(maxsize=8)
