@@ -18,12 +18,17 @@ DATA = Path(__file__).parent / "data"
 
 LONGEST_FIRST = (
     "test_reproduce.py",
-    "test_reproduce_recovery.py",
     "test_webreport.py",
+    "test_studies.py",
+    "test_reproduce_recovery.py",
     "test_cli.py",
-    "test_ppo.py",
     "test_reproduce_processes.py",
+    "test_ppo.py",
+    "test_case_currents.py",
     "test_rl.py",
+    "test_warm_start.py",
+    "test_bayes.py",
+    "test_webreport_case.py",
     "test_run_dir.py",
     "test_foreign_folders.py",
 )
