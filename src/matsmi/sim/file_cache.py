@@ -3,10 +3,9 @@
 Every world of a run builds its drift from the same files (one world per policy evaluated, per
 evaluation during training, per planning sample, per test), and reading them (the currents
 file, its error maps, the drift ensemble put on the world's steps) was nearly all of building a
-world in a search case. :func:`per_file_version` keeps what a reader returned
-for a file, keyed by the file's version (modification time, size, inode: a file written anew is
-read anew) and the reader's options, and makes the arrays in it read-only, since every world that
-asks shares them.
+world in a search case. :func:`per_file_version` keeps what a reader returned for a file, keyed
+by the file's version (modification time, size, inode: a file written anew is read anew) and the
+reader's options, and makes the arrays in it read-only, since every world that asks shares them.
 """
 
 from __future__ import annotations
