@@ -123,9 +123,10 @@ def lead_cost(case: str, episodes: int, num_envs: int) -> None:
     for _ in range(2):
         for ahead in best:
             particles.LEAD_AHEAD = ahead
-            start = time.perf_counter()
-            evaluate("optimized", config, episodes=episodes, seed=0, num_envs=num_envs)
-            best[ahead] = min(best[ahead], time.perf_counter() - start)
+            run = _timed(
+                lambda: evaluate("optimized", config, episodes=episodes, seed=0, num_envs=num_envs)
+            )
+            best[ahead] = min(best[ahead], run)
     particles.LEAD_AHEAD = default
     print(
         f"{case}, {episodes} episodes in {num_envs} envs: leads run {default} ahead "
@@ -140,7 +141,7 @@ def build_cost(config, num_envs: int) -> None:
     and lead tracks (the readers uncached, through ``__wrapped__``); best of 3."""
     from matsmi.sim import file_cache, particles
 
-    d, lead = config.drift, round(config.drift.current_error_lead_s / config.env.step_s)
+    d, lead = config.drift, World(config, 1, seed=0).drift.lead_steps  # files read here
 
     def read() -> None:
         field = file_cache.read_field.__wrapped__(d.field_file(), **d.field_options())

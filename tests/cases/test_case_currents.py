@@ -84,10 +84,11 @@ def test_a_case_of_two_currents_files_is_refused(cache):
 def test_the_forecast_at_a_grid_node_is_the_files_value_there(measured):
     """A node of the file's grid, taken to lon/lat by the file's plane and into D's frame by
     the case's: the forecast there is the file's value, whatever the two reference points."""
-    from matsmi.sim.particles import case_forecast
+    from matsmi.sim.file_cache import read_field
 
     drift = make_drift(measured, 1, 0)
-    f = case_forecast(measured)[0]  # the file on its own grid
+    d = measured.drift
+    f = read_field(d.field_file(), **d.field_options())  # the file on its own grid
     ref = f.provenance["reference_lonlat_deg"]
     j, i = np.argwhere(f.valid)[len(np.argwhere(f.valid)) // 2]
     lonlat = local_m_to_lonlat(np.array([f.x_m[i], f.y_m[j]]), *ref)

@@ -105,9 +105,9 @@ def planning_pool_size(config: ScenarioConfig) -> int:
         return len(split_pools(int(ds.sizes.get("trajectory", 0)))[1])
 
 
-def case_forecast(config: ScenarioConfig) -> tuple:
-    """(the file's field on its own grid, the same field in D's frame): a case's currents file
-    as the forecast of ``current_error``.
+def case_forecast(config: ScenarioConfig):
+    """A case's currents file in D's frame (a :class:`matsmi.ocean.fields.CurrentField`): the
+    forecast of ``current_error``.
 
     Both frames are equirectangular tangent planes (:mod:`matsmi.ocean.projection`): D's about
     ``particles_center_lonlat`` (shifted by half a side), the field's about its own reference
@@ -116,8 +116,8 @@ def case_forecast(config: ScenarioConfig) -> tuple:
     of D's frame: the forecast is interpolated in D's frame with no approximation beyond the
     planes'. Velocities are m/s east and north in both. Times: the field's seconds since its
     first frame, shifted to the search start (step 0); times outside the file hold its first or
-    last frame (a single map is persistence, as the drift ensemble used it). The file's own grid
-    is kept for its error maps, whose cells are its cells."""
+    last frame (a single map is persistence, as the drift ensemble used it). The axes keep the
+    file's cells, which its error maps are on (:func:`matsmi.sim.drift.error_model`)."""
     from matsmi.ocean.fields import CurrentField
     from matsmi.ocean.projection import lonlat_to_local_m
 
@@ -140,7 +140,7 @@ def case_forecast(config: ScenarioConfig) -> tuple:
     first = utc_time(field.provenance["time_start_utc"])
     assert start is not None and first is not None
     time_s = field.time_s - (start - first).total_seconds()  # [T] from the search start
-    return field, CurrentField(x_m, y_m, time_s, field.u_mps, field.v_mps, field.valid, {})
+    return CurrentField(x_m, y_m, time_s, field.u_mps, field.v_mps, field.valid, {})
 
 
 LEAD_AHEAD = 64
@@ -188,7 +188,7 @@ class ParticleDrift(DriftBase):
         self._leads: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
         # (seed, episode id) -> (its lead's displacement [2], its a(0) [M, 2])
         if config.drift.current_error:
-            _, self.forecast_field = case_forecast(config)
+            self.forecast_field = case_forecast(config)
             f = self.forecast_field
             self.error = error_model(config, f.x_m, f.y_m, 1.0)
             self.coeffs = np.zeros((num_envs, self.error.num_features, 2))
@@ -240,13 +240,15 @@ class ParticleDrift(DriftBase):
         after the highest one asked for are run in the same batch and kept (every row of the
         batch is computed on its own: an episode's lead does not depend on its batch)."""
         ids = np.asarray(episode_ids, dtype=np.int64)
-        missing = np.array([i for i in ids.tolist() if (self.seed, i) not in self._leads])
+        missing = np.array(
+            [i for i in ids.tolist() if (self.seed, i) not in self._leads], dtype=np.int64
+        )
         if missing.size:
             if len(self._leads) > LEAD_KEPT:
                 self._leads.clear()
             ahead = np.arange(missing.max() + 1, missing.max() + 1 + LEAD_AHEAD)
             ahead = ahead[[(self.seed, i) not in self._leads for i in ahead.tolist()]]
-            batch = np.unique(np.concatenate([missing.astype(np.int64), ahead]))
+            batch = np.unique(np.concatenate([missing, ahead]))
             moved, coeffs = self._run_leads(batch)
             for i, m, c in zip(batch.tolist(), moved, coeffs, strict=True):
                 self._leads[(self.seed, i)] = (m, c)
