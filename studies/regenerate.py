@@ -7,8 +7,9 @@
 Every episode is a function of (scenario, policy, seed, episode id), so a study's files come out
 bit for bit the same from the same code. The manifest holds, per study, each command and the
 digest and size of every file it writes, one line per file (``path: DIGEST BYTES git`` for a
-file git keeps, ``... remade`` for one it ignores; the path under ``docs/results/``, the digest
-the first 64 bits of the file's sha256, 16 hex digits); git keeps only the files a reader reads
+file git keeps, ``... remade`` for one it ignores; the digest the first 64 bits of the file's
+sha256, 16 hex digits; the path under the step's ``under:``, the folder under ``docs/results/``
+that holds all its files, written once a step); git keeps only the files a reader reads
 (tables, plan files, the figures the pages embed), the rest is ignored and remade by this
 command.
 
@@ -34,6 +35,7 @@ from __future__ import annotations
 import argparse
 import hashlib
 import os
+import posixpath
 import shlex
 import shutil
 import subprocess
@@ -49,7 +51,7 @@ from matsmi.files import atomic_write_text, read_yaml
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = "docs/results/"
 MANIFEST = ROOT / "docs" / "results" / "manifest.yaml"
-FORMAT = "matsmi-results-manifest/4"
+FORMAT = "matsmi-results-manifest/5"
 PAPER_GRID_FILES = ("table1.md", "results.csv", "grid.yaml", "timings.csv", "figures")
 """What docs/results/paper/ keeps of the paper grid's output folder (its trials stay in runs/)."""
 WORK = Path("/tmp/matsmi-regenerate")  # fixed: matsmi writes the absolute paths of its inputs
@@ -704,8 +706,12 @@ def recorded_digest(entry: str) -> str:
 
 def recorded_files(step_entry: dict) -> dict[str, str]:
     """A manifest step's file lines by their full ``docs/results/...`` names (the manifest
-    keeps them relative to ``docs/results/``)."""
-    return {RESULTS + name: line for name, line in step_entry.get("files", {}).items()}
+    keeps them relative to the step's ``under``, a folder under ``docs/results/``)."""
+    under = step_entry.get("under", "")
+    return {
+        posixpath.join(RESULTS, under, name): line
+        for name, line in step_entry.get("files", {}).items()
+    }
 
 
 def check(name: str, produced: dict[int, dict[str, Path]], manifest: dict, log=print) -> bool:
@@ -761,12 +767,19 @@ def _ignored(paths: list[str]) -> set[str]:
     return set(done.stdout.split())
 
 
-def _file_entries(files: dict[str, Path]) -> dict[str, str]:
+def _file_entries(files: dict[str, Path]) -> dict:
+    """A step's ``under`` (the folder under docs/results/ that holds all its files, when there
+    is one) and its ``files`` lines relative to it (:func:`recorded_files` reads them)."""
     ignored = _ignored(list(files))
-    return {
-        p.removeprefix(RESULTS): file_entry(digest(f), f.stat().st_size, p not in ignored)
+    names = [p.removeprefix(RESULTS) for p in files]
+    under = posixpath.dirname(posixpath.commonprefix(names))
+    lines = {
+        posixpath.relpath(p.removeprefix(RESULTS), under or "."): file_entry(
+            digest(f), f.stat().st_size, p not in ignored
+        )
         for p, f in sorted(files.items())
     }
+    return ({"under": under} if under else {}) | {"files": lines}
 
 
 def update(
@@ -789,14 +802,14 @@ def update(
                 target = results / p[len(RESULTS) :]
                 target.parent.mkdir(parents=True, exist_ok=True)
                 shutil.copy2(f, target)
-            entry["files"] = _file_entries(produced[i])
+            entry |= _file_entries(produced[i])
         elif step.command in old and old[step.command].get("files"):
             entry = dict(old[step.command])
         else:
             why = f"needs {step.needs}" if step.needs else not_rerun
             entry["regenerated"] = False
             entry["why_not"] = why  # the hashes are those of the files as committed
-            entry["files"] = _file_entries(output_files(results, step.outputs))
+            entry |= _file_entries(output_files(results, step.outputs))
         steps.append(entry)
     commit = _git("rev-parse", "--short", "HEAD")
     manifest = read_manifest(path)  # afresh: another study may have been recorded meanwhile

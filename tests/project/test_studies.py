@@ -189,9 +189,11 @@ def test_regenerate_records_checks_and_refuses(tmp_path, monkeypatch, capsys):
     manifest = regenerate.read_manifest(manifest_path)
     steps = manifest["studies"]["tiny"]["steps"]
     assert "regenerated" not in steps[0] and steps[1]["regenerated"] is False  # rerun, not
-    assert "tiny-spiral/episodes.csv" in steps[0]["files"]  # under docs/results/
-    assert "tiny-spiral/matsmi-output.json" not in steps[0]["files"]  # carries a time
-    digest, size, kept = steps[0]["files"]["tiny-spiral/table.md"].split()
+    assert steps[0]["under"] == "tiny-spiral"  # the folder under docs/results/ of its files
+    assert "episodes.csv" in steps[0]["files"]
+    assert "matsmi-output.json" not in steps[0]["files"]  # carries a time
+    assert "docs/results/tiny-spiral/table.md" in regenerate.recorded_files(steps[0])
+    digest, size, kept = steps[0]["files"]["table.md"].split()
     table = results / "tiny-spiral" / "table.md"
     assert digest == hashlib.sha256(table.read_bytes()).hexdigest()[:16]
     assert int(size) == table.stat().st_size and kept in ("git", "remade")
@@ -223,7 +225,14 @@ def test_results_pages_link_to_what_exists():
         *sorted((ROOT / "docs").glob("*.md")),
         *sorted((ROOT / "docs" / "results").glob("*.md")),
     ]
-    manifest = (ROOT / "docs" / "results" / "manifest.yaml").read_text()
+    from studies import regenerate
+
+    listed_files = {
+        name
+        for study in regenerate.read_manifest()["studies"].values()
+        for step in study["steps"]
+        for name in regenerate.recorded_files(step)
+    }
     for page in pages:
         for target in re.findall(r"\]\(([^)\s]+)\)", page.read_text()):
             if re.match(r"[a-z]+:", target):
@@ -234,7 +243,7 @@ def test_results_pages_link_to_what_exists():
             if not file.is_dir() and file.suffix != ".md":
                 name = file.relative_to(ROOT).as_posix()
                 assert file.suffix in {".png", ".yaml", ".csv", ".json"}, target
-                listed = name.removeprefix("docs/results/") in manifest  # its names are under it
+                listed = name in listed_files
                 assert listed or "manifest" in name or file.suffix == ".csv", name
             if anchor:
                 headings = re.findall(r"^#+ (.*)$", file.read_text(), flags=re.M)
