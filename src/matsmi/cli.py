@@ -492,6 +492,7 @@ def train_cmd(
     scenario: ScenarioOpt = "paper",
     sets: SetOpt = None,
     tracks: TracksOpt = None,
+    case: CaseOpt = None,
     train_sets: Annotated[
         list[str] | None,
         typer.Option(
@@ -516,7 +517,7 @@ def train_cmd(
         if value is not None:
             values[key] = value
     train_cfg = make_train_config(**values)
-    config = resolve(scenario, sets, target_speed, tracks)
+    config = resolve(scenario, sets, target_speed, tracks, case)
     check_output_dir(run_dir, "--run-dir")
     try:
         trainer = train(train_cfg, config, run_dir, resume=resume)

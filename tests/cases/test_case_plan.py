@@ -296,7 +296,7 @@ def test_case_plan_refuses_a_users_folder_before_drifting(cache, tmp_path):
     assert not leeway.entry_dir(read_case(path)).exists()
 
 
-# -------------------------------------------------------------- evaluate / render --case
+# ------------------------------------------------------ evaluate / train / render --case
 
 
 def test_evaluate_case_all_lists_the_iamsar_patterns_and_not_the_spiral(case_file):
@@ -332,6 +332,27 @@ def test_evaluate_case_refuses_target_speed(case_file):
     assert done.returncode == 2
     assert done.stderr.strip().endswith(
         "error: --case and --target-speed disagree: a case sets its own world (its drift "
+        "ensemble, vehicles and window); give one or the other"
+    )
+
+
+def test_train_case_records_the_case_world_and_evaluate_case_scores_the_run(case_file, tmp_path):
+    run_dir = tmp_path / "run"
+    args = ("--algo", "mappo", "--episodes", "8", "--num-envs", "4", "--run-dir", str(run_dir))
+    done = run("train", "--case", str(case_file), *args)
+    assert "trained mappo for 8 episodes" in done.stdout
+    drift = yaml.safe_load((run_dir / "config.yaml").read_text())["scenario"]["drift"]
+    assert drift["drift"] == "particles" and drift["particles_path"].endswith("ensemble.nc")
+    done = run("evaluate", "--case", str(case_file), "--policy", str(run_dir), "--episodes", "20")
+    assert "| mappo (run) |" in done.stdout
+
+
+def test_train_case_refuses_a_scenario_beside_it(case_file, tmp_path):
+    args = ("--algo", "mappo", "--scenario", "pinger", "--run-dir", str(tmp_path / "run"))
+    done = run("train", "--case", str(case_file), *args, check=False)
+    assert (done.returncode, done.stdout) == (2, "") and not (tmp_path / "run").exists()
+    assert done.stderr.strip().endswith(
+        "error: --case and --scenario pinger disagree: a case sets its own world (its drift "
         "ensemble, vehicles and window); give one or the other"
     )
 

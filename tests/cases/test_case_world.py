@@ -192,6 +192,20 @@ def test_the_planning_futures_are_the_planning_pools_tracks(cw):
     np.testing.assert_allclose(futures.track_m, drift.tracks_m[particles], atol=1e-3)
 
 
+def test_a_training_run_in_a_case_meets_only_planning_particles(cw, tmp_path):
+    from matsmi.config import make_train_config
+    from matsmi.rl.train import Trainer
+
+    cfg = make_train_config(algo="mappo", num_envs=4, episodes=40, rollout_steps=8)
+    trainer = Trainer(cfg, cw.config, tmp_path / "run")
+    planning = set(split_pools(K)[1].tolist())
+    met = set(trainer.world.drift.particle.tolist())
+    while trainer.episode < 24:  # every environment through several episodes
+        trainer.step(lambda row: None)
+        met |= set(trainer.world.drift.particle.tolist())
+    assert len(met) >= 24 and met <= planning
+
+
 def test_auv_in_current_is_refused_with_particles(cw):
     with pytest.raises(ConfigError) as err:
         World(cw.config.replace(auv_in_current=True), num_envs=1)

@@ -89,6 +89,7 @@ from matsmi.rl.run_dir import (
     write_run_config,
 )
 from matsmi.rl.warm_start import check_warm_start
+from matsmi.sim.futures import training_episode_ids
 from matsmi.sim.rewards import TERMS
 from matsmi.sim.world import World
 
@@ -346,7 +347,9 @@ class Trainer:
         self.world = World(self.scenario, num_envs=train.num_envs, seed=train.seed)
         self.algo = make_algorithm(train, self.world.num_agents, self.world.obs_dim)
         self.learner = self.algo.learner
-        self.obs = self.world.reset(train.seed)
+        self.obs = self.world.reset(
+            train.seed, episode_ids=training_episode_ids(self.scenario, train.num_envs)
+        )
         b = train.num_envs
         self.running_return = np.zeros(b)
         self.running_terms = np.zeros((b, len(TERMS)))

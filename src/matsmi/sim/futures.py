@@ -35,6 +35,20 @@ def planning_episode_ids(count: int) -> np.ndarray:
     return PLANNING_EPISODE_OFFSET + np.arange(count, dtype=np.int64)
 
 
+def training_episode_ids(config: ScenarioConfig, count: int) -> np.ndarray:
+    """[count] the ids a training run's first ``count`` episodes start with (later ones follow
+    at strides of ``count``, :meth:`matsmi.sim.world.World.reset`).
+
+    In the generated worlds an episode is a function of (seed, id), so a run trained on its own
+    seed meets no episode of an evaluation seed, and its ids start at 0. A search case's
+    held-out particles (the evaluation pool, :mod:`matsmi.sim.particles`) are the same for every
+    seed, so there training starts at :data:`PLANNING_EPISODE_OFFSET`: its targets are
+    planning-pool particles, which the planners' samples draw from too, and no evaluation
+    episode's particle is trained on."""
+    first = PLANNING_EPISODE_OFFSET if config.drift.drift == "particles" else 0
+    return first + np.arange(count, dtype=np.int64)
+
+
 _CHUNK = 4096  # drift models hold per-environment arrays: sample in chunks of this many
 
 
