@@ -93,6 +93,28 @@ def _evaluate(policy: str, out: str, *extra: str, episodes: int = 1000, json: bo
 
 
 TRAINING = "matsmi train runs (minutes to an hour each)"
+
+
+def _on_seed_7(world: str, policy: str, out: str) -> Step:
+    """``policy`` evaluated in the world the options ``world`` pose, on the 1 000 episodes of
+    seed 7 (the learned runs' episodes)."""
+    return Step(
+        f"matsmi evaluate {world} --policy {policy} --episodes 1000 --seed 7 --out {out}", (out,)
+    )
+
+
+def _learned(world: str, seed: int, run: str, out: str, flags: str, episodes: int = 50000) -> Step:
+    """A MAPPO run of training seed ``seed`` in the world the options ``world`` pose, with the
+    training options ``flags``, then its evaluation on the 1 000 episodes of seed 7."""
+    return Step(
+        f"matsmi train --algo mappo {world} --num-envs 1024 --episodes {episodes} --seed {seed} "
+        f"--run-dir {run} {flags} && matsmi evaluate --policy {run} {world} --episodes 1000 "
+        f"--seed 7 --out {out}",
+        (out,),
+        TRAINING,
+    )
+
+
 PLANS = "docs/results/plans"
 CASES = ("piw-new-jersey", "liferaft-norway")
 
@@ -365,14 +387,8 @@ def _studies() -> dict[str, Study]:
     learned = []
     for speed in (1, 3):
         for policy in ("optimized", "replan"):
-            out = f"{info}/pinger-{speed}mps-{policy}"
-            learned.append(
-                Step(
-                    f"matsmi evaluate --scenario pinger --target-speed {speed} --policy {policy} "
-                    f"--episodes 1000 --seed 7 --out {out}",
-                    (out,),
-                )
-            )
+            world = f"--scenario pinger --target-speed {speed}"
+            learned.append(_on_seed_7(world, policy, f"{info}/pinger-{speed}mps-{policy}"))
     pinger_recipe = (
         "--set reward=belief --set observe_step_fraction=true --set observe_belief=true "
         "--train-set hidden=128 --train-set init_action_std=0.2 "
@@ -389,34 +405,19 @@ def _studies() -> dict[str, Study]:
                     f"runs/mappo-pinger-{tag}-{speed}-s{s}",
                     f"{info}/mappo-pinger-{tag}-{speed}mps-s{s}",
                 )
+                world = f"--scenario pinger --target-speed {speed}"
                 learned.append(
-                    Step(
-                        f"matsmi train --algo mappo --scenario pinger --target-speed {speed} "
-                        f"--num-envs 1024 --episodes 50000 --seed {s} --run-dir {run} {flags} "
-                        f"--train-set warm_start={teacher} && matsmi evaluate --policy {run} "
-                        f"--scenario pinger --target-speed {speed} --episodes 1000 --seed 7 --out {out}",
-                        (out,),
-                        TRAINING,
-                    )
+                    _learned(world, s, run, out, f"{flags} --train-set warm_start={teacher}")
                 )
     pinger_2mps = [
-        Step(
-            f"matsmi evaluate --scenario pinger --target-speed 2 --policy {policy} "
-            f"--episodes 1000 --seed 7 --out {info}/pinger-2mps-{policy}",
-            (f"{info}/pinger-2mps-{policy}",),
-        )
+        _on_seed_7("--scenario pinger --target-speed 2", policy, f"{info}/pinger-2mps-{policy}")
         for policy in ("optimized", "replan")
     ]
     sectors_2mps = ("runs/mappo-pinger-sectors-2-s0", f"{info}/mappo-pinger-sectors-2mps-s0")
+    sectors = "--set observe_belief_sectors=true --train-set warm_start=replan"
     pinger_2mps.append(
-        Step(
-            "matsmi train --algo mappo --scenario pinger --target-speed 2 --num-envs 1024 "
-            f"--episodes 50000 --seed 0 --run-dir {sectors_2mps[0]} {pinger_flags} "
-            "--set observe_belief_sectors=true --train-set warm_start=replan && matsmi evaluate "
-            f"--policy {sectors_2mps[0]} --scenario pinger --target-speed 2 --episodes 1000 "
-            f"--seed 7 --out {sectors_2mps[1]}",
-            (sectors_2mps[1],),
-            TRAINING,
+        _learned(
+            "--scenario pinger --target-speed 2", 0, *sectors_2mps, f"{pinger_flags} {sectors}"
         )
     )
     long_run, long_out = (
@@ -425,25 +426,34 @@ def _studies() -> dict[str, Study]:
     )
     long_flags = f"{pinger_recipe}--train-set eval_every=50000 --train-set checkpoint_every=10000"
     learned.append(  # the sectors run of seed 0 eight times as long: does more PPO help?
-        Step(
-            "matsmi train --algo mappo --scenario pinger --target-speed 3 --num-envs 1024 "
-            f"--episodes 400000 --seed 0 --run-dir {long_run} {long_flags} "
-            "--set observe_belief_sectors=true --train-set warm_start=replan && matsmi evaluate "
-            f"--policy {long_run} --scenario pinger --target-speed 3 --episodes 1000 --seed 7 "
-            f"--out {long_out}",
-            (long_out,),
-            TRAINING,
+        _learned(
+            "--scenario pinger --target-speed 3",
+            0,
+            long_run,
+            long_out,
+            f"{long_flags} {sectors}",
+            episodes=400000,
         )
     )
 
+    beacon = "--set pinger_range_m=3000 --set pinger_bearing_noise_deg=10"  # the preset's
+    cases_learned = []  # the sectors recipe trained in each case's pinger world
+    for case in CASES:
+        for policy in ("optimized", "replan"):
+            out = f"{info}/case-pinger-{case}-{policy}"
+            cases_learned.append(_on_seed_7(f"--case {case} {beacon}", policy, out))
+        for s in (0, 1, 2):
+            run, out = (
+                f"runs/mappo-case-pinger-{case}-s{s}",
+                f"{info}/mappo-case-pinger-{case}-s{s}",
+            )
+            world = f"--case {case} {beacon}"
+            cases_learned.append(_learned(world, s, run, out, f"{pinger_flags} {sectors}"))
+
     def currents_planner(policy: str, speed: int = 2) -> Step:
         """``policy`` (a planner) in the measured-currents world, on seed 7."""
-        out = f"{info}/currents-{speed}mps-{policy}"
-        return Step(
-            f"matsmi evaluate --scenario measured-currents --target-speed {speed} "
-            f"--policy {policy} --episodes 1000 --seed 7 --out {out}",
-            (out,),
-        )
+        world = f"--scenario measured-currents --target-speed {speed}"
+        return _on_seed_7(world, policy, f"{info}/currents-{speed}mps-{policy}")
 
     currents = [currents_planner(policy) for policy in ("optimized", "replan")]
 
@@ -454,15 +464,8 @@ def _studies() -> dict[str, Study]:
         out = f"{info}/mappo-currents-{tag}-{speed}mps-s{s}"
         if tag == "moving":
             out = f"{info}/mappo-currents-{speed}mps-s{s}"
-        return Step(
-            f"matsmi train --algo mappo --scenario measured-currents --target-speed {speed} "
-            f"--num-envs 1024 --episodes 50000 --seed {s} --run-dir {run} {pinger_flags} "
-            f"--set observe_belief_sectors=true --train-set warm_start=replan{extra} && matsmi "
-            f"evaluate --policy {run} --scenario measured-currents --target-speed {speed} "
-            f"--episodes 1000 --seed 7 --out {out}",
-            (out,),
-            TRAINING,
-        )
+        world = f"--scenario measured-currents --target-speed {speed}"
+        return _learned(world, s, run, out, f"{pinger_flags} {sectors}{extra}")
 
     currents += [currents_run(s, "moving") for s in (0, 1, 2)]
     heading_flag = " --train-set heading_actions=true"
@@ -510,6 +513,13 @@ def _studies() -> dict[str, Study]:
             "the pinger's sectors MAPPO at 2 m/s (training seed 0), with the plan and replan on "
             "the same 1 000 paired episodes of seed 7",
             tuple(pinger_2mps),
+        ),
+        "information-cases-learned": Study(
+            "docs/results/information.md",
+            "MAPPO in the pinger world of each shipped search case, warm-started from replan "
+            "(the sectors recipe): 3 seeds, with the plan and replan on 1 000 held-out particles "
+            "of seed 7",
+            tuple(cases_learned),
         ),
         "information-currents": information["measured-currents"],
         "information-currents-ablations": information_currents_ablations,

@@ -43,8 +43,9 @@ def training_episode_ids(config: ScenarioConfig, count: int) -> np.ndarray:
     seed meets no episode of an evaluation seed, and its ids start at 0. A search case's
     held-out particles (the evaluation pool, :mod:`matsmi.sim.particles`) are the same for every
     seed, so there training starts at :data:`PLANNING_EPISODE_OFFSET`: its targets are
-    planning-pool particles, which the planners' samples draw from too, and no evaluation
-    episode's particle is trained on."""
+    planning-pool particles, which the planners' samples draw from too (as do the warm start's
+    rollouts, :data:`matsmi.rl.warm_start.WARM_EPISODE_OFFSET`), and no evaluation episode's
+    particle is trained on."""
     first = PLANNING_EPISODE_OFFSET if config.drift.drift == "particles" else 0
     return first + np.arange(count, dtype=np.int64)
 
