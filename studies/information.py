@@ -17,7 +17,7 @@ rate with a bootstrap interval and its paired difference from ``optimized``:
   measured-currents: :mod:`matsmi.policies.planners.current_replan`);
 - ``informed`` (measured-currents): the same searcher moving its particles with the true
   current: this searcher's value-of-information bound (privileged);
-- ``heard-then-oracle`` (pinger, privileged): the plan until the first ping, then the oracle's
+- ``heard-then-oracle`` (pinger, privileged): replan's open-loop start until the first ping, then the oracle's
   intercept: what a searcher that learnt everything from the first ping could reach;
 - ``heard-is-found`` (pinger): the ``optimized`` plan of the same world whose sonar reaches the
   beacon's hearing range: the bound where hearing the beacon counts as finding it;
@@ -81,7 +81,8 @@ HEARD_THEN_ORACLE = "heard-then-oracle"
 
 
 class HeardThenOracle:
-    """PRIVILEGED diagnostic: the ``optimized`` plan until an AUV first hears the beacon, then
+    """PRIVILEGED diagnostic: ``replan``'s open-loop start (the ``optimized`` plan of
+    :func:`matsmi.policies.plans.listening_config`) until an AUV first hears the beacon, then
     the oracle's intercept of the true track. What a searcher that learnt everything from the
     first ping could reach: the chase the ping starts, not the hearing, then limits it."""
 
@@ -90,10 +91,10 @@ class HeardThenOracle:
 
     def __init__(self, world, config: ScenarioConfig, seed: int) -> None:
         from matsmi.policies.oracle import Oracle
-        from matsmi.policies.plans import optimized_policy
+        from matsmi.policies.plans import listening_config, optimized_policy
 
         self.world = world
-        self.plan = optimized_policy(config, world.num_envs, seed)
+        self.plan = optimized_policy(listening_config(config), world.num_envs, seed)
         self.oracle = Oracle(world)
         self.heard = np.zeros(world.num_envs, dtype=bool)  # [B] heard this episode
 

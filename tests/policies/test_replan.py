@@ -1,6 +1,6 @@
-"""The closed-loop searcher of the pinger world: the open-loop plan until something is heard, a
-belief that hearing and sonar misses update, and a receding-horizon choice never worse than the
-plan on its own sample."""
+"""The closed-loop searcher of the pinger world: the plan made to hear the beacon until it is
+heard, a belief that hearing and sonar misses update, and a receding-horizon choice never worse
+than the plan on its own sample."""
 
 import numpy as np
 import pytest
@@ -12,7 +12,7 @@ from matsmi.config import load_scenario
 from matsmi.errors import ConfigError
 from matsmi.planning.routes import SearchPlan
 from matsmi.policies.planners.replan import PingEvidence, Replan, choose, swept
-from matsmi.policies.plans import PlanPolicy, plan_actions
+from matsmi.policies.plans import PlanPolicy, listening_config, optimized_policy, plan_actions
 from matsmi.policies.registry import make_policy, planner_names
 from matsmi.sim import pinger
 from matsmi.sim.futures import FutureSampler
@@ -53,6 +53,21 @@ def test_replan_flies_the_plan_exactly_while_nothing_is_heard():
         assert not worlds[1].heard.any()
 
     assert_same_actions(config, policies, 16, 3, 3 * config.env.max_steps, nothing_heard)
+
+
+def test_replan_starts_from_the_plan_made_to_hear_the_beacon():
+    """Its open-loop start is the optimiser's plan for a disk of the hearing range, the plan of
+    heard-is-found; the sonar it then searches with stays the world's."""
+    config = tiny_pinger()
+    listening = listening_config(config)
+    assert (listening.env.sonar_range_m, config.env.sonar_range_m) == (2000.0, 1000.0)
+    assert listening.replace(sonar_range_m=1000.0) == config
+    policy = make_policy("replan", config, 4, 0)
+    plan = optimized_policy(listening, 1, 0).plan
+    np.testing.assert_array_equal(policy.actions, plan_actions(plan, config.env.max_steps))
+    assert policy.range_m == 1000.0
+    sonar_plan = optimized_policy(config, 1, 0).plan
+    assert not np.array_equal(policy.actions, plan_actions(sonar_plan, config.env.max_steps))
 
 
 def test_a_ping_rules_out_the_far_half_and_a_bearing_the_wrong_side():

@@ -170,16 +170,32 @@ def optimized_per_speed_policy(
     return PlanLibraryPolicy(plans, classes, e.max_speed_mps, num_envs, e.max_steps)
 
 
+def listening_config(config: ScenarioConfig) -> ScenarioConfig:
+    """The scenario whose ``optimized`` plan is the open-loop start of a searcher that listens
+    for a beacon: the sonar's range raised to the hearing range R (``pinger_range_m``, where a
+    step hears the beacon half the time), the plan of ``heard-is-found``
+    (docs/results/information.md).
+
+    Before any evidence a step gains by hearing the beacon as well as by seeing the target, and
+    once it is heard the chase finds most targets, so the plan should be the one that hears
+    soonest: the optimiser's plan for a disk of R spreads the AUVs over what they can hear
+    instead of over what the 1 km sonar sees (measured on 1 000 episodes of seed 7: `replan`
+    +2.7 and +0.7 points at 1 and 3 m/s in the pinger world, +11.8 in both shipped cases)."""
+    e = config.env
+    assert e.pinger_range_m is not None
+    return config.replace(sonar_range_m=max(e.sonar_range_m, e.pinger_range_m))
+
+
 def replan_policy(config: ScenarioConfig, num_envs: int, seed: int):
-    """``--policy replan`` (:mod:`matsmi.policies.planners.replan`): the scenario's ``optimized``
-    plan (from the plan cache: the beacon is not part of its key,
+    """``--policy replan`` (:mod:`matsmi.policies.planners.replan`): the ``optimized`` plan of
+    :func:`listening_config` (from the plan cache: the beacon is not part of its key,
     :data:`matsmi.config.OBSERVATION_FIELDS`) as the open-loop start, particle shapes from the
     planning sample of the same seed."""
     from matsmi.policies.planners.replan import PingEvidence, Replan
     from matsmi.sim.futures import FutureSampler
 
     PingEvidence(config)  # refuse a scenario without a beacon before planning
-    actions, plan_m = _plan_arrays(config, seed, Replan.HORIZON_STEPS)
+    actions, plan_m = _plan_arrays(listening_config(config), seed, Replan.HORIZON_STEPS)
     track_m = FutureSampler(config).planning_sample(seed, Replan.PARTICLES).track_m
     return Replan(config, actions, plan_m, track_m, num_envs)
 
