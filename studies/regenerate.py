@@ -437,18 +437,14 @@ def _studies() -> dict[str, Study]:
     )
 
     beacon = "--set pinger_range_m=3000 --set pinger_bearing_noise_deg=10"  # the preset's
-    cases_learned = []  # the sectors recipe trained in each case's pinger world
+    cases_learned = []  # the sectors recipe trained in each case's pinger world, seed 0
     for case in CASES:
+        world = f"--case {case} {beacon}"
         for policy in ("optimized", "replan"):
             out = f"{info}/case-pinger-{case}-{policy}"
-            cases_learned.append(_on_seed_7(f"--case {case} {beacon}", policy, out))
-        for s in (0, 1, 2):
-            run, out = (
-                f"runs/mappo-case-pinger-{case}-s{s}",
-                f"{info}/mappo-case-pinger-{case}-s{s}",
-            )
-            world = f"--case {case} {beacon}"
-            cases_learned.append(_learned(world, s, run, out, f"{pinger_flags} {sectors}"))
+            cases_learned.append(_on_seed_7(world, policy, out))
+        run, out = f"runs/mappo-case-pinger-{case}-s0", f"{info}/mappo-case-pinger-{case}-s0"
+        cases_learned.append(_learned(world, 0, run, out, f"{pinger_flags} {sectors}"))
 
     def currents_planner(policy: str, speed: int = 2) -> Step:
         """``policy`` (a planner) in the measured-currents world, on seed 7."""
@@ -517,8 +513,8 @@ def _studies() -> dict[str, Study]:
         "information-cases-learned": Study(
             "docs/results/information.md",
             "MAPPO in the pinger world of each shipped search case, warm-started from replan "
-            "(the sectors recipe): 3 seeds, with the plan and replan on 1 000 held-out particles "
-            "of seed 7",
+            "(the sectors recipe, training seed 0), with the plan and replan on 1 000 held-out "
+            "particles of seed 7",
             tuple(cases_learned),
         ),
         "information-currents": information["measured-currents"],
