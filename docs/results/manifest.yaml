@@ -56,14 +56,14 @@ studies:
         liferaft-norway.png: bdb3b75c6072ddab 70875 git
   information-cases:
     regenerated_at:
-      commit: 74bfe4d
+      commit: 57710fc
       date: '2026-12-21'
       command: python -m studies.regenerate information-cases --update
     steps:
     - command: python -m studies.information --cases liferaft-norway piw-new-jersey --episodes 1000 --seed 7 --out docs/results/information/cases-pinger.json
       under: information
       files:
-        cases-pinger.json: a3f5f416f423a3e0 2736 git
+        cases-pinger.json: 9752f02a85981076 2738 git
   information-cases-currents:
     regenerated_at:
       commit: f082ea3
@@ -74,6 +74,66 @@ studies:
       under: information
       files:
         cases-currents.json: 0155606b47d005cb 7677 git
+  information-cases-learned:
+    regenerated_at:
+      commit: 57710fc
+      date: '2026-12-21'
+      command: python -m studies.regenerate information-cases-learned --update --train
+    steps:
+    - command: matsmi evaluate --case piw-new-jersey --set pinger_range_m=3000 --set pinger_bearing_noise_deg=10 --policy optimized --episodes 1000 --seed 7 --out docs/results/information/case-pinger-piw-new-jersey-optimized
+      under: information/case-pinger-piw-new-jersey-optimized
+      files:
+        detection_curves.json: 2d3fda80b3299e16 2867 remade
+        detection_curves.png: bdcaa49e8e6e8a8e 45351 remade
+        episodes.csv: 0d401e3169e11cb3 43806 remade
+        results.json: 460da4d564d05b3d 4698 remade
+        table.md: e6b99623264efb41 277 remade
+    - command: matsmi evaluate --case piw-new-jersey --set pinger_range_m=3000 --set pinger_bearing_noise_deg=10 --policy replan --episodes 1000 --seed 7 --out docs/results/information/case-pinger-piw-new-jersey-replan
+      under: information/case-pinger-piw-new-jersey-replan
+      files:
+        detection_curves.json: 70048181fd03436b 2864 remade
+        detection_curves.png: d6b88a2dbed52b75 48031 remade
+        episodes.csv: 4929202972debad4 38813 remade
+        results.json: eecb59ffd9931877 4707 remade
+        table.md: 43415e8ad304cf19 274 remade
+    - command: matsmi train --algo mappo --case piw-new-jersey --set pinger_range_m=3000 --set pinger_bearing_noise_deg=10 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-case-pinger-piw-new-jersey-s0
+        --set reward=belief --set observe_step_fraction=true --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000
+        --set observe_belief_sectors=true --train-set warm_start=replan && matsmi evaluate --policy runs/mappo-case-pinger-piw-new-jersey-s0 --case piw-new-jersey --set pinger_range_m=3000 --set pinger_bearing_noise_deg=10
+        --episodes 1000 --seed 7 --out docs/results/information/mappo-case-pinger-piw-new-jersey-s0
+      under: information/mappo-case-pinger-piw-new-jersey-s0
+      files:
+        detection_curves.json: 5e40930fe8713353 2901 remade
+        detection_curves.png: 4e8109612a521859 49710 remade
+        episodes.csv: 9ea85f3c311b6bc4 76074 remade
+        results.json: 0a436eb5e81be9cd 4942 remade
+        table.md: c4a1b9ae7733c25d 311 remade
+    - command: matsmi evaluate --case liferaft-norway --set pinger_range_m=3000 --set pinger_bearing_noise_deg=10 --policy optimized --episodes 1000 --seed 7 --out docs/results/information/case-pinger-liferaft-norway-optimized
+      under: information/case-pinger-liferaft-norway-optimized
+      files:
+        detection_curves.json: 391a1c69aa2f26b1 2851 remade
+        detection_curves.png: bc90864b49b92ad7 47227 remade
+        episodes.csv: 27ee9dbd7d753a24 43026 remade
+        results.json: ccac949b8a037999 4698 remade
+        table.md: be76f1ad4ea8f16d 277 remade
+    - command: matsmi evaluate --case liferaft-norway --set pinger_range_m=3000 --set pinger_bearing_noise_deg=10 --policy replan --episodes 1000 --seed 7 --out docs/results/information/case-pinger-liferaft-norway-replan
+      under: information/case-pinger-liferaft-norway-replan
+      files:
+        detection_curves.json: a5e6543c53fc15fa 2854 remade
+        detection_curves.png: 71eaed775dbc6025 49082 remade
+        episodes.csv: 62a9074922ad1975 38250 remade
+        results.json: 31380750f301ce45 4706 remade
+        table.md: 5dde5b787c541b5e 274 remade
+    - command: matsmi train --algo mappo --case liferaft-norway --set pinger_range_m=3000 --set pinger_bearing_noise_deg=10 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-case-pinger-liferaft-norway-s0
+        --set reward=belief --set observe_step_fraction=true --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000
+        --set observe_belief_sectors=true --train-set warm_start=replan && matsmi evaluate --policy runs/mappo-case-pinger-liferaft-norway-s0 --case liferaft-norway --set pinger_range_m=3000 --set pinger_bearing_noise_deg=10
+        --episodes 1000 --seed 7 --out docs/results/information/mappo-case-pinger-liferaft-norway-s0
+      under: information/mappo-case-pinger-liferaft-norway-s0
+      files:
+        detection_curves.json: 518c7c4c64f4d77d 2885 remade
+        detection_curves.png: 52c00ceb40f81753 51945 remade
+        episodes.csv: c81922ae62de0156 76285 remade
+        results.json: 2a939f00177d3e2d 4935 remade
+        table.md: 018be7f89f3f16e2 312 remade
   information-currents:
     regenerated_at:
       commit: 44d1af9
@@ -258,7 +318,7 @@ studies:
         table.md: 8a44b0a9b5482da5 302 remade
   information-learned:
     regenerated_at:
-      commit: 279d769
+      commit: 57710fc
       date: '2026-12-21'
       command: python -m studies.regenerate information-learned --update
     steps:
@@ -273,11 +333,11 @@ studies:
     - command: matsmi evaluate --scenario pinger --target-speed 1 --policy replan --episodes 1000 --seed 7 --out docs/results/information/pinger-1mps-replan
       under: information/pinger-1mps-replan
       files:
-        detection_curves.json: 270ce1dba4584ada 11244 remade
-        detection_curves.png: 551d3ebcb1a0998e 50651 remade
-        episodes.csv: c0f92f7b66c156eb 37300 remade
-        results.json: 8e75f4129c1ca69b 8689 remade
-        table.md: 3bba825473e9c411 270 remade
+        detection_curves.json: b2a1beefc6957bed 11236 remade
+        detection_curves.png: 1dac093c8be77529 51362 remade
+        episodes.csv: c63f58625ed7e8f4 37191 remade
+        results.json: 06499ce44aca4d62 8659 remade
+        table.md: 421b4edc33a9eb6b 269 remade
     - command: matsmi evaluate --scenario pinger --target-speed 3 --policy optimized --episodes 1000 --seed 7 --out docs/results/information/pinger-3mps-optimized
       under: information/pinger-3mps-optimized
       files:
@@ -289,11 +349,11 @@ studies:
     - command: matsmi evaluate --scenario pinger --target-speed 3 --policy replan --episodes 1000 --seed 7 --out docs/results/information/pinger-3mps-replan
       under: information/pinger-3mps-replan
       files:
-        detection_curves.json: 64d03d8b41a00be8 11246 remade
-        detection_curves.png: 915ff12496ff70ea 49562 remade
-        episodes.csv: c7d1a0eb270dda57 38638 remade
-        results.json: 9adc2b432da6228e 8690 remade
-        table.md: 502da3b97507ddd0 273 remade
+        detection_curves.json: febf010b1bb607e2 11241 remade
+        detection_curves.png: 9acf5d95889deba4 49627 remade
+        episodes.csv: 6867649ce91d662b 38604 remade
+        results.json: 64731323dabbe963 8678 remade
+        table.md: e0713e2d19a1e6b4 273 remade
     - command: matsmi train --algo mappo --scenario pinger --target-speed 1 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-pinger-replan-1-s0 --set reward=belief --set observe_step_fraction=true
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=replan && matsmi evaluate --policy
         runs/mappo-pinger-replan-1-s0 --scenario pinger --target-speed 1 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-replan-1mps-s0
@@ -452,19 +512,19 @@ studies:
         table.md: 34b15b1fd845d195 305 remade
   information-pinger:
     regenerated_at:
-      commit: 74bfe4d
+      commit: 57710fc
       date: '2026-12-21'
       command: python -m studies.regenerate information-pinger --update
     steps:
     - command: python -m studies.information --worlds pinger --episodes 1000 --seed 7 --ablations --out docs/results/information/pinger.json
       under: information
       files:
-        pinger.json: 605174f86dbee199 7951 git
+        pinger.json: 15b24f95f77f6bc1 7933 git
   information-pinger-2mps:
     regenerated_at:
-      commit: bdf2fd4
+      commit: 57710fc
       date: '2026-12-21'
-      command: python -m studies.regenerate information-pinger-2mps --update --train
+      command: python -m studies.regenerate information-pinger-2mps --update
     steps:
     - command: matsmi evaluate --scenario pinger --target-speed 2 --policy optimized --episodes 1000 --seed 7 --out docs/results/information/pinger-2mps-optimized
       under: information/pinger-2mps-optimized
@@ -477,11 +537,11 @@ studies:
     - command: matsmi evaluate --scenario pinger --target-speed 2 --policy replan --episodes 1000 --seed 7 --out docs/results/information/pinger-2mps-replan
       under: information/pinger-2mps-replan
       files:
-        detection_curves.json: 65b45b3ac1e17be1 11245 remade
-        detection_curves.png: f3313cab7af16219 49780 remade
-        episodes.csv: 84c9f999e9af3382 38112 remade
-        results.json: 14a72d56ba19c5f6 8668 remade
-        table.md: 25df232c671c85a5 273 remade
+        detection_curves.json: 7a2393b0d5020d31 11248 remade
+        detection_curves.png: 75d308784cbdb43b 50442 remade
+        episodes.csv: 2e1a18264600109e 37885 remade
+        results.json: d82485b57429563c 8683 remade
+        table.md: 424a37719f781347 273 remade
     - command: matsmi train --algo mappo --scenario pinger --target-speed 2 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-pinger-sectors-2-s0 --set reward=belief --set observe_step_fraction=true
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
         && matsmi evaluate --policy runs/mappo-pinger-sectors-2-s0 --scenario pinger --target-speed 2 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-sectors-2mps-s0

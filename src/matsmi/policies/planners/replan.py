@@ -1,10 +1,11 @@
-"""``replan``: the open-loop plan until the searchers learn something, then a particle belief and
+"""``replan``: an open-loop plan until the searchers learn something, then a particle belief and
 receding-horizon replanning on it (docs/worlds.md, "Closed-loop search").
 
 Before any evidence the AUVs' posterior over the target is exactly the prior thinned by their
-own sonar misses along the plan, which is what the optimiser planned against
-(docs/design.md, "Optimal search plans"): ``replan`` then flies the ``optimized`` plan's own
-commands, so it equals the open-loop plan on every episode in which nothing is heard.
+own misses along the plan (docs/design.md, "Optimal search plans"), so the start is an
+open-loop plan: the one made to hear the beacon (:func:`matsmi.policies.plans.listening_config`),
+whose commands ``replan`` flies, so it equals that plan on every episode in which nothing is
+heard.
 
 **Belief.** On the first evidence (an AUV hears the beacon, :mod:`matsmi.sim.pinger`) each
 environment seeds ``num_particles`` particles. A particle's future *shape* (its displacement
