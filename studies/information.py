@@ -69,12 +69,11 @@ def _same(config: ScenarioConfig) -> ScenarioConfig:
 
 
 def _heard_is_found(config: ScenarioConfig) -> ScenarioConfig:
-    """The world whose sonar detects wherever the beacon is heard half the time, no beacon."""
-    return config.replace(
-        sonar_range_m=config.env.pinger_range_m,
-        pinger_range_m=None,
-        pinger_bearing_noise_deg=None,
-    )
+    """The world whose sonar detects wherever the beacon is heard half the time, no beacon:
+    the listening world of ``replan``'s start (its ``optimized`` plan is that start)."""
+    from matsmi.policies.plans import listening_config
+
+    return listening_config(config).replace(pinger_range_m=None, pinger_bearing_noise_deg=None)
 
 
 HEARD_THEN_ORACLE = "heard-then-oracle"

@@ -46,6 +46,7 @@ from pathlib import Path
 
 import yaml
 
+from matsmi.config import load_scenario
 from matsmi.files import atomic_write_text, read_yaml
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -436,7 +437,11 @@ def _studies() -> dict[str, Study]:
         )
     )
 
-    beacon = "--set pinger_range_m=3000 --set pinger_bearing_noise_deg=10"  # the preset's
+    preset = load_scenario("pinger").env  # its beacon, in each case's world
+    beacon = (
+        f"--set pinger_range_m={preset.pinger_range_m:g} "
+        f"--set pinger_bearing_noise_deg={preset.pinger_bearing_noise_deg:g}"
+    )
     cases_learned = []  # the sectors recipe trained in each case's pinger world, seed 0
     for case in CASES:
         world = f"--case {case} {beacon}"
