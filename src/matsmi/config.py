@@ -19,6 +19,7 @@ Defaults follow the paper (Sensors 2022, 22, 8562, §4.1) and docs/design.md ("T
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 import numbers
 from dataclasses import dataclass, field, fields
@@ -28,7 +29,7 @@ from pathlib import Path
 from typing import Any, get_type_hints
 
 from matsmi.errors import ConfigError
-from matsmi.files import parse_yaml, read_yaml
+from matsmi.files import parse_yaml
 
 SONAR_MODELS = ("disk", "sector_scan")
 DRIFT_MODELS = ("library", "field", "synthetic", "particles")
@@ -985,8 +986,16 @@ def coerce(hint: Any, value: Any) -> Any:
     return value
 
 
+@functools.cache
+def field_types(cls: type) -> dict[str, Any]:
+    """The type of each field of a config dataclass: ``get_type_hints`` evaluates every
+    annotation's text each call (about a millisecond a class), and a scenario is resolved field
+    by field, many times per command."""
+    return get_type_hints(cls)
+
+
 def _coerce(section: str, name: str, value: Any) -> Any:
-    return coerce(get_type_hints(SECTIONS[section])[name], value)
+    return coerce(field_types(SECTIONS[section])[name], value)
 
 
 def _apply(base: ScenarioConfig, overrides: dict[str, Any]) -> ScenarioConfig:
@@ -1081,18 +1090,29 @@ def load_scenario(scenario: str | Path = "paper", **overrides: Any) -> ScenarioC
             )
         path = preset_dir() / f"{scenario}.yaml"
         where = f"preset {scenario}"
-    doc = read_yaml(path, where)
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise ConfigError(f"{where}: cannot be read ({exc.strerror or exc})") from None
+    return _apply(_scenario_from_text(data, where, path.stem), overrides)
+
+
+@functools.lru_cache(maxsize=64)
+def _scenario_from_text(data: bytes, where: str, stem: str) -> ScenarioConfig:
+    """The scenario a YAML text holds, kept by its bytes (a config is frozen, so one can be
+    shared): a command resolves the same preset many times, and parsing YAML is the slow part
+    of a resolution. Keyed by the text read each time, so an edited file is read afresh."""
+    doc = parse_yaml(data, where)
     if doc is None:
         doc = {}
     if not isinstance(doc, dict):
         raise ConfigError(f"{where}: must be a mapping of sections")
     flat = _flatten(doc, where)
-    flat.setdefault("name", Path(path).stem)
+    flat.setdefault("name", stem)
     try:
-        config = _apply(ScenarioConfig(), flat)
+        return _apply(ScenarioConfig(), flat)
     except ConfigError as exc:
         raise ConfigError(f"{where}: {exc}") from None
-    return _apply(config, overrides)
 
 
 def parse_override(text: str) -> tuple[str, Any]:
@@ -1426,7 +1446,7 @@ def make_train_config(**values: Any) -> TrainConfig:
     algo = coerce(str, values.get("algo", RunConfig.algo))
     cls = train_config_class(algo)
     refuse_other_algorithms_keys(algo, values)
-    hints = get_type_hints(cls)
+    hints = field_types(cls)
     return cls(**{k: coerce(hints[k], v) for k, v in values.items()})
 
 
