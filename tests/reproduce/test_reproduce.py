@@ -1,5 +1,5 @@
-"""``matsmi reproduce``: the smoke grid end to end, locally and on a real local Ray instance,
-a rerun that skips finished work, and bad grids (tests/reproduce/test_reproduce_recovery.py: a kill
+"""``matsmi reproduce``: a small grid end to end (the whole smoke grid, and on a real local Ray
+instance, in the slow tests), a rerun that skips finished work, and bad grids (tests/reproduce/test_reproduce_recovery.py: a kill
 mid-training, failing trials, a MAPPO grid)."""
 
 from __future__ import annotations
@@ -33,6 +33,42 @@ def smoke_local(tmp_path_factory) -> Path:
     return out
 
 
+@pytest.fixture(scope="module")
+def small_grid(tmp_path_factory) -> Path:
+    """The smoke grid cut to one learner, one speed, one seed and two planners: what every grid
+    writes, in a fifth of the smoke grid's time."""
+    folder = tmp_path_factory.mktemp("small")
+    return grid_file(
+        folder, algos=["maddpg"], target_speeds=[1.0], seeds=[0], planners=["spiral", "optimized"]
+    )
+
+
+@pytest.fixture(scope="module")
+def small_local(small_grid) -> Path:
+    out = small_grid.parent / "local"
+    proc = run("reproduce", "--preset", str(small_grid), "--out", str(out), "--workers", "2")
+    assert "3 of 3 trials finished (0 already done, 3 now, 0 failed)" in proc.stdout
+    return out
+
+
+def test_a_grid_writes_results_table_figures_and_report(small_grid, small_local):
+    rows = list(csv.DictReader((small_local / "results.csv").open()))
+    assert [r["trial"] for r in rows] == ["maddpg-1mps-seed0"] * 9 + ["spiral-1mps"] * 8 + [
+        "optimized-1mps"
+    ] * 8  # learned trials also report their convergence episode
+    table = (small_local / "table1.md").read_text()
+    assert "| MADDPG |" in table and "| spiral |" in table and "| optimized |" in table
+    figures = small_local / "figures"
+    assert (figures / "learning-1mps" / "fig3_learning_curves.png").is_file()
+    assert (figures / "detection-1mps.png").is_file()
+    for method in ("maddpg", "spiral", "optimized"):
+        assert (figures / f"paths-1mps-{method}.png").is_file()
+    assert (small_local / "report" / "index.html").is_file()
+    saved = yaml.safe_load((small_local / "grid.yaml").read_text())
+    assert saved["grid"] == load_grid(small_grid).to_dict()
+
+
+@pytest.mark.slow
 def test_smoke_grid_writes_results_table_and_figures(smoke_local):
     grid = load_grid("smoke")
     specs = trial_specs(grid)
@@ -62,17 +98,17 @@ def test_smoke_grid_writes_results_table_and_figures(smoke_local):
     assert len(timings) == 14 and all(float(t["seconds"]) > 0 for t in timings)
 
 
-def test_rerun_after_completion_does_no_work(smoke_local):
-    before = result_times(smoke_local)
-    drawn = {p: p.stat().st_mtime_ns for p in (smoke_local / "figures").rglob("*.png")}
-    proc = run("reproduce", "--preset", "smoke", "--out", str(smoke_local))
-    assert "14 of 14 trials finished (14 already done, 0 now, 0 failed)" in proc.stdout
-    assert result_times(smoke_local) == before
+def test_rerun_after_completion_does_no_work(small_grid, small_local):
+    before = result_times(small_local)
+    drawn = {p: p.stat().st_mtime_ns for p in (small_local / "figures").rglob("*.png")}
+    proc = run("reproduce", "--preset", str(small_grid), "--out", str(small_local))
+    assert "3 of 3 trials finished (3 already done, 0 now, 0 failed)" in proc.stdout
+    assert result_times(small_local) == before
     assert {p: p.stat().st_mtime_ns for p in drawn} == drawn  # the same results: not redrawn
 
 
 def test_figures_are_redrawn_when_a_result_changes_or_drawing_was_cut_short(
-    smoke_local, tmp_path, monkeypatch
+    small_grid, small_local, tmp_path, monkeypatch
 ):
     """The stamp beside the figures names what they were drawn from; a changed result, or a
     drawing that never wrote its stamp, draws them again."""
@@ -81,8 +117,8 @@ def test_figures_are_redrawn_when_a_result_changes_or_drawing_was_cut_short(
     drawings = []
     monkeypatch.setattr(report, "write_figures", lambda *args: drawings.append(args) or [])
     out = tmp_path / "copy"
-    shutil.copytree(smoke_local, out)
-    grid = load_grid("smoke")
+    shutil.copytree(small_local, out)
+    grid = load_grid(small_grid)
     stamp = out / "figures" / report.FIGURES_STAMP
     report.write_outputs(grid, out)
     assert drawings == []
@@ -99,6 +135,7 @@ def test_figures_are_redrawn_when_a_result_changes_or_drawing_was_cut_short(
     assert len(drawings) == 2
 
 
+@pytest.mark.slow
 def test_ray_gives_the_same_numbers_as_local_workers(smoke_local, tmp_path, monkeypatch):
     """A part of the smoke grid (one learned trial, one planner trial) on a real local Ray
     instance gives byte-identical result rows to the local workers' run of the same trials."""
@@ -171,14 +208,15 @@ def test_an_algorithm_recipe_reaches_its_own_trials_only():
     assert {s["scenario_set"] == {} for s in by_id.values()} == {True}
 
 
-def test_unknown_preset_and_a_directory_holding_another_grid(tmp_path, smoke_local):
+def test_unknown_preset_and_a_directory_holding_another_grid(tmp_path, small_local):
     proc = run("reproduce", "--preset", "atlantis", "--out", str(tmp_path), check=False)
     assert proc.returncode == 2
     assert proc.stderr.strip() == (
         "error: unknown grid preset 'atlantis'; presets: mappo, paper, smoke (or give a YAML file)"
     )
-    other = grid_file(tmp_path, seeds=[0])
-    proc = run("reproduce", "--preset", str(other), "--out", str(smoke_local), check=False)
+    small = {"algos": ["maddpg"], "target_speeds": [1.0], "planners": ["spiral", "optimized"]}
+    other = grid_file(tmp_path, **small, seeds=[1])
+    proc = run("reproduce", "--preset", str(other), "--out", str(small_local), check=False)
     assert proc.returncode == 2 and "holds another grid (differs in seeds)" in proc.stderr
 
 

@@ -58,7 +58,7 @@ def test_rerun_after_a_kill_mid_training_finishes_without_repeating(tmp_path):
     assert episodes == list(range(1, 101))  # nothing lost, nothing counted twice
 
 
-def test_a_failing_trial_is_reported_and_the_others_finish(tmp_path):
+def test_a_failing_trial_is_reported_and_the_others_finish(tmp_path, no_figures):
     grid_path = grid_file(
         tmp_path,
         algos=["maddpg"],
@@ -78,6 +78,7 @@ def test_a_failing_trial_is_reported_and_the_others_finish(tmp_path):
     assert "2 of 4 trials finished (0 already done, 2 now, 2 failed)" in proc.stdout
     rows = list(csv.DictReader((tmp_path / "o" / "results.csv").open()))
     assert {r["trial"] for r in rows} == {"maddpg-1mps-seed0", "spiral-1mps"}
+    assert no_figures == [tmp_path / "o"]  # the finished trials' figures are drawn
 
 
 def test_ray_address_without_ray_is_refused(tmp_path):
@@ -95,7 +96,7 @@ def test_ray_address_without_ray_is_refused(tmp_path):
     )
 
 
-def test_a_tiny_mappo_grid_with_a_warm_start_runs_end_to_end(tmp_path):
+def test_a_tiny_mappo_grid_with_a_warm_start_runs_end_to_end(tmp_path, no_figures):
     grid = grid_file(
         tmp_path,
         algos=["mappo"],
