@@ -61,6 +61,10 @@ def test_yaml_file_scenario(tmp_path):
     path.write_text("env:\n  max_steps: 123\ndrift:\n  target_speed: 2\n")
     c = load_scenario(path)
     assert c.env.max_steps == 123 and c.drift.target_speed == 2.0 and c.name == "mine"
+    path.write_text("env:\n  max_steps: 321\ndrift:\n  target_speed: 2\n")  # same size, edited
+    assert load_scenario(path).env.max_steps == 321  # read afresh, not the parse kept before
+    assert load_scenario(path, max_steps=5).env.max_steps == 5
+    assert load_scenario(path).env.max_steps == 321  # an override leaves the kept parse alone
 
 
 @pytest.mark.parametrize(
