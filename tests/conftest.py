@@ -17,19 +17,18 @@ settings.load_profile("matsmi")
 DATA = Path(__file__).parent / "data"
 
 LONGEST_FIRST = (
-    "test_reproduce.py",
     "test_webreport.py",
     "test_studies.py",
-    "test_reproduce_recovery.py",
     "test_cli.py",
-    "test_reproduce_processes.py",
-    "test_ppo.py",
+    "test_reproduce.py",
+    "test_reproduce_recovery.py",
     "test_case_currents.py",
-    "test_rl.py",
-    "test_warm_start.py",
-    "test_bayes.py",
+    "test_ppo.py",
     "test_webreport_case.py",
     "test_run_dir.py",
+    "test_warm_start.py",
+    "test_bayes.py",
+    "test_rl.py",
     "test_foreign_folders.py",
 )
 """The modules that took longest in a measured default run (``--durations=0``, summed per

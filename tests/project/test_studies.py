@@ -352,6 +352,7 @@ def test_information_in_a_search_case(tmp_path, monkeypatch, capsys):
     assert config.env.pinger_bearing_noise_deg == 10.0
 
 
+@pytest.mark.slow  # two plans of the grid case
 def test_information_measured_currents_in_a_search_case(tmp_path, monkeypatch, capsys):
     """``--case-world measured-currents`` plays the measured currents in a case, with the
     shifted plans beside ``replan`` and ``informed``."""

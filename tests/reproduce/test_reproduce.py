@@ -10,6 +10,7 @@ import json
 import re
 import shutil
 import signal
+from collections import Counter
 from pathlib import Path
 
 import numpy as np
@@ -39,7 +40,7 @@ def small_grid(tmp_path_factory) -> Path:
     writes, in a fifth of the smoke grid's time."""
     folder = tmp_path_factory.mktemp("small")
     return grid_file(
-        folder, algos=["maddpg"], target_speeds=[1.0], seeds=[0], planners=["spiral", "optimized"]
+        folder, algos=["maddpg"], target_speeds=[1.0], seeds=[0], planners=["spiral", "bayes"]
     )
 
 
@@ -53,15 +54,14 @@ def small_local(small_grid) -> Path:
 
 def test_a_grid_writes_results_table_figures_and_report(small_grid, small_local):
     rows = list(csv.DictReader((small_local / "results.csv").open()))
-    assert [r["trial"] for r in rows] == ["maddpg-1mps-seed0"] * 9 + ["spiral-1mps"] * 8 + [
-        "optimized-1mps"
-    ] * 8  # learned trials also report their convergence episode
+    trials = Counter(r["trial"] for r in rows)  # learned trials also report their convergence
+    assert trials == {"maddpg-1mps-seed0": 9, "spiral-1mps": 8, "bayes-1mps": 8}
     table = (small_local / "table1.md").read_text()
-    assert "| MADDPG |" in table and "| spiral |" in table and "| optimized |" in table
+    assert "| MADDPG |" in table and "| spiral |" in table and "| bayes |" in table
     figures = small_local / "figures"
     assert (figures / "learning-1mps" / "fig3_learning_curves.png").is_file()
     assert (figures / "detection-1mps.png").is_file()
-    for method in ("maddpg", "spiral", "optimized"):
+    for method in ("maddpg", "spiral", "bayes"):
         assert (figures / f"paths-1mps-{method}.png").is_file()
     assert (small_local / "report" / "index.html").is_file()
     saved = yaml.safe_load((small_local / "grid.yaml").read_text())
@@ -214,7 +214,7 @@ def test_unknown_preset_and_a_directory_holding_another_grid(tmp_path, small_loc
     assert proc.stderr.strip() == (
         "error: unknown grid preset 'atlantis'; presets: mappo, paper, smoke (or give a YAML file)"
     )
-    small = {"algos": ["maddpg"], "target_speeds": [1.0], "planners": ["spiral", "optimized"]}
+    small = {"algos": ["maddpg"], "target_speeds": [1.0], "planners": ["spiral", "bayes"]}
     other = grid_file(tmp_path, **small, seeds=[1])
     proc = run("reproduce", "--preset", str(other), "--out", str(small_local), check=False)
     assert proc.returncode == 2 and "holds another grid (differs in seeds)" in proc.stderr

@@ -134,6 +134,7 @@ def _episodes(run_dir: Path) -> list[int]:
         return [int(r["episode"]) for r in csv.DictReader(fh)]
 
 
+@pytest.mark.slow  # a grid's process, its worker and a rerun's
 def test_sigterm_stops_every_worker_and_a_rerun_finishes_the_grid(tmp_path):
     grid_path, out = _slow_grid(tmp_path), tmp_path / "out"
     proc = _start(grid_path, out, tmp_path)
