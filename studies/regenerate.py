@@ -410,17 +410,20 @@ def _studies() -> dict[str, Study]:
                 learned.append(
                     _learned(world, s, run, out, f"{flags} --train-set warm_start={teacher}")
                 )
-    pinger_2mps = [
+    shipped = [
         _on_seed_7("--scenario pinger --target-speed 2", policy, f"{info}/pinger-2mps-{policy}")
         for policy in ("optimized", "replan")
     ]
-    sectors_2mps = ("runs/mappo-pinger-sectors-2-s0", f"{info}/mappo-pinger-sectors-2mps-s0")
     sectors = "--set observe_belief_sectors=true --train-set warm_start=replan"
-    pinger_2mps.append(
-        _learned(
-            "--scenario pinger --target-speed 2", 0, *sectors_2mps, f"{pinger_flags} {sectors}"
+    for speed, flags in (
+        (1, f"{pinger_flags} --train-set warm_start=replan"),
+        (2, f"{pinger_flags} {sectors}"),
+    ):  # at 3 m/s the shipped file is information-learned's sectors run of seed 0 (information.md)
+        run, out = (
+            f"runs/mappo-pinger-shipped-{speed}-s0",
+            f"{info}/mappo-pinger-shipped-{speed}mps-s0",
         )
-    )
+        shipped.append(_learned(f"--scenario pinger --target-speed {speed}", 0, run, out, flags))
     long_run, long_out = (
         "runs/mappo-pinger-sectors-long-3-s0",
         f"{info}/mappo-pinger-sectors-long-3mps-s0",
@@ -509,11 +512,12 @@ def _studies() -> dict[str, Study]:
             tuple(learned),
         ),
         "information-pinger": information["pinger"],
-        "information-pinger-2mps": Study(
+        "information-pinger-shipped": Study(
             "docs/results/information.md",
-            "the pinger's sectors MAPPO at 2 m/s (training seed 0), with the plan and replan on "
-            "the same 1 000 paired episodes of seed 7",
-            tuple(pinger_2mps),
+            "the shipped pinger MAPPO at 1 and 2 m/s: training seed 0 cloned from today's replan "
+            "(the sectors recipe at 2 m/s), with the plan and replan at 2 m/s on the same 1 000 "
+            "paired episodes of seed 7 (at 1 m/s: information-learned's)",
+            tuple(shipped),
         ),
         "information-cases-learned": Study(
             "docs/results/information.md",

@@ -520,11 +520,11 @@ studies:
       under: information
       files:
         pinger.json: 15b24f95f77f6bc1 7933 git
-  information-pinger-2mps:
+  information-pinger-shipped:
     regenerated_at:
-      commit: 57710fc
-      date: '2026-12-21'
-      command: python -m studies.regenerate information-pinger-2mps --update
+      commit: f9d89f7
+      date: '2026-12-22'
+      command: python -m studies.regenerate information-pinger-shipped --update --train
     steps:
     - command: matsmi evaluate --scenario pinger --target-speed 2 --policy optimized --episodes 1000 --seed 7 --out docs/results/information/pinger-2mps-optimized
       under: information/pinger-2mps-optimized
@@ -542,16 +542,26 @@ studies:
         episodes.csv: 2e1a18264600109e 37885 remade
         results.json: d82485b57429563c 8683 remade
         table.md: 424a37719f781347 273 remade
-    - command: matsmi train --algo mappo --scenario pinger --target-speed 2 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-pinger-sectors-2-s0 --set reward=belief --set observe_step_fraction=true
-        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
-        && matsmi evaluate --policy runs/mappo-pinger-sectors-2-s0 --scenario pinger --target-speed 2 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-sectors-2mps-s0
-      under: information/mappo-pinger-sectors-2mps-s0
+    - command: matsmi train --algo mappo --scenario pinger --target-speed 1 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-pinger-shipped-1-s0 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=replan && matsmi evaluate --policy
+        runs/mappo-pinger-shipped-1-s0 --scenario pinger --target-speed 1 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-shipped-1mps-s0
+      under: information/mappo-pinger-shipped-1mps-s0
       files:
-        detection_curves.json: 4a3cebe074b8e07d 11276 remade
-        detection_curves.png: fadd63ceb2a88389 51824 remade
-        episodes.csv: 604ffc7795aad293 65103 remade
-        results.json: 9c7ace6cd30b40cf 8884 remade
-        table.md: e4a0becd9eff18d0 300 remade
+        detection_curves.json: 1f122e90d7ca5631 11270 remade
+        detection_curves.png: ea4577482ae96f96 52955 remade
+        episodes.csv: 5f7ce327ccc43a9a 64194 remade
+        results.json: 9da17cb104a02f13 8869 remade
+        table.md: b1b075ad81e60dcc 296 remade
+    - command: matsmi train --algo mappo --scenario pinger --target-speed 2 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-pinger-shipped-2-s0 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
+        && matsmi evaluate --policy runs/mappo-pinger-shipped-2-s0 --scenario pinger --target-speed 2 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-shipped-2mps-s0
+      under: information/mappo-pinger-shipped-2mps-s0
+      files:
+        detection_curves.json: b293b771e9688e4b 11275 remade
+        detection_curves.png: 622a632a4f1f2c55 52346 remade
+        episodes.csv: 06dcce0f2dba255e 64939 remade
+        results.json: af113ecb17d54803 8897 remade
+        table.md: bc18f2b74bd6d242 300 remade
   mappo:
     recorded_at:
       commit: '7234622'
