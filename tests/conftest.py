@@ -33,9 +33,9 @@ LONGEST_FIRST = (
 )
 """The modules that took longest in a measured default run (``--durations=0``, summed per
 module; much of their work is in processes of their own), longest first, collected first: the
-test workers take modules in collection order (``--dist loadfile``), so a long module
-collected last would run alone while the other workers idle. Matched by file name, so a module
-keeps its place in any folder."""
+test workers take tests in collection order and steal the rest from each other
+(``--dist worksteal``), so a long test collected last would run alone while the other workers
+idle. Matched by file name, so a module keeps its place in any folder."""
 
 
 def pytest_collection_modifyitems(items):
