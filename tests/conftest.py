@@ -33,14 +33,26 @@ LONGEST_FIRST = (
 )
 """The modules that took longest in a measured default run (``--durations=0``, summed per
 module; much of their work is in processes of their own), longest first, collected first: the
-test workers take tests in collection order and steal the rest from each other
-(``--dist worksteal``), so a long test collected last would run alone while the other workers
-idle. Matched by file name, so a module keeps its place in any folder."""
+test workers are handed tests in collection order (``--dist loadgroup``; a module with module
+fixtures goes to one worker whole), so a long module collected last would run alone while the
+other workers idle. Matched by file name, so a module keeps its place in any folder."""
+
+
+def _module_fixtures(path: Path) -> bool:
+    """Whether the test module ``path`` (or its folder's conftest.py) makes module fixtures."""
+    return any(
+        p.is_file() and 'scope="module"' in p.read_text()
+        for p in (path, path.parent / "conftest.py")
+    )
 
 
 def pytest_collection_modifyitems(items):
     rank = {name: k for k, name in enumerate(LONGEST_FIRST)}
     items.sort(key=lambda item: rank.get(item.path.name, len(rank)))  # stable: order kept
+    grouped = {path: _module_fixtures(path) for path in {item.path for item in items}}
+    for item in items:  # one worker runs such a module, so its fixtures are made once
+        if grouped[item.path]:
+            item.add_marker(pytest.mark.xdist_group(str(item.path)))
 
 
 @pytest.fixture(scope="session", autouse=True)
