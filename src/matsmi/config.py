@@ -29,7 +29,7 @@ from pathlib import Path
 from typing import Any, get_type_hints
 
 from matsmi.errors import ConfigError
-from matsmi.files import parse_yaml
+from matsmi.files import parse_yaml, read_config_bytes
 
 SONAR_MODELS = ("disk", "sector_scan")
 DRIFT_MODELS = ("library", "field", "synthetic", "particles")
@@ -1090,11 +1090,7 @@ def load_scenario(scenario: str | Path = "paper", **overrides: Any) -> ScenarioC
             )
         path = preset_dir() / f"{scenario}.yaml"
         where = f"preset {scenario}"
-    try:
-        data = path.read_bytes()
-    except OSError as exc:
-        raise ConfigError(f"{where}: cannot be read ({exc.strerror or exc})") from None
-    return _apply(_scenario_from_text(data, where, path.stem), overrides)
+    return _apply(_scenario_from_text(read_config_bytes(path, where), where, path.stem), overrides)
 
 
 @functools.lru_cache(maxsize=64)

@@ -199,14 +199,18 @@ def parse_yaml(data: str | bytes, where: str) -> Any:
         raise ConfigError(f"{where}: not valid YAML: nested too deeply") from None
 
 
+def read_config_bytes(path: Path, where: str | None = None) -> bytes:
+    """The bytes of a config file; a file that cannot be read is a ConfigError naming ``where``."""
+    try:
+        return Path(path).read_bytes()
+    except OSError as exc:
+        raise ConfigError(f"{where or path}: cannot be read ({exc.strerror or exc})") from None
+
+
 def read_yaml(path: Path, where: str | None = None) -> Any:
     """:func:`parse_yaml` of a file; a file that cannot be read is a ConfigError too."""
     where = where or str(path)
-    try:
-        data = Path(path).read_bytes()
-    except OSError as exc:
-        raise ConfigError(f"{where}: cannot be read ({exc.strerror or exc})") from None
-    return parse_yaml(data, where)
+    return parse_yaml(read_config_bytes(path, where), where)
 
 
 # ------------------------------------------------------------------------ output paths

@@ -1,6 +1,6 @@
 """``matsmi reproduce``: a small grid end to end (the whole smoke grid, and on a real local Ray
-instance, in the slow tests), a rerun that skips finished work, and bad grids (tests/reproduce/test_reproduce_recovery.py: a kill
-mid-training, failing trials, a MAPPO grid)."""
+instance, in the slow tests), a rerun that skips finished work, and bad grids
+(tests/reproduce/test_reproduce_recovery.py: a kill mid-training, failing trials, a MAPPO grid)."""
 
 from __future__ import annotations
 
@@ -34,14 +34,14 @@ def smoke_local(tmp_path_factory) -> Path:
     return out
 
 
+SMALL = {"algos": ["maddpg"], "target_speeds": [1.0], "planners": ["spiral", "bayes"]}
+"""The smoke grid cut to one learner, one speed and two planners (with seed 0: what every grid
+writes, in a fifth of the smoke grid's time)."""
+
+
 @pytest.fixture(scope="module")
 def small_grid(tmp_path_factory) -> Path:
-    """The smoke grid cut to one learner, one speed, one seed and two planners: what every grid
-    writes, in a fifth of the smoke grid's time."""
-    folder = tmp_path_factory.mktemp("small")
-    return grid_file(
-        folder, algos=["maddpg"], target_speeds=[1.0], seeds=[0], planners=["spiral", "bayes"]
-    )
+    return grid_file(tmp_path_factory.mktemp("small"), **SMALL, seeds=[0])
 
 
 @pytest.fixture(scope="module")
@@ -214,8 +214,7 @@ def test_unknown_preset_and_a_directory_holding_another_grid(tmp_path, small_loc
     assert proc.stderr.strip() == (
         "error: unknown grid preset 'atlantis'; presets: mappo, paper, smoke (or give a YAML file)"
     )
-    small = {"algos": ["maddpg"], "target_speeds": [1.0], "planners": ["spiral", "bayes"]}
-    other = grid_file(tmp_path, **small, seeds=[1])
+    other = grid_file(tmp_path, **SMALL, seeds=[1])
     proc = run("reproduce", "--preset", str(other), "--out", str(small_local), check=False)
     assert proc.returncode == 2 and "holds another grid (differs in seeds)" in proc.stderr
 

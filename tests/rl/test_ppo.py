@@ -10,6 +10,7 @@ import pytest
 import torch
 import yaml
 from cli_helpers import kill_and_resume
+from train_helpers import stop_and_resume
 from typer.testing import CliRunner
 
 from matsmi.cli import app
@@ -188,28 +189,12 @@ def test_torch_threads_are_part_of_the_run(tmp_path):
         tiny_cfg(torch_threads=0)
 
 
-class _Killed(Exception):
-    """Stands for a SIGKILL: the run stops between two steps, its files as they are."""
-
-
 def test_resume_after_a_kill_continues_exactly(tmp_path, monkeypatch):
     scen = load_scenario("tiny", reward="belief", belief_samples=16)
-    full = tmp_path / "full"
+    full, killed = tmp_path / "full", tmp_path / "killed"
     train(tiny_cfg(), scen, full, progress=False)
-    killed = tmp_path / "killed"
-    original = Trainer.step
-
-    def step_then_die(self, on_episode):
-        original(self, on_episode)
-        if self.saved_episode >= 12 and self.episode >= self.saved_episode + 5:
-            raise _Killed  # some episodes past a checkpoint, before the next one
-
-    monkeypatch.setattr(Trainer, "step", step_then_die)
-    with pytest.raises(_Killed):
-        train(tiny_cfg(), scen, killed, progress=False)
-    assert 12 <= len(_rows(killed / "metrics.csv")) < 48
-    monkeypatch.setattr(Trainer, "step", original)
-    trainer = train(tiny_cfg(), scen, killed, resume=True, progress=False)
+    written, trainer = stop_and_resume(tiny_cfg(), scen, killed, monkeypatch, checkpoint=12, past=5)
+    assert 12 <= written < 48
     assert trainer.episode == 48
     assert _rows(killed / "metrics.csv") == _rows(full / "metrics.csv")
     assert _rows(killed / "evals.csv") == _rows(full / "evals.csv")

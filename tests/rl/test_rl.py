@@ -12,12 +12,13 @@ import numpy as np
 import pytest
 import torch
 from cli_helpers import kill_and_resume
+from train_helpers import stop_and_resume
 
 from matsmi.config import MaddpgConfig, load_scenario, make_train_config
 from matsmi.errors import ConfigError, DataError
 from matsmi.rl.maddpg import MADDPG, NonFiniteLoss
 from matsmi.rl.networks import Actors, soft_update
-from matsmi.rl.train import ResumeError, Trainer, train
+from matsmi.rl.train import ResumeError, train
 
 TINY_TRAIN = {
     "episodes": 40,
@@ -141,32 +142,18 @@ def test_same_seed_same_metrics_twice(tmp_path):
         torch.testing.assert_close(p, q, rtol=0, atol=0)
 
 
-class _Killed(Exception):
-    pass
-
-
 def test_resume_after_a_stop_between_checkpoints_reproduces_the_uninterrupted_run(
     tmp_path, monkeypatch
 ):
     """A run stopped some episodes past a checkpoint (in this process; the real SIGKILL is the
     slow test below), resumed, gives the uninterrupted run's metrics and evaluations."""
-    short = {"episodes": 24, "eval_every": 12}
-    full = tmp_path / "full"
-    train(tiny_cfg(**short), load_scenario("tiny"), full, progress=False)
-    original = Trainer.step
-
-    def step_then_die(self, on_episode):
-        original(self, on_episode)
-        if self.saved_episode >= 10 and self.episode >= self.saved_episode + 3:
-            raise _Killed
-
-    monkeypatch.setattr(Trainer, "step", step_then_die)
-    stopped = tmp_path / "stopped"
-    with pytest.raises(_Killed):
-        train(tiny_cfg(**short), load_scenario("tiny"), stopped, progress=False)
-    assert len(_rows(stopped / "metrics.csv")) == 13
-    monkeypatch.setattr(Trainer, "step", original)
-    train(tiny_cfg(**short), load_scenario("tiny"), stopped, resume=True, progress=False)
+    cfg = tiny_cfg(episodes=24, eval_every=12)
+    full, stopped = tmp_path / "full", tmp_path / "stopped"
+    train(cfg, load_scenario("tiny"), full, progress=False)
+    written, _ = stop_and_resume(
+        cfg, load_scenario("tiny"), stopped, monkeypatch, checkpoint=10, past=3
+    )
+    assert written == 13
     assert _rows(stopped / "metrics.csv") == _rows(full / "metrics.csv")
     assert _rows(stopped / "evals.csv") == _rows(full / "evals.csv")
 
