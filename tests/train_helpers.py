@@ -1,5 +1,5 @@
-"""A training run stopped between two checkpoints in this process, then resumed: what a SIGKILL
-leaves (the real SIGKILL, a process of its own, is ``cli_helpers.kill_and_resume``)."""
+"""A run stopped between checkpoints in this process, then resumed (a real SIGKILL:
+``cli_helpers.kill_and_resume``)."""
 
 from __future__ import annotations
 
@@ -13,15 +13,14 @@ class Stopped(Exception):
 
 
 def stop_and_resume(cfg, scenario, run_dir, monkeypatch, *, checkpoint: int, past: int):
-    """Train ``cfg`` into ``run_dir`` until ``past`` episodes after a checkpoint at or beyond
-    episode ``checkpoint``, stop there, then resume to the end; (the episodes written when it
-    stopped, the resumed trainer)."""
+    """Train until ``past`` episodes after a checkpoint at episode ``checkpoint`` or later, stop,
+    resume to the end: (episodes written at the stop, the resumed trainer)."""
     original = Trainer.step
 
     def step_then_stop(self, on_episode):
         original(self, on_episode)
         if self.saved_episode >= checkpoint and self.episode >= self.saved_episode + past:
-            raise Stopped  # some episodes past a checkpoint, before the next one
+            raise Stopped
 
     monkeypatch.setattr(Trainer, "step", step_then_stop)
     with pytest.raises(Stopped):
