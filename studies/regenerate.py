@@ -94,6 +94,8 @@ def _evaluate(policy: str, out: str, *extra: str, episodes: int = 1000, json: bo
 
 
 TRAINING = "matsmi train runs (minutes to an hour each)"
+LONG_CLONE = "--train-set warm_rounds=6 --train-set warm_epochs=20"
+"""A warm start's clone run longer: 6 DAgger rounds of 20 epochs (4 of 5 by default)."""
 
 
 def _on_seed_7(world: str, policy: str, out: str) -> Step:
@@ -253,7 +255,7 @@ def _studies() -> dict[str, Study]:
             )
         )
     for variant, change in (
-        ("long-clone", "--train-set warm_rounds=6 --train-set warm_epochs=20"),
+        ("long-clone", LONG_CLONE),
         ("start", "--set observe_start=true --train-set warm_epochs=10"),
     ):
         varying.append(
@@ -416,7 +418,7 @@ def _studies() -> dict[str, Study]:
     ]
     sectors = "--set observe_belief_sectors=true --train-set warm_start=replan"
     for speed, flags in (
-        (1, f"{pinger_flags} --train-set warm_start=replan"),
+        (1, f"{pinger_flags} --train-set warm_start=replan {LONG_CLONE}"),
         (2, f"{pinger_flags} {sectors}"),
     ):  # at 3 m/s the shipped file is information-learned's sectors run of seed 0 (information.md)
         run, out = (

@@ -522,7 +522,7 @@ studies:
         pinger.json: 15b24f95f77f6bc1 7933 git
   information-pinger-shipped:
     regenerated_at:
-      commit: f9d89f7
+      commit: fb9a5fb
       date: '2026-12-22'
       command: python -m studies.regenerate information-pinger-shipped --update --train
     steps:
@@ -543,15 +543,15 @@ studies:
         results.json: d82485b57429563c 8683 remade
         table.md: 424a37719f781347 273 remade
     - command: matsmi train --algo mappo --scenario pinger --target-speed 1 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-pinger-shipped-1-s0 --set reward=belief --set observe_step_fraction=true
-        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=replan && matsmi evaluate --policy
-        runs/mappo-pinger-shipped-1-s0 --scenario pinger --target-speed 1 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-shipped-1mps-s0
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=replan --train-set warm_rounds=6
+        --train-set warm_epochs=20 && matsmi evaluate --policy runs/mappo-pinger-shipped-1-s0 --scenario pinger --target-speed 1 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-shipped-1mps-s0
       under: information/mappo-pinger-shipped-1mps-s0
       files:
-        detection_curves.json: 1f122e90d7ca5631 11270 remade
-        detection_curves.png: ea4577482ae96f96 52955 remade
-        episodes.csv: 5f7ce327ccc43a9a 64194 remade
-        results.json: 9da17cb104a02f13 8869 remade
-        table.md: b1b075ad81e60dcc 296 remade
+        detection_curves.json: c3c1f447e643c7f2 11258 remade
+        detection_curves.png: 928d3e54fc3d4097 53519 remade
+        episodes.csv: f2b035da5ac777a0 64198 remade
+        results.json: e8bd443cf587a733 8866 remade
+        table.md: 0f15d1188e57180f 296 remade
     - command: matsmi train --algo mappo --scenario pinger --target-speed 2 --num-envs 1024 --episodes 50000 --seed 0 --run-dir runs/mappo-pinger-shipped-2-s0 --set reward=belief --set observe_step_fraction=true
         --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --set observe_belief_sectors=true --train-set warm_start=replan
         && matsmi evaluate --policy runs/mappo-pinger-shipped-2-s0 --scenario pinger --target-speed 2 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-shipped-2mps-s0
