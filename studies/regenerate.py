@@ -417,8 +417,9 @@ def _studies() -> dict[str, Study]:
         for policy in ("optimized", "replan")
     ]
     sectors = "--set observe_belief_sectors=true --train-set warm_start=replan"
+    shipped_1mps = f"{pinger_flags} --train-set warm_start=replan {LONG_CLONE}"
     for speed, flags in (
-        (1, f"{pinger_flags} --train-set warm_start=replan {LONG_CLONE}"),
+        (1, shipped_1mps),
         (2, f"{pinger_flags} {sectors}"),
     ):  # at 3 m/s the shipped file is information-learned's sectors run of seed 0 (information.md)
         run, out = (
@@ -426,6 +427,16 @@ def _studies() -> dict[str, Study]:
             f"{info}/mappo-pinger-shipped-{speed}mps-s0",
         )
         shipped.append(_learned(f"--scenario pinger --target-speed {speed}", 0, run, out, flags))
+    shipped_seeds = tuple(
+        _learned(
+            "--scenario pinger --target-speed 1",
+            s,
+            f"runs/mappo-pinger-shipped-1-s{s}",
+            f"{info}/mappo-pinger-shipped-1mps-s{s}",
+            shipped_1mps,
+        )
+        for s in (1, 2)
+    )
     long_run, long_out = (
         "runs/mappo-pinger-sectors-long-3-s0",
         f"{info}/mappo-pinger-sectors-long-3mps-s0",
@@ -520,6 +531,12 @@ def _studies() -> dict[str, Study]:
             "(the sectors recipe at 2 m/s), with the plan and replan at 2 m/s on the same 1 000 "
             "paired episodes of seed 7 (at 1 m/s: information-learned's)",
             tuple(shipped),
+        ),
+        "information-pinger-shipped-seeds": Study(
+            "docs/results/information.md",
+            "the shipped 1 m/s pinger recipe with training seeds 1 and 2, on the same 1 000 paired "
+            "episodes of seed 7 (seed 0: information-pinger-shipped)",
+            shipped_seeds,
         ),
         "information-cases-learned": Study(
             "docs/results/information.md",

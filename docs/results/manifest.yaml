@@ -562,6 +562,32 @@ studies:
         episodes.csv: 06dcce0f2dba255e 64939 remade
         results.json: af113ecb17d54803 8897 remade
         table.md: bc18f2b74bd6d242 300 remade
+  information-pinger-shipped-seeds:
+    regenerated_at:
+      commit: 5ac58d2
+      date: '2026-12-22'
+      command: python -m studies.regenerate information-pinger-shipped-seeds --update --train
+    steps:
+    - command: matsmi train --algo mappo --scenario pinger --target-speed 1 --num-envs 1024 --episodes 50000 --seed 1 --run-dir runs/mappo-pinger-shipped-1-s1 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=replan --train-set warm_rounds=6
+        --train-set warm_epochs=20 && matsmi evaluate --policy runs/mappo-pinger-shipped-1-s1 --scenario pinger --target-speed 1 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-shipped-1mps-s1
+      under: information/mappo-pinger-shipped-1mps-s1
+      files:
+        detection_curves.json: 0a3a6ea90ce3986f 11263 remade
+        detection_curves.png: 183b3af9ff17974c 53133 remade
+        episodes.csv: 1c81e62967c4174c 64195 remade
+        results.json: 92995607bbf8ecb3 8873 remade
+        table.md: a645b7a841a4bcbc 296 remade
+    - command: matsmi train --algo mappo --scenario pinger --target-speed 1 --num-envs 1024 --episodes 50000 --seed 2 --run-dir runs/mappo-pinger-shipped-1-s2 --set reward=belief --set observe_step_fraction=true
+        --set observe_belief=true --train-set hidden=128 --train-set init_action_std=0.2 --train-set eval_every=10000 --train-set checkpoint_every=2000 --train-set warm_start=replan --train-set warm_rounds=6
+        --train-set warm_epochs=20 && matsmi evaluate --policy runs/mappo-pinger-shipped-1-s2 --scenario pinger --target-speed 1 --episodes 1000 --seed 7 --out docs/results/information/mappo-pinger-shipped-1mps-s2
+      under: information/mappo-pinger-shipped-1mps-s2
+      files:
+        detection_curves.json: 64e0c1cfe4cbf9bc 11264 remade
+        detection_curves.png: cd5070145ac179c6 52975 remade
+        episodes.csv: 799a2980e5a0ffbe 64193 remade
+        results.json: 6bcc4dff2615ca77 8872 remade
+        table.md: b7e09789088a99b8 296 remade
   mappo:
     recorded_at:
       commit: '7234622'
