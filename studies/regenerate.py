@@ -417,26 +417,21 @@ def _studies() -> dict[str, Study]:
         for policy in ("optimized", "replan")
     ]
     sectors = "--set observe_belief_sectors=true --train-set warm_start=replan"
-    shipped_1mps = f"{pinger_flags} --train-set warm_start=replan {LONG_CLONE}"
-    for speed, flags in (
-        (1, shipped_1mps),
-        (2, f"{pinger_flags} {sectors}"),
-    ):  # at 3 m/s the shipped file is information-learned's sectors run of seed 0 (information.md)
+    recipes = {  # at 3 m/s the shipped file is information-learned's sectors run of seed 0
+        1: f"{pinger_flags} --train-set warm_start=replan {LONG_CLONE}",
+        2: f"{pinger_flags} {sectors}",
+    }
+
+    def shipped_run(speed: int, seed: int) -> Step:
         run, out = (
-            f"runs/mappo-pinger-shipped-{speed}-s0",
-            f"{info}/mappo-pinger-shipped-{speed}mps-s0",
+            f"mappo-pinger-shipped-{speed}-s{seed}",
+            f"mappo-pinger-shipped-{speed}mps-s{seed}",
         )
-        shipped.append(_learned(f"--scenario pinger --target-speed {speed}", 0, run, out, flags))
-    shipped_seeds = tuple(
-        _learned(
-            "--scenario pinger --target-speed 1",
-            s,
-            f"runs/mappo-pinger-shipped-1-s{s}",
-            f"{info}/mappo-pinger-shipped-1mps-s{s}",
-            shipped_1mps,
-        )
-        for s in (1, 2)
-    )
+        world = f"--scenario pinger --target-speed {speed}"
+        return _learned(world, seed, f"runs/{run}", f"{info}/{out}", recipes[speed])
+
+    shipped += [shipped_run(speed, 0) for speed in recipes]
+    shipped_seeds = tuple(shipped_run(1, s) for s in (1, 2))
     long_run, long_out = (
         "runs/mappo-pinger-sectors-long-3-s0",
         f"{info}/mappo-pinger-sectors-long-3mps-s0",
@@ -528,7 +523,7 @@ def _studies() -> dict[str, Study]:
         "information-pinger-shipped": Study(
             "docs/results/information.md",
             "the shipped pinger MAPPO at 1 and 2 m/s: training seed 0 cloned from today's replan "
-            "(the sectors recipe at 2 m/s), with the plan and replan at 2 m/s on the same 1 000 "
+            "(at 1 m/s a longer clone, at 2 m/s the sectors recipe), with the plan and replan at 2 m/s on the same 1 000 "
             "paired episodes of seed 7 (at 1 m/s: information-learned's)",
             tuple(shipped),
         ),
